@@ -1,0 +1,324 @@
+//! The scene file: everything one run needs, as JSON. Unknown fields are rejected, and
+//! [`Scene::validate`] names the offending field and its allowed range.
+//!
+//! ```json
+//! {
+//!   "flow": { "kind": "taylor_green", "vortex_size": 18 },
+//!   "capillary": 17,
+//!   "viscosity_ratio": 10,
+//!   "vesicle": { "reduced_area": 0.6, "center": [7.2, 9.0], "angle_deg": 90 },
+//!   "duration": 60,
+//!   "resolution": { "points": 64, "dt": 0.001, "order": 1 },
+//!   "output": { "every": 50 }
+//! }
+//! ```
+//! `duration` and `dt` are in the flow's time unit ([`crate::flows::Flow::time_unit`]).
+
+use crate::flows::FlowSpec;
+use crate::shape::semi_major_axis;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// One run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// The imposed flow.
+    pub flow: FlowSpec,
+    /// Capillary number Ca = η0 γ̇ R³/κ: the flow's rate scale. Required unless quiescent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capillary: Option<f64>,
+    /// Viscosity contrast λ = η_in/η0.
+    #[serde(default = "one")]
+    pub viscosity_ratio: f64,
+    /// The vesicle at t = 0.
+    pub vesicle: VesicleSpec,
+    /// Simulated time, in the flow's time unit.
+    pub duration: f64,
+    /// Discretisation.
+    pub resolution: Resolution,
+    /// What is written, and how often.
+    #[serde(default)]
+    pub output: OutputSpec,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The initial vesicle: an ellipse of the given reduced area, area π.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VesicleSpec {
+    /// ν = 4πA/L² in (0, 1].
+    pub reduced_area: f64,
+    /// Area centroid at t = 0, in units of R.
+    pub center: [f64; 2],
+    /// Long axis angle from the x-axis, degrees.
+    #[serde(default)]
+    pub angle_deg: f64,
+}
+
+/// Discretisation of one run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Resolution {
+    /// Membrane nodes N: even, at least 16.
+    pub points: usize,
+    /// Time step, in the flow's time unit.
+    pub dt: f64,
+    /// Time-stepping order: 1 (semi-implicit Euler) or 2 (SBDF2 with extrapolated geometry).
+    #[serde(default = "order_one")]
+    pub order: u8,
+}
+
+fn order_one() -> u8 {
+    1
+}
+
+/// Output cadence.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSpec {
+    /// A trajectory row and a shape every this many steps (≥ 1).
+    pub every: usize,
+}
+
+impl Default for OutputSpec {
+    fn default() -> Self {
+        Self { every: 100 }
+    }
+}
+
+/// A scene value outside its allowed range, or a file that is not a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    /// Dotted path of the field, e.g. `vesicle.reduced_area`; `scene` for parse errors.
+    pub field: String,
+    /// What is wrong, with the allowed range.
+    pub message: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+fn bad(field: &str, message: String) -> Result<(), SceneError> {
+    Err(SceneError {
+        field: field.to_string(),
+        message,
+    })
+}
+
+/// Upper bound on N: the dense step costs O(N³) and N = 1024 is already minutes per time unit.
+pub const MAX_POINTS: usize = 1024;
+
+impl Scene {
+    /// Parses and validates a scene from JSON text.
+    pub fn from_json(text: &str) -> Result<Self, SceneError> {
+        let scene: Scene = serde_json::from_str(text).map_err(|e| SceneError {
+            field: "scene".into(),
+            message: e.to_string(),
+        })?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// The capillary number, or 0 for flows that do not use it.
+    pub fn capillary_or_zero(&self) -> f64 {
+        self.capillary.unwrap_or(0.0)
+    }
+
+    /// Checks every value against its allowed range; the error names the first bad field.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        let finite = |field: &str, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                bad(field, format!("must be a finite number, got {v}"))
+            }
+        };
+        if self.flow.needs_capillary() {
+            match self.capillary {
+                None => {
+                    return bad(
+                        "capillary",
+                        format!(
+                            "required for flow kind `{}` (allowed: Ca > 0)",
+                            self.flow.kind()
+                        ),
+                    );
+                }
+                Some(ca) if !(ca > 0.0 && ca.is_finite()) => {
+                    return bad("capillary", format!("must be > 0 and finite, got {ca}"));
+                }
+                _ => {}
+            }
+        }
+        match &self.flow {
+            FlowSpec::TaylorGreen { vortex_size }
+                if !(*vortex_size > 0.0 && vortex_size.is_finite()) =>
+            {
+                return bad(
+                    "flow.vortex_size",
+                    format!("must be > 0 (in units of R), got {vortex_size}"),
+                );
+            }
+            FlowSpec::Poiseuille { half_width }
+                if !(*half_width > 0.0 && half_width.is_finite()) =>
+            {
+                return bad(
+                    "flow.half_width",
+                    format!("must be > 0 (in units of R), got {half_width}"),
+                );
+            }
+            _ => {}
+        }
+        let lambda = self.viscosity_ratio;
+        if !(lambda > 0.0 && lambda.is_finite()) {
+            return bad(
+                "viscosity_ratio",
+                format!("must be > 0 and finite, got {lambda}"),
+            );
+        }
+        let nu = self.vesicle.reduced_area;
+        if !(nu > 0.0 && nu <= 1.0) {
+            return bad(
+                "vesicle.reduced_area",
+                format!("must be in (0, 1], got {nu}"),
+            );
+        }
+        finite("vesicle.center", self.vesicle.center[0])?;
+        finite("vesicle.center", self.vesicle.center[1])?;
+        finite("vesicle.angle_deg", self.vesicle.angle_deg)?;
+        if let FlowSpec::TaylorCouette { .. } = self.flow {
+            let r0 = self.vesicle.center[0].hypot(self.vesicle.center[1]);
+            let reach = semi_major_axis(nu);
+            if r0 <= 2.0 * reach {
+                return bad(
+                    "vesicle.center",
+                    format!(
+                        "Taylor–Couette flow is singular at r = 0: the start radius must exceed {:.3} R (twice the vesicle's half-length), got {r0}",
+                        2.0 * reach
+                    ),
+                );
+            }
+        }
+        if !(self.duration > 0.0 && self.duration.is_finite()) {
+            return bad(
+                "duration",
+                format!(
+                    "must be > 0 (in the flow's time unit), got {}",
+                    self.duration
+                ),
+            );
+        }
+        let n = self.resolution.points;
+        if n < 16 || n % 2 != 0 || n > MAX_POINTS {
+            return bad(
+                "resolution.points",
+                format!("must be even and in [16, {MAX_POINTS}], got {n}"),
+            );
+        }
+        let dt = self.resolution.dt;
+        if !(dt > 0.0 && dt.is_finite()) {
+            return bad(
+                "resolution.dt",
+                format!("must be > 0 (in the flow's time unit), got {dt}"),
+            );
+        }
+        if dt > self.duration {
+            return bad(
+                "resolution.dt",
+                format!("must not exceed duration ({}), got {dt}", self.duration),
+            );
+        }
+        if !matches!(self.resolution.order, 1 | 2) {
+            return bad(
+                "resolution.order",
+                format!("must be 1 or 2, got {}", self.resolution.order),
+            );
+        }
+        if self.output.every == 0 {
+            return bad(
+                "output.every",
+                "must be >= 1 (steps between outputs), got 0".into(),
+            );
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"{
+        "flow": {"kind": "taylor_green"}, "capillary": 17, "viscosity_ratio": 10,
+        "vesicle": {"reduced_area": 0.6, "center": [7.2, 9.0], "angle_deg": 90},
+        "duration": 60, "resolution": {"points": 64, "dt": 0.001, "order": 1}
+    }"#;
+
+    fn with(pointer: &str, value: serde_json::Value) -> Result<Scene, SceneError> {
+        let mut v: serde_json::Value = serde_json::from_str(GOOD).unwrap();
+        *v.pointer_mut(pointer).unwrap() = value;
+        Scene::from_json(&v.to_string())
+    }
+
+    #[test]
+    fn good_scene_parses_with_defaults() {
+        let s = Scene::from_json(GOOD).unwrap();
+        assert_eq!(s.flow, FlowSpec::TaylorGreen { vortex_size: 18.0 });
+        assert_eq!(s.resolution.order, 1);
+        assert_eq!(s.output.every, 100);
+    }
+
+    #[test]
+    fn bad_values_name_their_field() {
+        use serde_json::json;
+        let cases = [
+            ("/vesicle/reduced_area", json!(1.2), "vesicle.reduced_area"),
+            ("/vesicle/reduced_area", json!(0.0), "vesicle.reduced_area"),
+            ("/viscosity_ratio", json!(0.0), "viscosity_ratio"),
+            ("/capillary", json!(-1.0), "capillary"),
+            ("/resolution/points", json!(63), "resolution.points"),
+            ("/resolution/points", json!(8), "resolution.points"),
+            ("/resolution/dt", json!(0.0), "resolution.dt"),
+            ("/resolution/order", json!(3), "resolution.order"),
+            ("/duration", json!(-5.0), "duration"),
+        ];
+        for (pointer, value, field) in cases {
+            let err = with(pointer, value.clone()).unwrap_err();
+            assert_eq!(err.field, field, "{pointer} = {value}: {err}");
+        }
+    }
+
+    #[test]
+    fn unknown_fields_and_kinds_are_rejected() {
+        let err = Scene::from_json(&GOOD.replace("\"duration\"", "\"durration\"")).unwrap_err();
+        assert!(err.message.contains("durration"), "{err}");
+        let err = Scene::from_json(&GOOD.replace("taylor_green", "taylor_grin")).unwrap_err();
+        assert!(err.message.contains("taylor_grin"), "{err}");
+        let err = Scene::from_json(&GOOD.replace(
+            "\"kind\": \"taylor_green\"",
+            "\"kind\": \"taylor_green\", \"size\": 3",
+        ))
+        .unwrap_err();
+        assert!(err.message.contains("size"), "{err}");
+    }
+
+    #[test]
+    fn taylor_couette_at_the_origin_is_rejected() {
+        let text = GOOD
+            .replace(
+                "{\"kind\": \"taylor_green\"}",
+                "{\"kind\": \"taylor_couette\"}",
+            )
+            .replace("[7.2, 9.0]", "[0.0, 0.0]");
+        assert_eq!(Scene::from_json(&text).unwrap_err().field, "vesicle.center");
+    }
+}

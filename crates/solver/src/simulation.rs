@@ -1,0 +1,345 @@
+//! A run from a scene: initial shape, time loop, failure checks, samples to observers.
+//!
+//! The pipeline per step: frozen geometry X* → v∞(X*) → assemble and solve
+//! ([`crate::stepper`]) → new nodes → checks (finite, area and length errors) → measures
+//! ([`crate::measure`]) → every `output.every` steps a sample to the observer.
+
+use crate::flows::Flow;
+use crate::geometry::Geometry;
+use crate::measure::{self, Monitor, Sample};
+use crate::observer::Observer;
+use crate::params::Numerics;
+use crate::scene::{Scene, SceneError};
+use crate::shape;
+use crate::stepper::Stepper;
+use serde::{Deserialize, Serialize};
+
+/// Everything needed to continue a run bit for bit (a checkpoint is this, serialised).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    /// Steps taken.
+    pub step: u64,
+    /// Time in the flow's time unit.
+    pub t: f64,
+    /// Node x coordinates.
+    pub x: Vec<f64>,
+    /// Node y coordinates.
+    pub y: Vec<f64>,
+    /// Nodes one step back (second-order scheme only).
+    pub previous: Option<(Vec<f64>, Vec<f64>)>,
+    /// Tension of the last step.
+    pub tension: Vec<f64>,
+    /// Area at t = 0.
+    pub area0: f64,
+    /// Length at t = 0.
+    pub length0: f64,
+    /// Angle unwrapping.
+    pub monitor: Monitor,
+    /// Largest relative area error so far.
+    pub max_area_error: f64,
+    /// Largest relative length error so far.
+    pub max_length_error: f64,
+}
+
+/// How a run ended.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "status", content = "reason", rename_all = "snake_case")]
+pub enum Status {
+    /// Reached the scene's duration.
+    Completed,
+    /// An observer stopped it (e.g. the classifier: the answer is settled).
+    Stopped(String),
+    /// Blew up: the reason says how. Samples up to the failure were delivered.
+    Failed(String),
+}
+
+/// The end of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// How it ended.
+    pub status: Status,
+    /// Steps taken in total (including before a resume).
+    pub steps: u64,
+    /// Final time, flow units.
+    pub t: f64,
+    /// Steps taken in this call of [`Simulation::run`].
+    pub steps_this_run: u64,
+}
+
+/// One vesicle in one imposed flow.
+pub struct Simulation {
+    scene: Scene,
+    flow: Flow,
+    numerics: Numerics,
+    stepper: Stepper,
+    state: State,
+    total_steps: u64,
+}
+
+impl Simulation {
+    /// Validates the scene and builds the initial state. Cost: operators O(N²) memory.
+    pub fn new(scene: &Scene) -> Result<Self, SceneError> {
+        scene.validate()?;
+        let v = &scene.vesicle;
+        let n = scene.resolution.points;
+        let (x, y) = shape::ellipse(
+            v.reduced_area,
+            (v.center[0], v.center[1]),
+            v.angle_deg.to_radians(),
+            n,
+        );
+        let sim = Self::assemble(scene, None, x, y);
+        Ok(sim)
+    }
+
+    /// Continues from a saved state (a checkpoint of the same scene).
+    pub fn resume(scene: &Scene, state: State) -> Result<Self, SceneError> {
+        scene.validate()?;
+        if state.x.len() != scene.resolution.points || state.y.len() != state.x.len() {
+            return Err(SceneError {
+                field: "checkpoint".into(),
+                message: format!(
+                    "has {} nodes, scene has {}",
+                    state.x.len(),
+                    scene.resolution.points
+                ),
+            });
+        }
+        let (x, y) = (state.x.clone(), state.y.clone());
+        Ok(Self::assemble(scene, Some(state), x, y))
+    }
+
+    fn assemble(scene: &Scene, state: Option<State>, x: Vec<f64>, y: Vec<f64>) -> Self {
+        let numerics = Numerics::from_scene(scene);
+        let start = (scene.vesicle.center[0], scene.vesicle.center[1]);
+        let flow = Flow::new(&scene.flow, scene.capillary_or_zero(), start);
+        let stepper = Stepper::new(numerics.points, scene.viscosity_ratio);
+        let state = state.unwrap_or_else(|| {
+            let g = Geometry::new(&x, &y, stepper.spectral());
+            State {
+                step: 0,
+                t: 0.0,
+                area0: g.area(),
+                length0: g.length(),
+                x,
+                y,
+                previous: None,
+                tension: Vec::new(),
+                monitor: Monitor::default(),
+                max_area_error: 0.0,
+                max_length_error: 0.0,
+            }
+        });
+        let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
+        Self {
+            scene: scene.clone(),
+            flow,
+            numerics,
+            stepper,
+            state,
+            total_steps,
+        }
+    }
+
+    /// The scene as run.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The imposed flow with its strength fixed.
+    pub fn flow(&self) -> &Flow {
+        &self.flow
+    }
+
+    /// The numerical parameters.
+    pub fn numerics(&self) -> &Numerics {
+        &self.numerics
+    }
+
+    /// The current state.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Steps the scene's duration takes: ⌈duration/Δt⌉.
+    pub fn total_steps(&self) -> u64 {
+        self.total_steps
+    }
+
+    /// Whether the model contains a double-layer operator (only for λ ≠ 1).
+    pub fn has_double_layer(&self) -> bool {
+        self.stepper.has_double_layer()
+    }
+
+    fn current_sample(&mut self, geom: &Geometry, update_angles: bool) -> Sample {
+        let centre = geom.centroid();
+        let angles = if update_angles {
+            self.state
+                .monitor
+                .update(geom, centre, &self.flow, self.numerics.frame_threshold)
+        } else {
+            // Re-measure without advancing the unwrapping (the state already holds this step).
+            self.state.monitor.clone().update(
+                geom,
+                centre,
+                &self.flow,
+                self.numerics.frame_threshold,
+            )
+        };
+        measure::sample(
+            self.state.step,
+            self.state.t,
+            self.numerics.dt,
+            geom,
+            angles,
+            &self.flow,
+            self.state.area0,
+            self.state.length0,
+            &self.state.tension,
+        )
+    }
+
+    /// Takes one time step. Returns the new geometry, or the reason the run failed.
+    /// Cost: one assembly and one dense LU of size 3N (see [`Stepper`]).
+    pub fn step(&mut self) -> Result<Geometry, String> {
+        let n = self.numerics.points;
+        let dt = self.numerics.dt * self.flow.time_unit();
+        let second = self.numerics.order == 2 && self.state.previous.is_some();
+        let (star_x, star_y, hist, beta) = if second {
+            let (px, py) = self.state.previous.as_ref().unwrap();
+            let sx: Vec<f64> = (0..n).map(|j| 2.0 * self.state.x[j] - px[j]).collect();
+            let sy: Vec<f64> = (0..n).map(|j| 2.0 * self.state.y[j] - py[j]).collect();
+            let hist: Vec<f64> = (0..n)
+                .map(|j| (4.0 * self.state.x[j] - px[j]) / 3.0)
+                .chain((0..n).map(|j| (4.0 * self.state.y[j] - py[j]) / 3.0))
+                .collect();
+            (sx, sy, hist, 1.5 / dt)
+        } else {
+            let hist: Vec<f64> = self.state.x.iter().chain(&self.state.y).copied().collect();
+            (self.state.x.clone(), self.state.y.clone(), hist, 1.0 / dt)
+        };
+        let star = Geometry::new(&star_x, &star_y, self.stepper.spectral());
+        let mut vinf = vec![0.0; 2 * n];
+        for j in 0..n {
+            let (vx, vy) = self.flow.velocity(star_x[j], star_y[j]);
+            vinf[j] = vx;
+            vinf[n + j] = vy;
+        }
+        let sol = self.stepper.solve(&star, &hist, &vinf, beta);
+        if !sol
+            .position
+            .iter()
+            .chain(&sol.tension)
+            .all(|v| v.is_finite())
+        {
+            return Err(format!(
+                "non-finite solution at step {}",
+                self.state.step + 1
+            ));
+        }
+        let (nx, ny) = sol.position.split_at(n);
+        let old = (
+            std::mem::replace(&mut self.state.x, nx.to_vec()),
+            std::mem::replace(&mut self.state.y, ny.to_vec()),
+        );
+        if self.numerics.order == 2 {
+            self.state.previous = Some(old);
+        }
+        self.state.tension = sol.tension;
+        self.state.step += 1;
+        self.state.t = self.state.step as f64 * self.numerics.dt;
+        let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
+        let area_error = (geom.area() - self.state.area0).abs() / self.state.area0;
+        let length_error = (geom.length() - self.state.length0).abs() / self.state.length0;
+        self.state.max_area_error = self.state.max_area_error.max(area_error);
+        self.state.max_length_error = self.state.max_length_error.max(length_error);
+        if !(area_error <= self.numerics.max_area_error) {
+            return Err(format!(
+                "area error {area_error:.3e} above the bound {:.0e} at t = {:.4}",
+                self.numerics.max_area_error, self.state.t
+            ));
+        }
+        if !(length_error <= self.numerics.max_length_error) {
+            return Err(format!(
+                "length error {length_error:.3e} above the bound {:.0e} at t = {:.4}",
+                self.numerics.max_length_error, self.state.t
+            ));
+        }
+        Ok(geom)
+    }
+
+    /// Runs to the scene's duration, or until an observer stops it, or until it fails.
+    /// Samples go to `observer` at t = 0 (fresh runs only), every `output.every` steps and at
+    /// the last step. A failure delivers the failing step's sample first, so outputs keep it.
+    pub fn run(&mut self, observer: &mut dyn Observer) -> Outcome {
+        let start_step = self.state.step;
+        let finish = |sim: &Self, status: Status| Outcome {
+            status,
+            steps: sim.state.step,
+            t: sim.state.t,
+            steps_this_run: sim.state.step - start_step,
+        };
+        let deliver =
+            |sim: &Self, observer: &mut dyn Observer, sample: &Sample| -> Result<bool, String> {
+                observer
+                    .observe(sample, &sim.state)
+                    .map_err(|e| format!("observer failed: {e}"))
+            };
+        if self.state.step == 0 {
+            let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
+            let s = self.current_sample(&geom, true);
+            match deliver(self, observer, &s) {
+                Ok(true) => {}
+                Ok(false) => {
+                    return finish(
+                        self,
+                        Status::Stopped(
+                            observer
+                                .stop_reason()
+                                .unwrap_or_else(|| "stopped by observer".into()),
+                        ),
+                    );
+                }
+                Err(e) => return finish(self, Status::Failed(e)),
+            }
+        }
+        while self.state.step < self.total_steps {
+            let result = self.step();
+            let geom = match &result {
+                Ok(g) => g.clone(),
+                Err(_) => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
+            };
+            let s = self.current_sample(&geom, result.is_ok());
+            let mut failure = result.err();
+            let at_output = self.state.step % self.numerics.output_every as u64 == 0
+                || self.state.step == self.total_steps;
+            if failure.is_none() && at_output && geom.self_intersects() {
+                failure = Some(format!(
+                    "membrane self-intersects at t = {:.4}",
+                    self.state.t
+                ));
+            }
+            if at_output || failure.is_some() {
+                match deliver(self, observer, &s) {
+                    Ok(true) => {}
+                    Ok(false) if failure.is_none() => {
+                        return finish(
+                            self,
+                            Status::Stopped(
+                                observer
+                                    .stop_reason()
+                                    .unwrap_or_else(|| "stopped by observer".into()),
+                            ),
+                        );
+                    }
+                    Ok(false) => {}
+                    Err(e) => return finish(self, Status::Failed(e)),
+                }
+            }
+            if let Some(reason) = failure {
+                return finish(self, Status::Failed(reason));
+            }
+        }
+        finish(self, Status::Completed)
+    }
+}

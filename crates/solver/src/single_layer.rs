@@ -1,0 +1,127 @@
+//! The Stokes single-layer potential on the membrane, assembled as a dense 2N × 2N matrix.
+//!
+//! S[f](x) = 1/(4π η0) ∮ (−log ρ I + r⊗r/ρ²) f(y) ds(y), r = x − y, ρ = |r| (physics contract,
+//! "Membrane force and flow"; η0 = 1). The log term uses Kress's rule ([`crate::log_quadrature`]);
+//! r⊗r/ρ² is bounded and smooth, with diagonal limit t⊗t, and uses the trapezoidal rule.
+//!
+//! Layout: unknown index j is the x-component at node j, N + j the y-component; the matrix
+//! maps nodal force densities (force per length) to nodal velocities.
+
+use crate::geometry::Geometry;
+use crate::log_quadrature::LogQuadrature;
+use faer::MatMut;
+use std::f64::consts::PI;
+
+/// Writes S into `out` (2N × 2N). Cost: N²/2 logarithms and O(N²) flops; the kernel is
+/// symmetric in (x, y) so each pair is evaluated once and scaled by the source's ds.
+pub fn assemble(geom: &Geometry, quad: &LogQuadrature, mut out: MatMut<'_, f64>) {
+    let n = geom.len();
+    assert_eq!(quad.len(), n);
+    assert!(out.nrows() == 2 * n && out.ncols() == 2 * n);
+    let h = geom.h();
+    let scale = 1.0 / (4.0 * PI);
+    for i in 0..n {
+        for j in i..n {
+            // Kernel k(i, j) = a I + r⊗r/ρ² (times quadrature weights), symmetric in i ↔ j.
+            let (log_part, rxx, rxy, ryy);
+            if i == j {
+                log_part = -0.5 * quad.weights[0] - h * geom.speed[i].ln();
+                rxx = h * geom.tx[i] * geom.tx[i];
+                rxy = h * geom.tx[i] * geom.ty[i];
+                ryy = h * geom.ty[i] * geom.ty[i];
+            } else {
+                let (rx, ry) = (geom.x[i] - geom.x[j], geom.y[i] - geom.y[j]);
+                let rho2 = rx * rx + ry * ry;
+                let m = j - i;
+                // −log ρ = −½ log(4 sin²) − ½ [log ρ² − log(4 sin²)].
+                log_part = -0.5 * quad.weights[m] - 0.5 * h * (rho2.ln() - quad.log_four_sin2[m]);
+                rxx = h * rx * rx / rho2;
+                rxy = h * rx * ry / rho2;
+                ryy = h * ry * ry / rho2;
+            }
+            for (a, b) in [(i, j), (j, i)] {
+                let w = scale * geom.speed[b];
+                out[(a, b)] = w * (log_part + rxx);
+                out[(a, b + n)] = w * rxy;
+                out[(a + n, b)] = w * rxy;
+                out[(a + n, b + n)] = w * (log_part + ryy);
+                if i == j {
+                    break;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spectral::{Spectral, nodes};
+    use faer::Mat;
+
+    /// Ellipse with semi-axes (2, 1) and the smooth density f = (cos 3α + 0.5, sin α · e^{cos α}).
+    fn single_layer_on_ellipse(n: usize) -> (Vec<f64>, Vec<f64>) {
+        let t = nodes(n);
+        let x: Vec<f64> = t.iter().map(|&t| 2.0 * t.cos()).collect();
+        let y: Vec<f64> = t.iter().map(|&t| t.sin()).collect();
+        let g = Geometry::new(&x, &y, &Spectral::new(n));
+        let mut s = Mat::<f64>::zeros(2 * n, 2 * n);
+        assemble(&g, &LogQuadrature::new(n), s.as_mut());
+        let f: Vec<f64> = t
+            .iter()
+            .map(|&t| (3.0 * t).cos() + 0.5)
+            .chain(t.iter().map(|&t| t.sin() * t.cos().exp()))
+            .collect();
+        let u: Vec<f64> = (0..2 * n)
+            .map(|a| (0..2 * n).map(|b| s[(a, b)] * f[b]).sum())
+            .collect();
+        (u[..n].to_vec(), u[n..].to_vec())
+    }
+
+    /// Punctured trapezoidal rule (singular node dropped): what Kress's rule replaces.
+    fn trapezoidal_on_ellipse(n: usize) -> Vec<f64> {
+        let t = nodes(n);
+        let h = 2.0 * PI / n as f64;
+        (0..n)
+            .map(|i| {
+                let (xi, yi) = (2.0 * t[i].cos(), t[i].sin());
+                let mut u = 0.0;
+                for j in (0..n).filter(|&j| j != i) {
+                    let (rx, ry) = (xi - 2.0 * t[j].cos(), yi - t[j].sin());
+                    let rho2 = rx * rx + ry * ry;
+                    let w = (4.0 * t[j].sin().powi(2) + t[j].cos().powi(2)).sqrt() * h / (4.0 * PI);
+                    let (fx, fy) = ((3.0 * t[j]).cos() + 0.5, t[j].sin() * t[j].cos().exp());
+                    u += w * ((-0.5 * rho2.ln() + rx * rx / rho2) * fx + rx * ry / rho2 * fy);
+                }
+                u
+            })
+            .collect()
+    }
+
+    #[test]
+    fn converges_exponentially_and_beats_the_trapezoidal_rule() {
+        let (reference, _) = single_layer_on_ellipse(512);
+        let error = |n: usize| {
+            let (ux, _) = single_layer_on_ellipse(n);
+            (0..n)
+                .map(|i| (ux[i] - reference[i * 512 / n]).abs())
+                .fold(0.0, f64::max)
+        };
+        let errs: Vec<f64> = [16, 32, 64, 128].iter().map(|&n| error(n)).collect();
+        eprintln!("single layer errors N = 16, 32, 64, 128: {errs:?}");
+        assert!(errs[0] < 1e-2, "{errs:?}");
+        assert!(errs[1] < 1e-5, "{errs:?}");
+        assert!(errs[2] < 1e-11, "{errs:?}");
+        assert!(errs[3] < 1e-13, "{errs:?}");
+        let trap = trapezoidal_on_ellipse(64);
+        let trap_err = (0..64)
+            .map(|i| (trap[i] - reference[i * 8]).abs())
+            .fold(0.0, f64::max);
+        eprintln!("punctured trapezoidal error at N = 64: {trap_err:e}");
+        assert!(
+            trap_err > 1e6 * errs[2],
+            "trapezoidal {trap_err:e} vs Kress {:e}",
+            errs[2]
+        );
+    }
+}

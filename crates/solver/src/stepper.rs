@@ -1,0 +1,231 @@
+//! One semi-implicit time step: assemble the dense block system and solve it with faer's LU.
+//!
+//! With u = β (X^{n+1} − X_h), geometry frozen at X* (physics contract, "Method"):
+//!
+//! ((1+λ)/2) u − (1−λ) D*[u] = v∞(X*) + S*[−κ B* X^{n+1} + T* σ],   Div*(X^{n+1}) = Div*(X_h),
+//!
+//! where B = ∂_s⁴, T σ = (σ X_s)_s, Div v = X_s·v_s, all at X*. The two schemes differ only in
+//! (β, X_h, X*):
+//! - order 1 (Veerapaneni et al. 2009, eq. 28; Rahimian et al. 2010): β = 1/Δt, X_h = X* = X^n;
+//! - order 2 (SBDF2): β = 3/(2Δt), X_h = (4X^n − X^{n−1})/3, X* = 2X^n − X^{n−1}.
+//!
+//! Writing P = ((1+λ)/2) I − (1−λ) D*, the unknowns [X^{n+1}; σ] (3N) solve
+//!
+//! | P + (κ/β) S* B*   −(1/β) S* T* | |X^{n+1}|   | P X_h + v∞(X*)/β |
+//! | Div*               0           | |σ      | = | Div* X_h         |
+//!
+//! For λ = 1, P = I: no double-layer matrix is built and no D term is formed.
+
+use crate::double_layer;
+use crate::geometry::Geometry;
+use crate::log_quadrature::LogQuadrature;
+use crate::membrane;
+use crate::single_layer;
+use crate::spectral::Spectral;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::{factor, solve};
+use faer::linalg::matmul::matmul;
+use faer::prelude::ReborrowMut;
+use faer::{Accum, Mat, MatMut, Par};
+
+/// Bending modulus κ: 1 in the contract's units.
+pub const KAPPA: f64 = 1.0;
+
+/// Preallocated operators and workspace for one resolution and one viscosity contrast.
+pub struct Stepper {
+    n: usize,
+    lambda: f64,
+    spectral: Spectral,
+    d_alpha: Vec<f64>,
+    quad: LogQuadrature,
+    single: Mat<f64>,
+    double: Option<Mat<f64>>,
+    system: Mat<f64>,
+    rhs: Mat<f64>,
+    perm: Vec<usize>,
+    perm_inv: Vec<usize>,
+    buffer: MemBuffer,
+}
+
+/// The solution of one step.
+pub struct StepSolution {
+    /// X^{n+1}, x then y (2N).
+    pub position: Vec<f64>,
+    /// Tension σ^{n+1} (N), of the form f = −κX_ssss + (σX_s)_s.
+    pub tension: Vec<f64>,
+}
+
+impl Stepper {
+    /// Workspace for N nodes and viscosity contrast λ. Cost O(N²) memory, 9N² doubles
+    /// (+4N² with a double layer).
+    pub fn new(n: usize, lambda: f64) -> Self {
+        let spectral = Spectral::new(n);
+        let d_alpha = spectral.derivative_matrix();
+        let m = 3 * n;
+        let req = factor::lu_in_place_scratch::<usize, f64>(m, m, Par::Seq, Default::default())
+            .or(solve::solve_in_place_scratch::<usize, f64>(m, 1, Par::Seq));
+        Self {
+            n,
+            lambda,
+            spectral,
+            d_alpha,
+            quad: LogQuadrature::new(n),
+            single: Mat::zeros(2 * n, 2 * n),
+            double: (lambda != 1.0).then(|| Mat::zeros(2 * n, 2 * n)),
+            system: Mat::zeros(m, m),
+            rhs: Mat::zeros(m, 1),
+            perm: vec![0; m],
+            perm_inv: vec![0; m],
+            buffer: MemBuffer::new(req),
+        }
+    }
+
+    /// The FFT plans of this resolution.
+    pub fn spectral(&self) -> &Spectral {
+        &self.spectral
+    }
+
+    /// Whether a double-layer operator is part of the model (λ ≠ 1).
+    pub fn has_double_layer(&self) -> bool {
+        self.double.is_some()
+    }
+
+    /// Assembles the 3N × 3N system and its right-hand side (see the module docs).
+    /// `star` is the frozen geometry X*, `hist` is X_h (x then y), `vinf` is v∞(X*).
+    /// Cost: S and D kernels O(N²); B = D_s⁴ 4N³ flops; S·B and S·T 16N³ flops.
+    pub fn assemble(&mut self, star: &Geometry, hist: &[f64], vinf: &[f64], beta: f64) {
+        let n = self.n;
+        single_layer::assemble(star, &self.quad, self.single.as_mut());
+        let ds = membrane::arclength_derivative(star, &self.d_alpha);
+        let bending = membrane::bending_matrix(&ds);
+        let mut a = self.system.as_mut();
+        let s = self.single.as_ref();
+        // Top-left: (κ/β) S·blockdiag(B, B), one N-column block at a time.
+        for blk in 0..2 {
+            let dst = a.rb_mut().submatrix_mut(0, blk * n, 2 * n, n);
+            matmul(
+                dst,
+                Accum::Replace,
+                s.submatrix(0, blk * n, 2 * n, n),
+                bending.as_ref(),
+                KAPPA / beta,
+                Par::Seq,
+            );
+        }
+        // Top-right: −(1/β) S·T with T = [D_s diag(t_x); D_s diag(t_y)].
+        let tension_x = Mat::from_fn(n, n, |j, k| ds[(j, k)] * star.tx[k]);
+        let tension_y = Mat::from_fn(n, n, |j, k| ds[(j, k)] * star.ty[k]);
+        let mut top_right = a.rb_mut().submatrix_mut(0, 2 * n, 2 * n, n);
+        matmul(
+            top_right.rb_mut(),
+            Accum::Replace,
+            s.submatrix(0, 0, 2 * n, n),
+            tension_x.as_ref(),
+            -1.0 / beta,
+            Par::Seq,
+        );
+        matmul(
+            top_right.rb_mut(),
+            Accum::Add,
+            s.submatrix(0, n, 2 * n, n),
+            tension_y.as_ref(),
+            -1.0 / beta,
+            Par::Seq,
+        );
+        // Bottom: Div = [diag(t_x) D_s, diag(t_y) D_s, 0].
+        for j in 0..n {
+            for k in 0..n {
+                a[(2 * n + j, k)] = star.tx[j] * ds[(j, k)];
+                a[(2 * n + j, n + k)] = star.ty[j] * ds[(j, k)];
+                a[(2 * n + j, 2 * n + k)] = 0.0;
+            }
+        }
+        // P on the top-left block, and P X_h into the right-hand side.
+        let alpha = 0.5 * (1.0 + self.lambda);
+        for i in 0..2 * n {
+            a[(i, i)] += alpha;
+            self.rhs[(i, 0)] = alpha * hist[i] + vinf[i] / beta;
+        }
+        if let Some(d) = self.double.as_mut() {
+            double_layer::assemble(star, d.as_mut());
+            let c = 1.0 - self.lambda;
+            for j in 0..2 * n {
+                for i in 0..2 * n {
+                    a[(i, j)] -= c * d[(i, j)];
+                }
+            }
+            for i in 0..2 * n {
+                let dh: f64 = (0..2 * n).map(|j| d[(i, j)] * hist[j]).sum();
+                self.rhs[(i, 0)] -= c * dh;
+            }
+        }
+        for j in 0..n {
+            let mut div = 0.0;
+            for k in 0..n {
+                div += ds[(j, k)] * (star.tx[j] * hist[k] + star.ty[j] * hist[n + k]);
+            }
+            self.rhs[(2 * n + j, 0)] = div;
+        }
+    }
+
+    /// Factorises the assembled system (LU with partial pivoting, sequential) and solves it.
+    /// Cost: (2/3)(3N)³ flops for the factorisation, 2(3N)² for the solve.
+    pub fn factor_and_solve(&mut self) -> StepSolution {
+        let n = self.n;
+        let stack = MemStack::new(&mut self.buffer);
+        let (_, perm) = factor::lu_in_place(
+            self.system.as_mut(),
+            &mut self.perm,
+            &mut self.perm_inv,
+            Par::Seq,
+            stack,
+            Default::default(),
+        );
+        let lu = self.system.as_ref();
+        let rhs: MatMut<'_, f64> = self.rhs.as_mut();
+        solve::solve_in_place(lu, lu, perm, rhs, Par::Seq, MemStack::new(&mut self.buffer));
+        let col = self.rhs.col_as_slice(0);
+        StepSolution {
+            position: col[..2 * n].to_vec(),
+            tension: col[2 * n..].to_vec(),
+        }
+    }
+
+    /// [`Stepper::assemble`] then [`Stepper::factor_and_solve`].
+    pub fn solve(
+        &mut self,
+        star: &Geometry,
+        hist: &[f64],
+        vinf: &[f64],
+        beta: f64,
+    ) -> StepSolution {
+        self.assemble(star, hist, vinf, beta);
+        self.factor_and_solve()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::ellipse_geometry;
+
+    #[test]
+    fn lu_solution_satisfies_the_assembled_system() {
+        for lambda in [1.0, 7.0] {
+            let n = 32;
+            let g = ellipse_geometry(0.7, (0.5, 0.0), 0.3, n);
+            let hist: Vec<f64> = g.x.iter().chain(&g.y).copied().collect();
+            let vinf: Vec<f64> = g.y.iter().map(|y| 2.0 * y).chain(vec![0.0; n]).collect();
+            let mut st = Stepper::new(n, lambda);
+            assert_eq!(st.has_double_layer(), lambda != 1.0);
+            st.assemble(&g, &hist, &vinf, 1e3);
+            let (a, b) = (st.system.clone(), st.rhs.clone());
+            let sol = st.factor_and_solve();
+            let z: Vec<f64> = sol.position.iter().chain(&sol.tension).copied().collect();
+            let res = (0..3 * n)
+                .map(|i| ((0..3 * n).map(|j| a[(i, j)] * z[j]).sum::<f64>() - b[(i, 0)]).abs())
+                .fold(0.0, f64::max);
+            assert!(res < 1e-9, "λ = {lambda}: residual {res:e}");
+        }
+    }
+}
