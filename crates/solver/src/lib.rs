@@ -23,10 +23,12 @@
 //! - curve geometry: [`geometry`]; spectral derivatives: [`spectral`]; initial shapes: [`shape`];
 //! - layer potentials: [`single_layer`] (with the log-singular rule in [`log_quadrature`]) and
 //!   [`double_layer`]; membrane forces and inextensibility: [`membrane`];
+//!   area and length correction: [`correction`];
 //! - imposed flows: [`flows`]; one time step: [`stepper`]; the run: [`simulation`];
 //! - what is measured: [`measure`]; who listens: [`observer`]; numerical knobs: [`params`];
 //!   the scene file: [`scene`].
 
+pub mod correction;
 pub mod double_layer;
 pub mod flows;
 pub mod geometry;

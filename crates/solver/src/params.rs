@@ -12,6 +12,8 @@ pub struct Numerics {
     pub dt: f64,
     /// 1: semi-implicit Euler; 2: SBDF2 (first step by order 1).
     pub order: u8,
+    /// Restore A0 and L0 after every step.
+    pub area_length_correction: bool,
     /// Steps between samples sent to observers.
     pub output_every: usize,
     /// A run whose relative area error exceeds this fails: the membrane no longer represents
@@ -31,6 +33,7 @@ impl Numerics {
             points: scene.resolution.points,
             dt: scene.resolution.dt,
             order: scene.resolution.order,
+            area_length_correction: scene.resolution.area_length_correction,
             output_every: scene.output.every,
             max_area_error: 0.05,
             max_length_error: 0.05,

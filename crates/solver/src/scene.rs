@@ -70,6 +70,10 @@ pub struct Resolution {
     /// Time-stepping order: 1 (semi-implicit Euler) or 2 (SBDF2 with extrapolated geometry).
     #[serde(default = "order_one")]
     pub order: u8,
+    /// After each step, restore the initial area and length by the smallest normal
+    /// displacement ([`crate::correction`]). Off by default.
+    #[serde(default)]
+    pub area_length_correction: bool,
 }
 
 fn order_one() -> u8 {

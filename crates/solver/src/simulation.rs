@@ -4,6 +4,7 @@
 //! ([`crate::stepper`]) → new nodes → checks (finite, area and length errors) → measures
 //! ([`crate::measure`]) → every `output.every` steps a sample to the observer.
 
+use crate::correction;
 use crate::flows::Flow;
 use crate::geometry::Geometry;
 use crate::measure::{self, Monitor, Sample};
@@ -237,10 +238,19 @@ impl Simulation {
                 self.state.step + 1
             ));
         }
-        let (nx, ny) = sol.position.split_at(n);
+        let (mut nx, mut ny) = (sol.position[..n].to_vec(), sol.position[n..].to_vec());
+        if self.numerics.area_length_correction {
+            (nx, ny, _) = correction::restore_area_and_length(
+                &nx,
+                &ny,
+                self.stepper.spectral(),
+                self.state.area0,
+                self.state.length0,
+            );
+        }
         let old = (
-            std::mem::replace(&mut self.state.x, nx.to_vec()),
-            std::mem::replace(&mut self.state.y, ny.to_vec()),
+            std::mem::replace(&mut self.state.x, nx),
+            std::mem::replace(&mut self.state.y, ny),
         );
         if self.numerics.order == 2 {
             self.state.previous = Some(old);

@@ -1,0 +1,115 @@
+//! Area and length correction (Kabacaoglu, Quaife & Biros, J. Comput. Phys. 357 (2018) 43, §3.3):
+//! after a step, move the nodes the least along the normal that restores the initial area A0
+//! and length L0.
+//!
+//! The first variations of area and length under a normal displacement δ n are
+//! δA = ∮ δ ds and δL = ∮ c δ ds, so the smallest displacement that changes both is
+//! δ = a + b c. Newton's method on (a, b) with the Jacobian
+//! [[∮ ds, ∮ c ds], [∮ c ds, ∮ c² ds]] = [[L, 2π], [2π, ∮c² ds]] converges in 2–3 iterations
+//! because the errors it removes are those of one step. On a circle the Jacobian is singular
+//! (n and c n are parallel) and the minimum-norm solution is used.
+
+use crate::geometry::Geometry;
+use crate::spectral::Spectral;
+
+/// Returns the corrected nodes and the number of Newton iterations. Cost: O(N log N) per
+/// iteration (one geometry evaluation).
+pub fn restore_area_and_length(
+    x: &[f64],
+    y: &[f64],
+    sp: &Spectral,
+    area0: f64,
+    length0: f64,
+) -> (Vec<f64>, Vec<f64>, usize) {
+    let (mut x, mut y) = (x.to_vec(), y.to_vec());
+    for iter in 0..8 {
+        let g = Geometry::new(&x, &y, sp);
+        let (ra, rl) = (g.area() - area0, g.length() - length0);
+        if ra.abs() <= 1e-14 * area0 && rl.abs() <= 1e-14 * length0 {
+            return (x, y, iter);
+        }
+        let h = g.h();
+        let (mut j11, mut j12, mut j22) = (0.0, 0.0, 0.0);
+        for k in 0..g.len() {
+            let w = g.speed[k] * h;
+            j11 += w;
+            j12 += g.curvature[k] * w;
+            j22 += g.curvature[k] * g.curvature[k] * w;
+        }
+        let (a, b) = solve_symmetric_2x2(j11, j12, j22, -ra, -rl);
+        for k in 0..g.len() {
+            let d = a + b * g.curvature[k];
+            let (nx, ny) = g.normal(k);
+            x[k] += d * nx;
+            y[k] += d * ny;
+        }
+    }
+    (x, y, 8)
+}
+
+/// Minimum-norm solution of [[p, q], [q, r]] z = (u, v) (pseudo-inverse when nearly singular).
+fn solve_symmetric_2x2(p: f64, q: f64, r: f64, u: f64, v: f64) -> (f64, f64) {
+    let det = p * r - q * q;
+    let scale = p * r + q * q;
+    if det.abs() > 1e-10 * scale {
+        return ((r * u - q * v) / det, (p * v - q * u) / det);
+    }
+    // Rank one: the matrix is ≈ s e eᵀ with e ∝ (p, q) (or (q, r)); solve along e.
+    let (ex, ey) = if p.abs() >= r.abs() { (p, q) } else { (q, r) };
+    let norm2 = ex * ex + ey * ey;
+    let s = (p * ex * ex + 2.0 * q * ex * ey + r * ey * ey) / norm2;
+    let t = (u * ex + v * ey) / (norm2.sqrt() * s);
+    (t * ex / norm2.sqrt(), t * ey / norm2.sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::ellipse;
+
+    #[test]
+    fn restores_area_and_length_of_a_perturbed_shape() {
+        let n = 64;
+        let sp = Spectral::new(n);
+        let (x, y) = ellipse(0.6, (0.0, 0.0), 0.2, n);
+        let g0 = Geometry::new(&x, &y, &sp);
+        // Inflate by 0.1 % and add a mode-3 wrinkle.
+        let xp: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(j, v)| v * 1.001 + 1e-3 * (3.0 * j as f64 * sp.wavenumber(1) * g0.h()).sin())
+            .collect();
+        let yp: Vec<f64> = y.iter().map(|v| v * 1.001).collect();
+        let (xc, yc, iters) = restore_area_and_length(&xp, &yp, &sp, g0.area(), g0.length());
+        let g = Geometry::new(&xc, &yc, &sp);
+        assert!(
+            (g.area() / g0.area() - 1.0).abs() < 1e-13
+                && (g.length() / g0.length() - 1.0).abs() < 1e-13,
+            "{iters} iterations"
+        );
+        assert!(iters <= 4, "{iters}");
+        let moved = (0..n)
+            .map(|j| (xc[j] - xp[j]).hypot(yc[j] - yp[j]))
+            .fold(0.0, f64::max);
+        assert!(moved < 5e-3, "correction moved a node by {moved}");
+    }
+
+    #[test]
+    fn circle_is_rescaled() {
+        let n = 32;
+        let sp = Spectral::new(n);
+        let (x, y) = ellipse(1.0, (0.0, 0.0), 0.0, n);
+        let xp: Vec<f64> = x.iter().map(|v| v * 1.01).collect();
+        let yp: Vec<f64> = y.iter().map(|v| v * 1.01).collect();
+        let (xc, yc, _) = restore_area_and_length(
+            &xp,
+            &yp,
+            &sp,
+            std::f64::consts::PI,
+            2.0 * std::f64::consts::PI,
+        );
+        for j in 0..n {
+            assert!((xc[j] - x[j]).abs() < 1e-12 && (yc[j] - y[j]).abs() < 1e-12);
+        }
+    }
+}
