@@ -12,43 +12,47 @@ use crate::log_quadrature::LogQuadrature;
 use faer::MatMut;
 use std::f64::consts::PI;
 
-/// Writes S into `out` (2N × 2N). Cost: N²/2 logarithms and O(N²) flops; the kernel is
-/// symmetric in (x, y) so each pair is evaluated once and scaled by the source's ds.
+/// Writes S into `out` (2N × 2N). Cost: N² logarithms and O(N²) flops, written column by
+/// column (source node by source node) so every store is contiguous.
 pub fn assemble(geom: &Geometry, quad: &LogQuadrature, mut out: MatMut<'_, f64>) {
     let n = geom.len();
     assert_eq!(quad.len(), n);
     assert!(out.nrows() == 2 * n && out.ncols() == 2 * n);
     let h = geom.h();
     let scale = 1.0 / (4.0 * PI);
-    for i in 0..n {
-        for j in i..n {
-            // Kernel k(i, j) = a I + r⊗r/ρ² (times quadrature weights), symmetric in i ↔ j.
-            let (log_part, rxx, rxy, ryy);
-            if i == j {
-                log_part = -0.5 * quad.weights[0] - h * geom.speed[i].ln();
-                rxx = h * geom.tx[i] * geom.tx[i];
-                rxy = h * geom.tx[i] * geom.ty[i];
-                ryy = h * geom.ty[i] * geom.ty[i];
+    let (x, y) = (&geom.x[..], &geom.y[..]);
+    for j in 0..n {
+        let w = scale * geom.speed[j];
+        let wh = w * h;
+        let (xj, yj) = (x[j], y[j]);
+        // Column j holds the response to a unit x-force at node j, column N + j to a y-force.
+        for i in 0..n {
+            // Kernel −log ρ I + r⊗r/ρ², log part by Kress's rule.
+            let m = (i + n - j) % n;
+            let (log_part, rxx, rxy, ryy) = if i == j {
+                let (tx, ty) = (geom.tx[j], geom.ty[j]);
+                (
+                    -0.5 * w * quad.weights[0] - wh * geom.speed[j].ln(),
+                    wh * tx * tx,
+                    wh * tx * ty,
+                    wh * ty * ty,
+                )
             } else {
-                let (rx, ry) = (geom.x[i] - geom.x[j], geom.y[i] - geom.y[j]);
+                let (rx, ry) = (x[i] - xj, y[i] - yj);
                 let rho2 = rx * rx + ry * ry;
-                let m = j - i;
+                let inv = wh / rho2;
                 // −log ρ = −½ log(4 sin²) − ½ [log ρ² − log(4 sin²)].
-                log_part = -0.5 * quad.weights[m] - 0.5 * h * (rho2.ln() - quad.log_four_sin2[m]);
-                rxx = h * rx * rx / rho2;
-                rxy = h * rx * ry / rho2;
-                ryy = h * ry * ry / rho2;
-            }
-            for (a, b) in [(i, j), (j, i)] {
-                let w = scale * geom.speed[b];
-                out[(a, b)] = w * (log_part + rxx);
-                out[(a, b + n)] = w * rxy;
-                out[(a + n, b)] = w * rxy;
-                out[(a + n, b + n)] = w * (log_part + ryy);
-                if i == j {
-                    break;
-                }
-            }
+                (
+                    -0.5 * w * quad.weights[m] - 0.5 * wh * (rho2.ln() - quad.log_four_sin2[m]),
+                    inv * rx * rx,
+                    inv * rx * ry,
+                    inv * ry * ry,
+                )
+            };
+            out[(i, j)] = log_part + rxx;
+            out[(i + n, j)] = rxy;
+            out[(i, j + n)] = rxy;
+            out[(i + n, j + n)] = log_part + ryy;
         }
     }
 }

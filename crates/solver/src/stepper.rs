@@ -94,8 +94,23 @@ impl Stepper {
     /// `star` is the frozen geometry X*, `hist` is X_h (x then y), `vinf` is v∞(X*).
     /// Cost: S and D kernels O(N²); B = D_s⁴ 4N³ flops; S·B and S·T 16N³ flops.
     pub fn assemble(&mut self, star: &Geometry, hist: &[f64], vinf: &[f64], beta: f64) {
-        let n = self.n;
+        self.assemble_layers(star);
+        self.assemble_system(star, hist, vinf, beta);
+    }
+
+    /// The layer-potential matrices at X*: S always, D only when λ ≠ 1. Cost O(N²) kernel
+    /// evaluations (N² logarithms for S).
+    pub fn assemble_layers(&mut self, star: &Geometry) {
         single_layer::assemble(star, &self.quad, self.single.as_mut());
+        if let Some(d) = self.double.as_mut() {
+            double_layer::assemble(star, d.as_mut());
+        }
+    }
+
+    /// The block system from the layer matrices of [`Stepper::assemble_layers`]: B = D_s⁴,
+    /// S·B, S·T, Div, P and the right-hand side. Cost ≈ 20N³ flops (matrix products).
+    pub fn assemble_system(&mut self, star: &Geometry, hist: &[f64], vinf: &[f64], beta: f64) {
+        let n = self.n;
         let ds = membrane::arclength_derivative(star, &self.d_alpha);
         let bending = membrane::bending_matrix(&ds);
         let mut a = self.system.as_mut();
@@ -146,8 +161,7 @@ impl Stepper {
             a[(i, i)] += alpha;
             self.rhs[(i, 0)] = alpha * hist[i] + vinf[i] / beta;
         }
-        if let Some(d) = self.double.as_mut() {
-            double_layer::assemble(star, d.as_mut());
+        if let Some(d) = self.double.as_ref() {
             let c = 1.0 - self.lambda;
             for j in 0..2 * n {
                 for i in 0..2 * n {
