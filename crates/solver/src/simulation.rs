@@ -40,6 +40,10 @@ pub struct State {
     pub max_area_error: f64,
     /// Largest relative length error so far.
     pub max_length_error: f64,
+    /// Steps at which the area/length correction was refused (did not converge, or would have
+    /// moved a node by more than a tenth of the node spacing).
+    #[serde(default)]
+    pub corrections_refused: u64,
 }
 
 /// How a run ended.
@@ -129,6 +133,7 @@ impl Simulation {
                 monitor: Monitor::default(),
                 max_area_error: 0.0,
                 max_length_error: 0.0,
+                corrections_refused: 0,
             }
         });
         let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
@@ -240,13 +245,11 @@ impl Simulation {
         }
         let (mut nx, mut ny) = (sol.position[..n].to_vec(), sol.position[n..].to_vec());
         if self.numerics.area_length_correction {
-            (nx, ny, _) = correction::restore_area_and_length(
-                &nx,
-                &ny,
-                self.stepper.spectral(),
-                self.state.area0,
-                self.state.length0,
-            );
+            let (a0, l0) = (self.state.area0, self.state.length0);
+            match correction::restore_area_and_length(&nx, &ny, self.stepper.spectral(), a0, l0) {
+                Some((cx, cy, _)) => (nx, ny) = (cx, cy),
+                None => self.state.corrections_refused += 1,
+            }
         }
         let old = (
             std::mem::replace(&mut self.state.x, nx),

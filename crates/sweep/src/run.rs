@@ -29,6 +29,8 @@ pub struct RunSummary {
     pub max_area_error: f64,
     /// Largest relative length error over the run.
     pub max_length_error: f64,
+    /// Steps at which the area/length correction was refused (see the solver's `correction`).
+    pub corrections_refused: u64,
     /// Whether the double-layer operator was part of the model (λ ≠ 1).
     pub double_layer: bool,
     /// Which tension `mean_tension` in trajectory.csv holds.
@@ -122,6 +124,7 @@ pub fn run_scene(scene: &Scene, dir: &Path) -> Result<RunSummary, CliError> {
         steps_per_second: outcome.steps_this_run as f64 / wall.max(1e-9),
         max_area_error: state.max_area_error,
         max_length_error: state.max_length_error,
+        corrections_refused: state.corrections_refused,
         double_layer: sim.has_double_layer(),
         tension_convention: "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2",
     };
