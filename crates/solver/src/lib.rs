@@ -23,7 +23,7 @@
 //! - curve geometry: [`geometry`]; spectral derivatives: [`spectral`]; initial shapes: [`shape`];
 //! - layer potentials: [`single_layer`] (with the log-singular rule in [`log_quadrature`]) and
 //!   [`double_layer`]; membrane forces and inextensibility: [`membrane`];
-//!   area and length correction: [`correction`];
+//!   area and length correction: [`correction`]; arclength redistribution: [`redistribute`];
 //! - imposed flows: [`flows`]; one time step: [`stepper`]; the run: [`simulation`];
 //! - what is measured: [`measure`]; who listens: [`observer`]; numerical knobs: [`params`];
 //!   the scene file: [`scene`].
@@ -37,6 +37,7 @@ pub mod measure;
 pub mod membrane;
 pub mod observer;
 pub mod params;
+pub mod redistribute;
 pub mod scene;
 pub mod shape;
 pub mod simulation;

@@ -2,8 +2,10 @@
 //! tank-treading angle α, flow-line curvature, area and length errors, tension.
 //!
 //! θ is the angle from the imposed velocity direction at the centre to the main axis, modulo π;
-//! α is the angle of the material marker (node 0: nodes move with the membrane velocity, so
-//! node 0 is a material point) about the centre, in the same rotated frame. Both are unwrapped
+//! α is the angle of the material marker about the centre, in the same rotated frame. The marker
+//! starts at node 0 (the tip of the long axis); nodes move with the membrane velocity, and
+//! arclength redistribution carries the marker's parameter along ([`crate::redistribute`]), so
+//! it stays one material point. Both are unwrapped
 //! every time step, where increments are far below the wrapping ambiguity (π/2 for θ, π for α).
 
 use crate::flows::Flow;
@@ -32,10 +34,12 @@ pub struct Angles {
 }
 
 impl Monitor {
-    /// Measures θ and α for the current geometry and advances the unwrapping.
+    /// Measures θ and α for the current geometry (`marker`: position of the material marker)
+    /// and advances the unwrapping.
     pub fn update(
         &mut self,
         geom: &Geometry,
+        marker: (f64, f64),
         centre: (f64, f64),
         flow: &Flow,
         frame_threshold: f64,
@@ -48,7 +52,7 @@ impl Monitor {
             };
         };
         let theta = wrap_half_turn(geom.main_axis_angle() - frame);
-        let alpha = wrap_full_turn((geom.y[0] - centre.1).atan2(geom.x[0] - centre.0) - frame);
+        let alpha = wrap_full_turn((marker.1 - centre.1).atan2(marker.0 - centre.0) - frame);
         self.theta_unwrapped = match self.last_theta {
             Some(last) => self.theta_unwrapped + wrap_half_turn(theta - last),
             None => theta,

@@ -14,6 +14,13 @@ pub struct Numerics {
     pub order: u8,
     /// Restore A0 and L0 after every step.
     pub area_length_correction: bool,
+    /// Redistribute the nodes to equal arclength when their spacing drifts apart.
+    pub redistribute: bool,
+    /// ... when the largest node spacing exceeds the smallest by this factor. Resampling costs a
+    /// little area and length each time (about 1e-6 of the length for a 3:1 spacing ratio), so
+    /// it is done only when needed: at 1.5 a λ = 10 Taylor–Green run at N = 32 that otherwise
+    /// blows up (spacing ratio 7 after 35 time units) stays stable.
+    pub redistribute_ratio: f64,
     /// Steps between samples sent to observers.
     pub output_every: usize,
     /// A run whose relative area error exceeds this fails: the membrane no longer represents
@@ -34,6 +41,8 @@ impl Numerics {
             dt: scene.resolution.dt,
             order: scene.resolution.order,
             area_length_correction: scene.resolution.area_length_correction,
+            redistribute: scene.resolution.redistribute,
+            redistribute_ratio: 1.5,
             output_every: scene.output.every,
             max_area_error: 0.05,
             max_length_error: 0.05,

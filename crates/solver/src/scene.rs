@@ -74,6 +74,15 @@ pub struct Resolution {
     /// displacement ([`crate::correction`]). Off by default.
     #[serde(default)]
     pub area_length_correction: bool,
+    /// After each step, move the nodes along the membrane to equal arclength
+    /// ([`crate::redistribute`]); the material marker is tracked through it. On by default:
+    /// without it tank-treading bunches the nodes and coarse runs blow up.
+    #[serde(default = "yes")]
+    pub redistribute: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn order_one() -> u8 {

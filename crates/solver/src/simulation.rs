@@ -10,6 +10,7 @@ use crate::geometry::Geometry;
 use crate::measure::{self, Monitor, Sample};
 use crate::observer::Observer;
 use crate::params::Numerics;
+use crate::redistribute;
 use crate::scene::{Scene, SceneError};
 use crate::shape;
 use crate::stepper::Stepper;
@@ -44,6 +45,12 @@ pub struct State {
     /// moved a node by more than a tenth of the node spacing).
     #[serde(default)]
     pub corrections_refused: u64,
+    /// Steps after which the nodes were redistributed to equal arclength.
+    #[serde(default)]
+    pub redistributions: u64,
+    /// Parameter α of the material marker on the current nodes (0: node 0).
+    #[serde(default)]
+    pub marker: f64,
 }
 
 /// How a run ended.
@@ -134,6 +141,8 @@ impl Simulation {
                 max_area_error: 0.0,
                 max_length_error: 0.0,
                 corrections_refused: 0,
+                redistributions: 0,
+                marker: 0.0,
             }
         });
         let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
@@ -179,18 +188,23 @@ impl Simulation {
 
     fn current_sample(&mut self, geom: &Geometry, update_angles: bool) -> Sample {
         let centre = geom.centroid();
+        let marker = redistribute::marker_position(
+            &geom.x,
+            &geom.y,
+            self.state.marker,
+            self.stepper.spectral(),
+        );
+        let threshold = self.numerics.frame_threshold;
         let angles = if update_angles {
             self.state
                 .monitor
-                .update(geom, centre, &self.flow, self.numerics.frame_threshold)
+                .update(geom, marker, centre, &self.flow, threshold)
         } else {
             // Re-measure without advancing the unwrapping (the state already holds this step).
-            self.state.monitor.clone().update(
-                geom,
-                centre,
-                &self.flow,
-                self.numerics.frame_threshold,
-            )
+            self.state
+                .monitor
+                .clone()
+                .update(geom, marker, centre, &self.flow, threshold)
         };
         measure::sample(
             self.state.step,
@@ -251,14 +265,34 @@ impl Simulation {
                 None => self.state.corrections_refused += 1,
             }
         }
-        let old = (
-            std::mem::replace(&mut self.state.x, nx),
-            std::mem::replace(&mut self.state.y, ny),
+        let (mut old_x, mut old_y, mut tension) = (
+            std::mem::take(&mut self.state.x),
+            std::mem::take(&mut self.state.y),
+            sol.tension,
         );
-        if self.numerics.order == 2 {
-            self.state.previous = Some(old);
+        if self.numerics.redistribute && spacing_ratio(&nx, &ny) > self.numerics.redistribute_ratio
+        {
+            // The new nodes define the new parameter; the previous step (for SBDF2) and the
+            // tension are carried to it so every nodal history stays consistent.
+            let r = redistribute::redistribute(
+                &nx,
+                &ny,
+                &[&old_x, &old_y, &tension],
+                self.state.marker,
+                self.stepper.spectral(),
+            );
+            (nx, ny) = (r.x, r.y);
+            let mut f = r.fields.into_iter();
+            (old_x, old_y, tension) = (f.next().unwrap(), f.next().unwrap(), f.next().unwrap());
+            self.state.marker = r.marker;
+            self.state.redistributions += 1;
         }
-        self.state.tension = sol.tension;
+        self.state.x = nx;
+        self.state.y = ny;
+        if self.numerics.order == 2 {
+            self.state.previous = Some((old_x, old_y));
+        }
+        self.state.tension = tension;
         self.state.step += 1;
         self.state.t = self.state.step as f64 * self.numerics.dt;
         let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
@@ -355,4 +389,16 @@ impl Simulation {
         }
         finish(self, Status::Completed)
     }
+}
+
+/// Largest over smallest distance between neighbouring nodes.
+fn spacing_ratio(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for j in 0..n {
+        let d = (x[(j + 1) % n] - x[j]).hypot(y[(j + 1) % n] - y[j]);
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    hi / lo
 }

@@ -171,7 +171,7 @@ fn relaxing_ellipse_loses_bending_energy_monotonically_and_settles() {
 fn sheared_shape(dt: f64, order: u8) -> Vec<f64> {
     let s = scene(&format!(
         r#"{{"flow": {{"kind": "shear"}}, "capillary": 2.0, "vesicle": {{"reduced_area": 0.6, "center": [0.0, 0.0], "angle_deg": 60}},
-            "duration": 1, "resolution": {{"points": 32, "dt": {dt}, "order": {order}}}, "output": {{"every": 100000}}}}"#
+            "duration": 1, "resolution": {{"points": 32, "dt": {dt}, "order": {order}, "redistribute": false}}, "output": {{"every": 100000}}}}"#
     ));
     let (_, state) = run(&s);
     state.x.iter().chain(&state.y).copied().collect()
@@ -180,6 +180,7 @@ fn sheared_shape(dt: f64, order: u8) -> Vec<f64> {
 #[test]
 fn observed_temporal_orders_are_one_and_two() {
     // Self-convergence: e(Δt) = max|X_Δt − X_{Δt/2}|; the order is log2(e(Δt)/e(Δt/2)).
+    // Redistribution is off: it is triggered by a threshold, at different steps for each Δt.
     for (order, expected) in [(1u8, 1.0), (2u8, 2.0)] {
         let dts = [1e-3, 5e-4, 2.5e-4, 1.25e-4];
         let shapes: Vec<Vec<f64>> = dts.iter().map(|&dt| sheared_shape(dt, order)).collect();

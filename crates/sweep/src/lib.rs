@@ -1,12 +1,22 @@
 //! # vesphase-sweep
 //!
-//! The user-facing layer of vesphase: runs a scene (`vesphase run`) and writes its trajectory,
-//! shapes and summary. The `vesphase` binary is a thin command line over this crate.
+//! The user-facing layer of vesphase. It runs one scene (`vesphase run`), launches and resumes
+//! (Ca, λ) grids across cores (`vesphase sweep`), relabels finished runs (`vesphase classify`)
+//! and regenerates the phase diagram from stored results (`vesphase plot`). The `vesphase`
+//! binary is a thin command line over this crate.
 //!
-//! Data flows one way: the solver produces samples, observers here write them, the classifier
-//! labels them, and the figure is rendered from stored results.
+//! Data flows one way: the solver produces samples; observers here write them, checkpoint the
+//! state and feed the classifier; the sweep collects per-point summaries into `summary.csv`; the
+//! figure is drawn from `summary.csv` alone.
 
+pub mod checkpoint;
+pub mod claims;
 pub mod cli;
+pub mod figure;
 pub mod output;
+pub mod plot;
 pub mod progress;
 pub mod run;
+pub mod spec;
+pub mod sweep;
+pub mod table;

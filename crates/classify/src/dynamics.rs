@@ -1,0 +1,264 @@
+//! Dynamics: tumbling (θ winds through half-turns) against tank-treading (θ bounded while
+//! the membrane marker α winds).
+
+use crate::sample::{Context, FlowKind, Sample};
+use crate::stats::{
+    Primitive, fit_line, upward_crossings, weighted_mean_std, wrap_full_turn, wrap_half_turn,
+};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Dynamics label.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Dynamics {
+    /// θ winds through half-turns in one sense.
+    Tumbling,
+    /// θ stays bounded while α winds (possibly swinging).
+    TankTreading,
+    /// Not enough evidence either way.
+    Undetermined,
+}
+
+impl std::fmt::Display for Dynamics {
+    /// The serialized (snake_case) name.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Tumbling => "tumbling",
+            Self::TankTreading => "tank_treading",
+            Self::Undetermined => "undetermined",
+        })
+    }
+}
+
+/// How the dynamics label was reached, with the numbers behind it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DynamicsReport {
+    pub reason: String,
+    /// Time span of the samples with a defined orientation frame that were analysed.
+    pub analysed_duration: f64,
+    /// Range of θ over the analysed samples, in half-turns (max θ − min θ)/π.
+    pub theta_half_turns: f64,
+    /// Net winding of α over the last half of the analysed span, in turns.
+    pub alpha_turns_last_half: f64,
+    /// Tumbling: time per half-turn (π) of θ.
+    pub tumbling_period: Option<f64>,
+    /// Tank-treading: turns of α per time unit (last half).
+    pub tank_treading_frequency: Option<f64>,
+    /// Tank-treading: mean θ over the last half, wrapped to (−90°, 90°].
+    pub inclination_deg: Option<f64>,
+    /// Tank-treading: θ oscillation amplitude over the last half (√2 × its RMS about the mean).
+    pub swing_amplitude_deg: Option<f64>,
+    /// Tank-treading with a swing amplitude above the threshold.
+    pub swinging: bool,
+}
+
+pub(crate) struct DynamicsAnalysis {
+    pub label: Dynamics,
+    pub report: DynamicsReport,
+    /// The label can no longer change under the rules.
+    pub is_final: bool,
+}
+
+/// θ and α over the samples where the frame is defined, stitched across gaps.
+///
+/// Between adjacent samples the unwrapped increments are used as given. Across a gap
+/// (undefined frame, or — Taylor–Green — a stretch inside the centre disc, where the frame
+/// follows the tiny v∞(c) and can spin with the centroid) only the change modulo π (θ) or 2π
+/// (α) is kept, since the windings inside the gap are not meaningful.
+struct Angles {
+    t: Vec<f64>,
+    theta: Vec<f64>,
+    alpha: Vec<f64>,
+}
+
+fn stitched(ctx: &Context, window: &[Sample]) -> Angles {
+    let mut out = Angles {
+        t: Vec::new(),
+        theta: Vec::new(),
+        alpha: Vec::new(),
+    };
+    let mut last: Option<(usize, f64, f64)> = None; // index, raw θ, raw α
+    for (i, s) in window.iter().enumerate() {
+        let (Some(th), Some(al)) = (s.theta_unwrapped, s.alpha_unwrapped) else {
+            continue;
+        };
+        if !th.is_finite() || !al.is_finite() {
+            continue;
+        }
+        if matches!(ctx.flow, FlowKind::TaylorGreen { .. })
+            && ctx
+                .dispersion(s)
+                .is_some_and(|d| d < ctx.thresholds.center_radius)
+        {
+            continue;
+        }
+        match last {
+            None => {
+                out.theta.push(th);
+                out.alpha.push(al);
+            }
+            Some((j, th0, al0)) => {
+                let (dth, dal) = if j + 1 == i {
+                    (th - th0, al - al0)
+                } else {
+                    (wrap_half_turn(th - th0), wrap_full_turn(al - al0))
+                };
+                let (pt, pa) = (
+                    out.theta[out.theta.len() - 1],
+                    out.alpha[out.alpha.len() - 1],
+                );
+                out.theta.push(pt + dth);
+                out.alpha.push(pa + dal);
+            }
+        }
+        out.t.push(s.t);
+        last = Some((i, th, al));
+    }
+    out
+}
+
+fn span(x: &[f64]) -> f64 {
+    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
+    max - min
+}
+
+pub(crate) fn analyse(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
+    let th = &ctx.thresholds;
+    let a = stitched(ctx, window);
+    let n = a.t.len();
+    let mut report = DynamicsReport {
+        reason: String::new(),
+        analysed_duration: if n > 0 { a.t[n - 1] - a.t[0] } else { 0.0 },
+        theta_half_turns: 0.0,
+        alpha_turns_last_half: 0.0,
+        tumbling_period: None,
+        tank_treading_frequency: None,
+        inclination_deg: None,
+        swing_amplitude_deg: None,
+        swinging: false,
+    };
+    let undetermined = |report: DynamicsReport| DynamicsAnalysis {
+        label: Dynamics::Undetermined,
+        report,
+        is_final: false,
+    };
+    let duration = report.analysed_duration;
+    if n < 3 || duration < th.min_dynamics_duration {
+        report.reason = format!(
+            "{n} samples with a defined frame over {duration:.2} < {} time units",
+            th.min_dynamics_duration
+        );
+        return undetermined(report);
+    }
+    let half_turns = span(&a.theta) / PI;
+    report.theta_half_turns = half_turns;
+    let mid = a.t.partition_point(|&t| t < a.t[0] + 0.5 * duration);
+    let (tl, thl, all) = (&a.t[mid..], &a.theta[mid..], &a.alpha[mid..]);
+    let alpha_turns = (all[all.len() - 1] - all[0]).abs() / (2.0 * PI);
+    report.alpha_turns_last_half = alpha_turns;
+
+    if half_turns >= 2.0 || (half_turns >= 1.0 && duration >= th.long_duration) {
+        report.tumbling_period = tumbling_period(&a.t, &a.theta);
+        let settled = half_turns >= 3.0;
+        report.reason = format!(
+            "θ wound through {half_turns:.2} half-turns in {duration:.1} time units{}",
+            if settled { " (settled: ≥ 3)" } else { "" }
+        );
+        return DynamicsAnalysis {
+            label: Dynamics::Tumbling,
+            report,
+            is_final: settled,
+        };
+    }
+    if half_turns >= 1.0 {
+        report.reason = format!(
+            "θ completed one half-turn ({half_turns:.2}) but the series is shorter than {} time units",
+            th.long_duration
+        );
+        return undetermined(report);
+    }
+    let late_range = span(thl) / PI;
+    if late_range > 0.5 {
+        report.reason = format!(
+            "θ has not completed a half-turn ({half_turns:.2} of one) but ranges over {late_range:.2} \
+             of one in the last half: neither bounded nor tumbling yet"
+        );
+        return undetermined(report);
+    }
+    if alpha_turns < 1.0 || tl.len() < 3 {
+        report.reason = format!(
+            "θ bounded ({half_turns:.2} half-turns) but α wound only {alpha_turns:.2} turns over the last half"
+        );
+        return undetermined(report);
+    }
+    let (mean, std) = whole_cycle_mean_std(tl, thl);
+    let amplitude = (2.0f64.sqrt() * std).to_degrees();
+    report.inclination_deg = Some(wrap_half_turn(mean).to_degrees());
+    report.swing_amplitude_deg = Some(amplitude);
+    report.swinging = amplitude > th.swing_amplitude_deg;
+    report.tank_treading_frequency = fit_line(tl, all).map(|f| f.slope.abs() / (2.0 * PI));
+    let settled = duration >= th.long_duration;
+    report.reason = format!(
+        "θ bounded ({half_turns:.2} half-turns) while α wound {alpha_turns:.2} turns over the last half{}{}",
+        if report.swinging { ", swinging" } else { "" },
+        if settled {
+            " (settled: bounded for a long time)"
+        } else {
+            ""
+        }
+    );
+    DynamicsAnalysis {
+        label: Dynamics::TankTreading,
+        report,
+        is_final: settled,
+    }
+}
+
+/// Time mean and RMS deviation of θ over the whole swing cycles it contains (between its first
+/// and last upward crossings of the mean, with hysteresis), so that a swing does not bias the
+/// mean by its leftover part-cycle; over all samples when there is less than one cycle.
+fn whole_cycle_mean_std(t: &[f64], theta: &[f64]) -> (f64, f64) {
+    let (m0, s0) = weighted_mean_std(t, theta);
+    let r: Vec<f64> = theta.iter().map(|x| x - m0).collect();
+    let b = upward_crossings(t, &r);
+    if b.len() < 2 || s0 == 0.0 {
+        return (m0, s0);
+    }
+    let (a, z) = (b[0], b[b.len() - 1]);
+    let mean = Primitive::new(t, theta).mean(a, z);
+    let sq: Vec<f64> = theta.iter().map(|x| (x - mean) * (x - mean)).collect();
+    let var = Primitive::new(t, &sq).mean(a, z);
+    (mean, var.max(0.0).sqrt())
+}
+
+/// Time per half-turn: first-passage times of θ through θ₀ ± kπ in its dominant sense; the
+/// mean spacing of the marks after the first (which may include a start transient), or the
+/// time to the first mark when there is only one.
+fn tumbling_period(t: &[f64], theta: &[f64]) -> Option<f64> {
+    let sense = fit_line(t, theta)?.slope.signum();
+    let mut marks = Vec::new();
+    let mut next = 1.0;
+    for i in 1..t.len() {
+        let (a, b) = (
+            sense * (theta[i - 1] - theta[0]),
+            sense * (theta[i] - theta[0]),
+        );
+        while b >= next * PI {
+            let level = next * PI;
+            let w = if b > a {
+                ((level - a) / (b - a)).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            marks.push(t[i - 1] + w * (t[i] - t[i - 1]));
+            next += 1.0;
+        }
+    }
+    match marks.len() {
+        0 => None,
+        1 => Some(marks[0] - t[0]),
+        k => Some((marks[k - 1] - marks[0]) / (k - 1) as f64),
+    }
+}

@@ -1,0 +1,398 @@
+//! Migration: decisive events (Taylor–Green: leaving the start cell, sitting at the vortex
+//! centre) and the trend of the cycle-averaged dispersion.
+
+use crate::sample::{Context, FlowKind, Sample, Thresholds};
+use crate::stats::{Primitive, fit_line, quadratic_residuals, upward_crossings};
+use serde::Serialize;
+
+/// Migration label.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Migration {
+    /// Cycle-averaged d trends down, or the vesicle sits at the vortex centre.
+    Inward,
+    /// Cycle-averaged d trends up, or the vesicle left its starting cell.
+    Outward,
+    /// Not enough evidence either way.
+    Undetermined,
+}
+
+impl std::fmt::Display for Migration {
+    /// The serialized (snake_case) name.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Inward => "inward",
+            Self::Outward => "outward",
+            Self::Undetermined => "undetermined",
+        })
+    }
+}
+
+/// How the migration label was reached, with the numbers behind it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MigrationReport {
+    pub reason: String,
+    /// First and last dispersion of the analysed samples (R, raw).
+    pub start_dispersion: Option<f64>,
+    pub end_dispersion: Option<f64>,
+    /// Least-squares slope of the cycle-averaged d (R per time unit) and its standard error.
+    pub drift_rate: Option<f64>,
+    pub drift_rate_stderr: Option<f64>,
+    /// Slope times the span the averages cover (R).
+    pub total_drift: Option<f64>,
+    /// Slope over the later half of the averages (R per time unit): the persistence check.
+    pub late_drift_rate: Option<f64>,
+    /// Mean length of the oscillation cycles of d that were averaged over (time units);
+    /// `None` where d does not oscillate (block averages) or no trend was fitted.
+    pub oscillation_period: Option<f64>,
+    /// Number of averages (whole cycles, or blocks) the slope was fitted on.
+    pub averaged_points: usize,
+    /// Taylor–Green: the centroid left the start cell.
+    pub left_start_cell: bool,
+    pub left_cell_at: Option<f64>,
+    /// Taylor–Green: time the vesicle entered the centre disc it then stayed in.
+    pub reached_center_at: Option<f64>,
+}
+
+/// A decisive Taylor–Green event: the analysis window ends at sample `index`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Decisive {
+    LeftCell { index: usize, t: f64 },
+    Center { index: usize, arrived: f64 },
+}
+
+impl Decisive {
+    pub fn index(&self) -> usize {
+        match *self {
+            Self::LeftCell { index, .. } | Self::Center { index, .. } => index,
+        }
+    }
+}
+
+/// The earliest decisive event in `samples`, if any.
+pub(crate) fn decisive_event(ctx: &Context, samples: &[Sample]) -> Option<Decisive> {
+    let FlowKind::TaylorGreen {
+        vortex_size,
+        cell_center,
+    } = ctx.flow
+    else {
+        return None;
+    };
+    let th = &ctx.thresholds;
+    let half = 0.5 * vortex_size;
+    let left = samples
+        .iter()
+        .position(|s| (s.cx - cell_center.0).abs() > half || (s.cy - cell_center.1).abs() > half)
+        .map(|index| Decisive::LeftCell {
+            index,
+            t: samples[index].t,
+        });
+    // The centre rule needs an arrival: a vesicle started inside twice the centre radius may
+    // be leaving an unstable centre slowly, so there only the trend speaks.
+    let start_d = samples.iter().find_map(|s| ctx.dispersion(s));
+    let mut center = None;
+    if start_d.is_some_and(|d| d >= 2.0 * th.center_radius) {
+        let mut run_start: Option<f64> = None;
+        for (index, s) in samples.iter().enumerate() {
+            match ctx.dispersion(s) {
+                Some(d) if d < th.center_radius => {
+                    let t0 = *run_start.get_or_insert(s.t);
+                    if s.t - t0 >= th.center_dwell {
+                        center = Some(Decisive::Center { index, arrived: t0 });
+                        break;
+                    }
+                }
+                _ => run_start = None,
+            }
+        }
+    }
+    match (left, center) {
+        (Some(a), Some(b)) => Some(if a.index() <= b.index() { a } else { b }),
+        (a, b) => a.or(b),
+    }
+}
+
+pub(crate) struct MigrationAnalysis {
+    pub label: Migration,
+    pub report: MigrationReport,
+    /// The label can no longer change under the rules.
+    pub is_final: bool,
+}
+
+/// Analyses the window (already cut at the decisive event, if any).
+pub(crate) fn analyse(
+    ctx: &Context,
+    window: &[Sample],
+    decisive: Option<Decisive>,
+) -> MigrationAnalysis {
+    let (t, d): (Vec<f64>, Vec<f64>) = window
+        .iter()
+        .filter_map(|s| ctx.dispersion(s).map(|d| (s.t, d)))
+        .unzip();
+    let mut report = MigrationReport {
+        reason: String::new(),
+        start_dispersion: d.first().copied(),
+        end_dispersion: d.last().copied(),
+        drift_rate: None,
+        drift_rate_stderr: None,
+        total_drift: None,
+        late_drift_rate: None,
+        oscillation_period: None,
+        averaged_points: 0,
+        left_start_cell: false,
+        left_cell_at: None,
+        reached_center_at: None,
+    };
+    if matches!(ctx.flow, FlowKind::Shear) {
+        report.reason = "shear flow has no reference point: no migration to judge".into();
+        return MigrationAnalysis {
+            label: Migration::Undetermined,
+            report,
+            is_final: true,
+        };
+    }
+    let trend = trend(&t, &d, &ctx.thresholds);
+    report.drift_rate = trend.slope;
+    report.drift_rate_stderr = trend.stderr;
+    report.total_drift = trend.total;
+    report.late_drift_rate = trend.late_slope;
+    report.oscillation_period = trend.period;
+    report.averaged_points = trend.points;
+    match decisive {
+        Some(Decisive::LeftCell { t, .. }) => {
+            report.left_start_cell = true;
+            report.left_cell_at = Some(t);
+            report.reason = format!("left its starting cell at t = {t:.3} (decisive)");
+            MigrationAnalysis {
+                label: Migration::Outward,
+                report,
+                is_final: true,
+            }
+        }
+        Some(Decisive::Center { arrived, .. }) => {
+            let th = &ctx.thresholds;
+            report.reached_center_at = Some(arrived);
+            report.reason = format!(
+                "reached the vortex centre (d < {} R) at t = {arrived:.3} and stayed {} time units (decisive)",
+                th.center_radius, th.center_dwell
+            );
+            MigrationAnalysis {
+                label: Migration::Inward,
+                report,
+                is_final: true,
+            }
+        }
+        None => {
+            report.reason = trend.reason;
+            MigrationAnalysis {
+                label: trend.label,
+                report,
+                is_final: trend.settled,
+            }
+        }
+    }
+}
+
+struct Trend {
+    label: Migration,
+    settled: bool,
+    reason: String,
+    slope: Option<f64>,
+    stderr: Option<f64>,
+    total: Option<f64>,
+    late_slope: Option<f64>,
+    period: Option<f64>,
+    points: usize,
+}
+
+impl Trend {
+    fn undetermined(reason: String) -> Self {
+        Self {
+            label: Migration::Undetermined,
+            settled: false,
+            reason,
+            slope: None,
+            stderr: None,
+            total: None,
+            late_slope: None,
+            period: None,
+            points: 0,
+        }
+    }
+}
+
+/// Averages of d over whole oscillation cycles (or over blocks where d does not oscillate),
+/// as (mid-time, mean) points, with the span they cover and the mean cycle length.
+struct Averages {
+    mid: Vec<f64>,
+    mean: Vec<f64>,
+    span: f64,
+    period: Option<f64>,
+}
+
+fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
+    let n = t.len();
+    if n < 8 {
+        return Trend::undetermined(format!("only {n} dispersion samples"));
+    }
+    let duration = t[n - 1] - t[0];
+    let Some(avg) = averages(t, d, th) else {
+        return Trend::undetermined(format!(
+            "the oscillation of d does not resolve into {} whole cycles over {duration:.1} time units",
+            th.min_cycles
+        ));
+    };
+    let Some(fit) = fit_line(&avg.mid, &avg.mean) else {
+        return Trend::undetermined("cycle averages could not be fitted".into());
+    };
+    let total = fit.slope * avg.span;
+    let what = match avg.period {
+        Some(p) => format!("{} cycles of period {p:.2}", avg.mid.len()),
+        None => format!("{} block means (d does not oscillate)", avg.mid.len()),
+    };
+    let mut out = Trend {
+        label: Migration::Undetermined,
+        settled: false,
+        reason: String::new(),
+        slope: Some(fit.slope),
+        stderr: Some(fit.slope_stderr),
+        total: Some(total),
+        late_slope: None,
+        period: avg.period,
+        points: avg.mid.len(),
+    };
+    let numbers = format!(
+        "drift {:.4} ± {:.4} R per time unit over {what}, total {total:.3} R",
+        fit.slope, fit.slope_stderr
+    );
+    let significant = fit.slope.abs() > th.significance * fit.slope_stderr;
+    // Persistence: the drift over the later half of the averages, in the same sense.
+    let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
+    let k = avg.mid.partition_point(|&m| m < half);
+    let late = fit_line(&avg.mid[k..], &avg.mean[k..]);
+    out.late_slope = late.map(|f| f.slope);
+    let sense = fit.slope.signum();
+    let persistent = late.is_some_and(|f| sense * f.slope >= th.persistence * fit.slope.abs());
+    if duration < th.min_trend_duration {
+        out.reason = format!(
+            "{numbers}; series covers {duration:.1} < {} time units",
+            th.min_trend_duration
+        );
+    } else if !significant {
+        out.reason = format!("{numbers}; not significant (< {}σ)", th.significance);
+    } else if total.abs() < th.min_drift {
+        out.reason = format!("{numbers}; below the {} R threshold", th.min_drift);
+    } else if !persistent {
+        out.reason = format!(
+            "{numbers}; not persistent: the later half drifts {} R per time unit, less than {:.2} of the whole",
+            late.map_or("?".to_string(), |f| format!("{:.4}", f.slope)),
+            th.persistence
+        );
+    } else {
+        out.label = if fit.slope < 0.0 {
+            Migration::Inward
+        } else {
+            Migration::Outward
+        };
+        out.settled = fit.slope.abs() > th.settle_significance * fit.slope_stderr
+            && total.abs() >= 2.0 * th.min_drift
+            && avg.mid.len() >= 2 * th.min_cycles
+            && late.is_some_and(|f| sense * f.slope > th.significance * f.slope_stderr);
+        out.reason = format!(
+            "{numbers}; significant{}",
+            if out.settled { " and settled" } else { "" }
+        );
+    }
+    out
+}
+
+fn averages(t: &[f64], d: &[f64], th: &Thresholds) -> Option<Averages> {
+    let resid = quadratic_residuals(t, d)?;
+    let prim = Primitive::new(t, d);
+    let rms = (resid.iter().map(|r| r * r).sum::<f64>() / resid.len() as f64).sqrt();
+    if rms < th.oscillation_floor {
+        // No oscillation worth the name: d is its own cycle average; fit block means.
+        let blocks = (2 * th.min_cycles).max(4);
+        let (t0, t1) = (t[0], t[t.len() - 1]);
+        let w = (t1 - t0) / blocks as f64;
+        let mid = (0..blocks).map(|k| t0 + (k as f64 + 0.5) * w).collect();
+        let mean = (0..blocks)
+            .map(|k| {
+                let a = t0 + k as f64 * w;
+                prim.mean(a, a + w)
+            })
+            .collect();
+        return Some(Averages {
+            mid,
+            mean,
+            span: t1 - t0,
+            period: None,
+        });
+    }
+    // Pass 1: cycles of the residual about a quadratic trend.
+    let pass1 = upward_crossings(t, &resid);
+    if pass1.len() < 3 {
+        return None;
+    }
+    // Pass 2: residual about a moving average over one cycle, which follows a curved trend
+    // (an accelerating drift) that a quadratic cannot.
+    let mut lengths: Vec<f64> = pass1.windows(2).map(|w| w[1] - w[0]).collect();
+    lengths.sort_by(f64::total_cmp);
+    let period = lengths[lengths.len() / 2];
+    let (t0, t1) = (t[0], t[t.len() - 1]);
+    let inner: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] - 0.5 * period >= t0 && t[i] + 0.5 * period <= t1)
+        .collect();
+    let mut bounds = pass1;
+    if inner.len() >= 4 {
+        let ti: Vec<f64> = inner.iter().map(|&i| t[i]).collect();
+        let ri: Vec<f64> = inner
+            .iter()
+            .map(|&i| d[i] - prim.mean(t[i] - 0.5 * period, t[i] + 0.5 * period))
+            .collect();
+        let pass2 = upward_crossings(&ti, &ri);
+        if pass2.len() >= bounds.len() {
+            bounds = pass2;
+        }
+    }
+    let cycles = bounds.len() - 1;
+    if cycles < th.min_cycles.max(3) {
+        return None;
+    }
+    let mid = bounds.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    let mean = bounds.windows(2).map(|w| prim.mean(w[0], w[1])).collect();
+    let span = bounds[cycles] - bounds[0];
+    Some(Averages {
+        mid,
+        mean,
+        span,
+        period: Some(span / cycles as f64),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn cycle_means_remove_oscillation() {
+        let t: Vec<f64> = (0..4001).map(|i| i as f64 * 0.1).collect();
+        let d: Vec<f64> = t
+            .iter()
+            .map(|&x| 6.0 - 0.01 * x + 0.7 * (2.0 * PI * x / 12.5).sin())
+            .collect();
+        let th = Thresholds::default();
+        let avg = averages(&t, &d, &th).unwrap();
+        let period = avg.period.unwrap();
+        eprintln!(
+            "cycles {} period {period:.4} span {:.2}",
+            avg.mid.len(),
+            avg.span
+        );
+        assert!((period - 12.5).abs() < 0.05);
+        for (m, v) in avg.mid.iter().zip(&avg.mean) {
+            assert!((v - (6.0 - 0.01 * m)).abs() < 0.01, "mean {v} at {m}");
+        }
+    }
+}

@@ -1,0 +1,131 @@
+//! What the classifier is fed: one [`Sample`] per output time, and the [`Context`] of the run.
+
+use serde::Serialize;
+
+/// One output time of a simulation.
+///
+/// Lengths in R, time in the flow's time unit, angles in radians (unwrapped in time).
+/// `None` where a quantity is undefined: no reference point (shear), or no orientation frame
+/// (|v∞(c)| ≈ 0 at a vortex centre).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time.
+    pub t: f64,
+    /// Distance of the vesicle centre from the reference point (R).
+    pub dispersion: Option<f64>,
+    /// Orientation θ of the main axis relative to v∞(c), unwrapped.
+    pub theta_unwrapped: Option<f64>,
+    /// Tank-treading angle α of a material marker, unwrapped.
+    pub alpha_unwrapped: Option<f64>,
+    /// |A − A0|/A0.
+    pub area_error: f64,
+    /// Centroid x (R).
+    pub cx: f64,
+    /// Centroid y (R).
+    pub cy: f64,
+}
+
+/// The imposed flow, as far as the classifier needs it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum FlowKind {
+    /// γ̇ (y, 0): no reference point, so migration is always undetermined.
+    Shear,
+    /// Taylor–Green vortices: square cells of side `vortex_size` (R); the start cell is centred
+    /// at `cell_center` (R), which is also the reference point of the dispersion.
+    TaylorGreen {
+        vortex_size: f64,
+        cell_center: (f64, f64),
+    },
+    /// (a/r) e_θ about the origin; the dispersion is the distance from the origin.
+    TaylorCouette,
+    /// Any other flow; migration is judged on the dispersion column if it has one.
+    Other,
+}
+
+/// Every threshold of the rules, in R and in the flow's time unit. The defaults and the
+/// reasons for them are listed in the crate documentation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Thresholds {
+    /// Shortest analysed span (time units) for any dynamics label.
+    pub min_dynamics_duration: f64,
+    /// Span (time units) after which one completed half-turn of θ is enough for tumbling, and
+    /// bounded θ is "bounded for a long time" (tank-treading can settle).
+    pub long_duration: f64,
+    /// Shortest span of dispersion data (time units) on which a trend is ever called.
+    pub min_trend_duration: f64,
+    /// Fewest whole oscillation cycles of d a trend is fitted on.
+    pub min_cycles: usize,
+    /// A trend is significant when |slope| exceeds this many standard errors.
+    pub significance: f64,
+    /// A trend settles the migration when |slope| exceeds this many standard errors (and the
+    /// drift is twice `min_drift`, over twice `min_cycles` cycles).
+    pub settle_significance: f64,
+    /// A trend counts only if the later half of the averages drifts, in the same sense, by at
+    /// least this fraction of the whole window's rate (a relaxation onto a steady orbit
+    /// does not).
+    pub persistence: f64,
+    /// Smallest total drift of cycle-averaged d (R) that counts as migration.
+    pub min_drift: f64,
+    /// Below this RMS (R) about a quadratic, d is treated as not oscillating at all.
+    pub oscillation_floor: f64,
+    /// Taylor–Green: d below this (R) is "at the vortex centre".
+    pub center_radius: f64,
+    /// Taylor–Green: time (time units) d must stay below `center_radius` to count as sitting
+    /// at the centre.
+    pub center_dwell: f64,
+    /// θ oscillation amplitude (degrees) above which tank-treading is flagged as swinging.
+    pub swing_amplitude_deg: f64,
+    /// Samples from the first one with a larger relative area error on are not trusted.
+    pub max_area_error: f64,
+}
+
+impl Default for Thresholds {
+    fn default() -> Self {
+        Self {
+            min_dynamics_duration: 10.0,
+            long_duration: 100.0,
+            min_trend_duration: 100.0,
+            min_cycles: 4,
+            significance: 3.0,
+            settle_significance: 5.0,
+            persistence: 1.0 / 3.0,
+            min_drift: 0.5,
+            oscillation_floor: 0.02,
+            center_radius: 0.5,
+            center_dwell: 10.0,
+            swing_amplitude_deg: 10.0,
+            max_area_error: 0.01,
+        }
+    }
+}
+
+/// What the classifier knows about the run besides its samples.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Context {
+    pub flow: FlowKind,
+    pub thresholds: Thresholds,
+}
+
+impl Context {
+    /// The flow with the default thresholds.
+    pub fn new(flow: FlowKind) -> Self {
+        Self {
+            flow,
+            thresholds: Thresholds::default(),
+        }
+    }
+
+    /// Dispersion of a sample: the stored value, or in Taylor–Green (where the reference is
+    /// known) the distance of the centroid from the start cell's centre. Shear has none.
+    pub(crate) fn dispersion(&self, s: &Sample) -> Option<f64> {
+        match self.flow {
+            FlowKind::Shear => None,
+            FlowKind::TaylorGreen { cell_center, .. } => s
+                .dispersion
+                .filter(|d| d.is_finite())
+                .or_else(|| Some((s.cx - cell_center.0).hypot(s.cy - cell_center.1))),
+            FlowKind::TaylorCouette | FlowKind::Other => s.dispersion.filter(|d| d.is_finite()),
+        }
+    }
+}

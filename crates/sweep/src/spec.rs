@@ -1,0 +1,272 @@
+//! The sweep file (`sweeps/*.json`): a base scene and axes over Ca and λ, optionally a list of
+//! starts. [`SweepSpec::points`] expands it into scenes, each keyed by a hash of its full JSON
+//! (as signac keys its jobs by state point): change any physics field and the key changes, so
+//! a stale result is never reused.
+
+use serde::{Deserialize, Serialize};
+use vesphase_solver::{Scene, SceneError};
+
+/// A (Ca, λ) grid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// Names the results folder `results/<name>/`: letters, digits, `-` and `_`.
+    pub name: String,
+    /// Every field of a point's scene except those the axes set.
+    pub base: Scene,
+    /// Capillary numbers.
+    pub capillary: Axis,
+    /// Viscosity contrasts.
+    pub viscosity_ratio: Axis,
+    /// Optional starts (centre and angle); default: the base scene's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub starts: Option<Vec<Start>>,
+    /// Steps between checkpoints of a running point.
+    #[serde(default = "default_checkpoint_every")]
+    pub checkpoint_every: u64,
+    /// Stop each point as soon as its labels are settled.
+    #[serde(default = "default_true")]
+    pub early_stop: bool,
+}
+
+fn default_checkpoint_every() -> u64 {
+    20_000
+}
+fn default_true() -> bool {
+    true
+}
+
+/// Values of one axis: a list, or `{"min", "max", "count"}` spaced logarithmically.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Axis {
+    /// Explicit values.
+    List(Vec<f64>),
+    /// `count` values from `min` to `max`, equally spaced in log.
+    LogRange {
+        /// Smallest value (> 0).
+        min: f64,
+        /// Largest value (≥ min).
+        max: f64,
+        /// Number of values (≥ 1; 1 gives `min`).
+        count: usize,
+    },
+}
+
+/// A start position and angle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Start {
+    /// Centre (R).
+    pub center: [f64; 2],
+    /// Long-axis angle, degrees.
+    #[serde(default)]
+    pub angle_deg: f64,
+}
+
+/// One point of the grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// 16 hex digits of the FNV-1a hash of the scene's JSON.
+    pub key: String,
+    /// The full scene.
+    pub scene: Scene,
+    /// Index of the start in `starts` (0 without starts).
+    pub start_index: usize,
+}
+
+impl Axis {
+    /// The values, or an error naming `field`.
+    pub fn values(&self, field: &str) -> Result<Vec<f64>, SceneError> {
+        let err = |m: String| SceneError {
+            field: field.to_string(),
+            message: m,
+        };
+        let v = match self {
+            Axis::List(v) => {
+                if v.is_empty() {
+                    return Err(err("is empty; give at least one value".into()));
+                }
+                v.clone()
+            }
+            Axis::LogRange { min, max, count } => {
+                if *count == 0 {
+                    return Err(err("count must be >= 1, got 0".into()));
+                }
+                if !(*min > 0.0 && min.is_finite() && max.is_finite() && max >= min) {
+                    return Err(err(format!(
+                        "needs 0 < min <= max (log-spaced), got min = {min}, max = {max}"
+                    )));
+                }
+                if *count == 1 {
+                    vec![*min]
+                } else {
+                    let (a, b) = (min.ln(), max.ln());
+                    (0..*count)
+                        .map(|i| (a + (b - a) * i as f64 / (*count - 1) as f64).exp())
+                        .collect()
+                }
+            }
+        };
+        if let Some(bad) = v.iter().find(|x| !(**x > 0.0 && x.is_finite())) {
+            return Err(err(format!("values must be > 0 and finite, got {bad}")));
+        }
+        Ok(v)
+    }
+}
+
+impl SweepSpec {
+    /// Parses a sweep file and checks every point's scene, before anything runs.
+    pub fn from_json(text: &str) -> Result<(Self, Vec<Point>), SceneError> {
+        let spec: SweepSpec = serde_json::from_str(text).map_err(|e| SceneError {
+            field: "sweep".into(),
+            message: e.to_string(),
+        })?;
+        let points = spec.points()?;
+        Ok((spec, points))
+    }
+
+    /// Expands the grid; errors name the field (`capillary`, `starts[1].center`, `base.…`).
+    pub fn points(&self) -> Result<Vec<Point>, SceneError> {
+        if self.name.is_empty()
+            || !self
+                .name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+        {
+            return Err(SceneError {
+                field: "name".into(),
+                message: format!(
+                    "must be non-empty letters, digits, '-' or '_', got {:?}",
+                    self.name
+                ),
+            });
+        }
+        if self.checkpoint_every == 0 {
+            return Err(SceneError {
+                field: "checkpoint_every".into(),
+                message: "must be >= 1 (steps), got 0".into(),
+            });
+        }
+        let cas = self.capillary.values("capillary")?;
+        let lambdas = self.viscosity_ratio.values("viscosity_ratio")?;
+        let starts = match &self.starts {
+            None => vec![Start {
+                center: self.base.vesicle.center,
+                angle_deg: self.base.vesicle.angle_deg,
+            }],
+            Some(s) if s.is_empty() => {
+                return Err(SceneError {
+                    field: "starts".into(),
+                    message: "is empty; omit it or give at least one start".into(),
+                });
+            }
+            Some(s) => s.clone(),
+        };
+        let mut base = self.base.clone();
+        base.capillary = Some(cas[0]);
+        base.validate().map_err(|e| SceneError {
+            field: format!("base.{}", e.field),
+            message: e.message,
+        })?;
+        let mut points = Vec::new();
+        for &ca in &cas {
+            for &lambda in &lambdas {
+                for (i, start) in starts.iter().enumerate() {
+                    let mut scene = self.base.clone();
+                    scene.capillary = Some(ca);
+                    scene.viscosity_ratio = lambda;
+                    scene.vesicle.center = start.center;
+                    scene.vesicle.angle_deg = start.angle_deg;
+                    scene.validate().map_err(|e| {
+                        let field = match e.field.as_str() {
+                            "capillary" => "capillary".to_string(),
+                            "viscosity_ratio" => "viscosity_ratio".to_string(),
+                            f if f.starts_with("vesicle.") && self.starts.is_some() => {
+                                format!("starts[{i}].{}", &f[8..])
+                            }
+                            f => format!("base.{f}"),
+                        };
+                        SceneError {
+                            field,
+                            message: e.message,
+                        }
+                    })?;
+                    points.push(Point {
+                        key: scene_key(&scene),
+                        scene,
+                        start_index: i,
+                    });
+                }
+            }
+        }
+        Ok(points)
+    }
+}
+
+/// FNV-1a (64 bit) of the scene's canonical JSON (fields in declaration order, shortest
+/// round-trip floats), as 16 hex digits.
+pub fn scene_key(scene: &Scene) -> String {
+    let text = serde_json::to_string(scene).expect("a scene always serialises");
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SPEC: &str = r#"{
+      "name": "t", "base": {"flow": {"kind": "shear"}, "vesicle": {"reduced_area": 0.6, "center": [0, 0]},
+        "duration": 1, "resolution": {"points": 16, "dt": 0.01}},
+      "capillary": {"min": 0.01, "max": 100, "count": 5}, "viscosity_ratio": [1, 10]
+    }"#;
+
+    #[test]
+    fn expands_log_axes_and_keys_points_by_scene() {
+        let (_, points) = SweepSpec::from_json(SPEC).unwrap();
+        assert_eq!(points.len(), 10);
+        let cas: Vec<f64> = points
+            .iter()
+            .step_by(2)
+            .map(|p| p.scene.capillary.unwrap())
+            .collect();
+        for (c, e) in cas.iter().zip([0.01, 0.1, 1.0, 10.0, 100.0]) {
+            assert!((c / e - 1.0).abs() < 1e-12, "{c} vs {e}");
+        }
+        let mut keys: Vec<&str> = points.iter().map(|p| p.key.as_str()).collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), 10, "keys must be distinct");
+        // Changing a physics field changes every key.
+        let (_, edited) = SweepSpec::from_json(&SPEC.replace("0.6", "0.65")).unwrap();
+        assert!(points.iter().zip(&edited).all(|(a, b)| a.key != b.key));
+    }
+
+    #[test]
+    fn bad_specs_name_their_field() {
+        let cases = [
+            (SPEC.replace("[1, 10]", "[]"), "viscosity_ratio"),
+            (SPEC.replace("[1, 10]", "[1, -10]"), "viscosity_ratio"),
+            (SPEC.replace("\"count\": 5", "\"count\": 0"), "capillary"),
+            (SPEC.replace("\"min\": 0.01", "\"min\": -0.01"), "capillary"),
+            (
+                SPEC.replace("\"name\": \"t\"", "\"name\": \"t\", \"colour\": 1"),
+                "sweep",
+            ),
+            (
+                SPEC.replace("\"points\": 16", "\"points\": 15"),
+                "base.resolution.points",
+            ),
+            (SPEC.replace("\"name\": \"t\"", "\"name\": \"a/b\""), "name"),
+        ];
+        for (text, field) in cases {
+            let e = SweepSpec::from_json(&text).unwrap_err();
+            assert_eq!(e.field, field, "{e}");
+        }
+    }
+}
