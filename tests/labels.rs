@@ -1,1 +1,523 @@
-//! placeholder, replaced by the real-run label tests
+//! Real-run label tests: the solver and the classifier together, on the paper's cases
+//! (reduced area 0.6 everywhere).
+//!
+//! Each test asserts the labels the solver + classifier actually produce. Where that differs
+//! from the paper, the test asserts the measured label and a comment gives the numbers, so the
+//! disagreement stays visible and regression-protected. No threshold is changed here: every
+//! verdict uses `classifier_context`, i.e. the defaults of `vesphase_classify::Thresholds`.
+//!
+//! # Early stop without a second simulation
+//!
+//! Every case is simulated once, to its full duration, while two classifiers watch it: a
+//! [`ClassifyObserver`] with early stop (exactly the observer `vesphase run` uses) and one
+//! without. The time at which the early-stop observer first answers `Ok(false)` is where an
+//! early-stopped run would have ended, and its verdict then is that run's verdict; the plain
+//! classifier's verdict at the end is the full run's. The solver is deterministic, so this is
+//! equivalent to two runs (the early-stopped run sees the same samples up to its stop), at half
+//! the cost. `shear_lambda6_tumbles` also checks that equivalence against a genuine
+//! early-stopped run.
+//!
+//! Runtime: ≈ 100 s in release on the project's 2-core machine (tests on 2 threads), dominated
+//! by the N = 48 Taylor–Green λ = 10 case (450 time units, ≈ 92 s); each test prints its
+//! numbers (`-- --nocapture`).
+
+use std::time::Instant;
+use vesphase_classify::{Dynamics, Migration, Sample as ClassSample, Verdict};
+use vesphase_solver::{Observer, ObserverError, Sample, Scene, Simulation, State, Status};
+use vesphase_sweep::run::ClassifyObserver;
+
+/// One simulated case, seen by an early-stop classifier and a plain one.
+struct Case {
+    name: String,
+    scene: Scene,
+    /// The plain classifier's verdict after the whole run.
+    verdict_full: Verdict,
+    /// Time of the sample at which the early-stop observer stopped the run (labels settled);
+    /// `None` if it never did.
+    settled_at: Option<f64>,
+    /// The early-stop observer's verdict when it stopped the run.
+    verdict_at_settle: Option<Verdict>,
+    /// What an early-stopped run ends with: `verdict_at_settle`, or, if it never settled,
+    /// the early-stop observer's verdict after every sample.
+    verdict_early: Verdict,
+    /// How the full run ended, and when.
+    status: Status,
+    final_t: f64,
+    steps: u64,
+    wall_seconds: f64,
+    max_area_error: f64,
+    max_length_error: f64,
+    corrections_refused: u64,
+    /// Every sample of the full run, as the classifier sees it.
+    samples: Vec<ClassSample>,
+}
+
+impl Case {
+    /// Fraction of the scene's duration an early-stopped run simulates.
+    fn early_fraction(&self) -> f64 {
+        self.settled_at.unwrap_or(self.final_t) / self.scene.duration
+    }
+
+    /// The sample nearest to time `t`.
+    fn at(&self, t: f64) -> &ClassSample {
+        self.samples
+            .iter()
+            .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+            .expect("no samples")
+    }
+
+    fn d_at(&self, t: f64) -> f64 {
+        let s = self.at(t);
+        s.dispersion.expect("no dispersion")
+    }
+}
+
+/// Feeds both classifiers; never stops the run itself.
+struct Dual {
+    early: ClassifyObserver,
+    plain: ClassifyObserver,
+    settled_at: Option<f64>,
+    verdict_at_settle: Option<Verdict>,
+}
+
+impl Observer for Dual {
+    fn observe(&mut self, sample: &Sample, state: &State) -> Result<bool, ObserverError> {
+        self.plain.observe(sample, state)?;
+        // An early-stopped run ends at the first `Ok(false)`: the early observer sees nothing
+        // after it.
+        if self.settled_at.is_none() && !self.early.observe(sample, state)? {
+            self.settled_at = Some(sample.t);
+            self.verdict_at_settle = Some(self.early.classifier.verdict());
+        }
+        Ok(true)
+    }
+}
+
+fn opt(x: Option<f64>, digits: usize) -> String {
+    x.map_or("-".into(), |v| format!("{v:.digits$}"))
+}
+
+fn run_case(name: &str, scene_json: &str) -> Case {
+    let scene = Scene::from_json(scene_json).expect("valid scene");
+    let mut sim = Simulation::new(&scene).expect("simulation");
+    let mut dual = Dual {
+        early: ClassifyObserver::new(&scene, true),
+        plain: ClassifyObserver::new(&scene, false),
+        settled_at: None,
+        verdict_at_settle: None,
+    };
+    let start = Instant::now();
+    let outcome = sim.run(&mut dual);
+    let wall_seconds = start.elapsed().as_secs_f64();
+    let verdict_full = dual.plain.classifier.verdict();
+    let verdict_early = dual
+        .verdict_at_settle
+        .clone()
+        .unwrap_or_else(|| dual.early.classifier.verdict());
+    let state = sim.state();
+    let case = Case {
+        name: name.to_string(),
+        scene: scene.clone(),
+        verdict_full,
+        settled_at: dual.settled_at,
+        verdict_at_settle: dual.verdict_at_settle,
+        verdict_early,
+        status: outcome.status,
+        final_t: outcome.t,
+        steps: outcome.steps,
+        wall_seconds,
+        max_area_error: state.max_area_error,
+        max_length_error: state.max_length_error,
+        corrections_refused: state.corrections_refused,
+        samples: dual.plain.classifier.samples().to_vec(),
+    };
+    report(&case);
+    case
+}
+
+fn report(c: &Case) {
+    let v = &c.verdict_full;
+    let m = &v.migration_report;
+    let d = &v.dynamics_report;
+    eprintln!(
+        "[{}] status {:?}, t = {:.2} of {} ({} steps) in {:.1} s ({:.0} steps/s); \
+         max area error {:.2e}, length error {:.2e}, corrections refused {}",
+        c.name,
+        c.status,
+        c.final_t,
+        c.scene.duration,
+        c.steps,
+        c.wall_seconds,
+        c.steps as f64 / c.wall_seconds.max(1e-9),
+        c.max_area_error,
+        c.max_length_error,
+        c.corrections_refused
+    );
+    eprintln!(
+        "[{}] full run: migration {}, dynamics {}, settled {}",
+        c.name, v.migration, v.dynamics, v.settled
+    );
+    eprintln!(
+        "[{}]   d {} -> {} R; drift {} ± {} R/time unit (late {}), total {} R, {} averages, \
+         reached centre at {}",
+        c.name,
+        opt(m.start_dispersion, 3),
+        opt(m.end_dispersion, 3),
+        opt(m.drift_rate, 5),
+        opt(m.drift_rate_stderr, 5),
+        opt(m.late_drift_rate, 5),
+        opt(m.total_drift, 3),
+        m.averaged_points,
+        opt(m.reached_center_at, 2)
+    );
+    eprintln!(
+        "[{}]   θ half-turns {:.3} over {:.1} time units; α turns (last half) {:.2}; \
+         tumbling period {}; inclination {}°; tank-treading frequency {}; swing {}°",
+        c.name,
+        d.theta_half_turns,
+        d.analysed_duration,
+        d.alpha_turns_last_half,
+        opt(d.tumbling_period, 2),
+        opt(d.inclination_deg, 2),
+        opt(d.tank_treading_frequency, 4),
+        opt(d.swing_amplitude_deg, 2)
+    );
+    eprintln!("[{}]   reason: {}", c.name, v.reason);
+    match c.settled_at {
+        Some(t) => eprintln!(
+            "[{}] early stop at t = {t:.2}: migration {}, dynamics {}; simulates {:.1} % of the \
+             duration, saving {:.1} %",
+            c.name,
+            c.verdict_early.migration,
+            c.verdict_early.dynamics,
+            100.0 * c.early_fraction(),
+            100.0 * (1.0 - c.early_fraction())
+        ),
+        None => eprintln!(
+            "[{}] early stop: never settled, the early-stop run runs to t = {:.2} (saving 0 %)",
+            c.name, c.final_t
+        ),
+    }
+}
+
+/// The early-stopped run gives the same labels as the full run.
+fn assert_early_stop_agrees(c: &Case) {
+    assert_eq!(
+        (c.verdict_early.migration, c.verdict_early.dynamics),
+        (c.verdict_full.migration, c.verdict_full.dynamics),
+        "[{}] early stop changed the labels: early {}, full {}",
+        c.name,
+        c.verdict_early.reason,
+        c.verdict_full.reason
+    );
+    if let Some(v) = &c.verdict_at_settle {
+        assert!(v.settled, "[{}] stopped on an unsettled verdict", c.name);
+    }
+}
+
+fn shear_scene(lambda: f64, duration: f64) -> String {
+    format!(
+        r#"{{
+  "flow": {{"kind": "shear"}}, "capillary": 2, "viscosity_ratio": {lambda},
+  "vesicle": {{"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45}},
+  "duration": {duration},
+  "resolution": {{"points": 32, "dt": 0.002, "order": 2}},
+  "output": {{"every": 50}}
+}}"#
+    )
+}
+
+/// Shear, Ca = 2, λ = 2: tank-treading (the paper: tank-treading for λ < 4).
+///
+/// Duration 120, not 60: θ is steady at 0.2045 rad (11.7°) from t ≈ 12 on and α winds
+/// steadily at ≈ 0.2 rad per time unit, but over 60 time units α turns only 0.99 of a turn over
+/// the last half, one hundredth short of the classifier's one turn: a 60-unit run is labelled
+/// `undetermined` on that knife edge. 120 units give ≈ 2 turns over the last half and let
+/// tank-treading settle (bounded for ≥ `long_duration` = 100), so early stop has something to
+/// save.
+#[test]
+fn shear_lambda2_tank_treads() {
+    let c = run_case("shear λ=2", &shear_scene(2.0, 120.0));
+    let v = &c.verdict_full;
+    assert_eq!(c.status, Status::Completed);
+    assert_eq!(v.dynamics, Dynamics::TankTreading, "{}", v.reason);
+    // Shear has no reference point: migration is undetermined, always.
+    assert_eq!(v.migration, Migration::Undetermined, "{}", v.reason);
+    let incl = v.dynamics_report.inclination_deg.expect("inclination");
+    // Measured 11.7° (θ = 0.2045 rad); earlier runs 11.5°.
+    assert!((5.0..20.0).contains(&incl), "inclination {incl}°");
+    assert!(!v.dynamics_report.swinging, "{}", v.reason);
+    let freq = v
+        .dynamics_report
+        .tank_treading_frequency
+        .expect("frequency");
+    assert!(freq > 0.0 && freq.is_finite(), "frequency {freq}");
+    assert!(v.settled, "{}", v.reason);
+    // Settles once tank-treading has held for 100 time units.
+    let t = c
+        .settled_at
+        .expect("tank-treading settles within 120 time units");
+    assert!((100.0..=110.0).contains(&t), "settled at {t}");
+    assert_early_stop_agrees(&c);
+}
+
+/// Shear, Ca = 2, λ = 6: tumbling, θ winding through several half-turns at a steady period.
+#[test]
+fn shear_lambda6_tumbles() {
+    let scene_json = shear_scene(6.0, 60.0);
+    let c = run_case("shear λ=6", &scene_json);
+    let v = &c.verdict_full;
+    assert_eq!(c.status, Status::Completed);
+    assert_eq!(v.dynamics, Dynamics::Tumbling, "{}", v.reason);
+    assert_eq!(v.migration, Migration::Undetermined, "{}", v.reason);
+    // θ winds through ≈ 3.5 half-turns in 60 time units (measured 3.47).
+    assert!(v.dynamics_report.theta_half_turns >= 3.0, "{}", v.reason);
+    let period = v.dynamics_report.tumbling_period.expect("period");
+    assert!(period > 0.0 && period.is_finite(), "period {period}");
+    // Settles at three half-turns, well before the end (measured t = 46.9).
+    let t = c.settled_at.expect("tumbling settles at three half-turns");
+    assert!(t < c.scene.duration, "settled at {t}");
+    assert_early_stop_agrees(&c);
+
+    // The one-run equivalence, checked once against a genuine early-stopped run.
+    let scene = Scene::from_json(&scene_json).unwrap();
+    let mut sim = Simulation::new(&scene).unwrap();
+    let mut early = ClassifyObserver::new(&scene, true);
+    let outcome = sim.run(&mut early);
+    assert!(
+        matches!(outcome.status, Status::Stopped(_)),
+        "{:?}",
+        outcome.status
+    );
+    assert_eq!(outcome.t, t, "genuine early stop at a different time");
+    assert_eq!(
+        &early.classifier.verdict(),
+        c.verdict_at_settle.as_ref().unwrap()
+    );
+    eprintln!(
+        "[shear λ=6] genuine early-stopped run: stopped at t = {:.2}, same verdict",
+        outcome.t
+    );
+}
+
+/// Taylor–Couette as in the paper's Fig. 2 (λ = 1): a = −40 at r0 = 10 (Ca = 0.8 there).
+///
+/// The paper: inward migration and tank-treading. The physics here agrees on the migration,
+/// the classifier cannot say so:
+/// - d falls monotonically (every one of the ~300 samples) from 10 R to 7.70 R at t = 50,
+///   5.40 R at t = 70, 3.7 R at t = 75, and the migration accelerates into the singular core
+///   of a/r: at t ≈ 76.6 the vesicle (half-length ≈ 1.9 R) reaches r ≈ 1.2 R, straddles the
+///   singularity and the run fails (length error 6.5–7.5 % in one step). Converged: N = 64 with
+///   dt = 0.0025, and N = 32 with the area/length correction, give d(50) = 7.700 and fail at
+///   t = 76.58–76.59 the same way.
+/// - The trend rule needs ≥ `min_trend_duration` = 100 time units of d, and d, falling without
+///   any oscillation along a curve no quadratic fits, gives no cycles to average: the migration
+///   label is `undetermined`. The whole inward migration takes less than the classifier's
+///   minimum trend window.
+/// - θ stays bounded (−0.33 rad, −19°, until the core) while α winds 4.3 turns over the last
+///   half: `tank_treading`, agreeing with the paper; never settled (T < `long_duration`).
+/// - So the run never settles and early stop saves nothing: the early-stop requirement
+///   (half the duration) cannot be met by this case, and this test asserts that.
+#[test]
+fn taylor_couette_fig2_lambda1() {
+    let c = run_case(
+        "Taylor–Couette λ=1",
+        r#"{
+  "flow": {"kind": "taylor_couette", "clockwise": true}, "capillary": 0.8, "viscosity_ratio": 1,
+  "vesicle": {"reduced_area": 0.6, "center": [10, 0], "angle_deg": 90},
+  "duration": 300,
+  "resolution": {"points": 32, "dt": 0.005, "order": 2},
+  "output": {"every": 50}
+}"#,
+    );
+    let v = &c.verdict_full;
+    // The run fails when the vesicle reaches the singular core at t ≈ 76.6.
+    assert!(
+        matches!(c.status, Status::Failed(_)),
+        "expected the run to reach the core and fail: {:?}",
+        c.status
+    );
+    assert!((70.0..85.0).contains(&c.final_t), "failed at {}", c.final_t);
+    // The physics: d decreases at every sample, from 10 R to below 2 R.
+    let d: Vec<f64> = c.samples.iter().map(|s| s.dispersion.unwrap()).collect();
+    assert!(
+        d.windows(2).all(|w| w[1] < w[0]),
+        "d is not monotonically decreasing"
+    );
+    assert!(
+        (c.d_at(50.0) - 7.70).abs() < 0.05,
+        "d(50) = {}",
+        c.d_at(50.0)
+    );
+    assert!(d[d.len() - 1] < 2.0, "final d {}", d[d.len() - 1]);
+    eprintln!(
+        "[Taylor–Couette λ=1] d(0) = {:.3}, d(25) = {:.3}, d(50) = {:.3}, d(70) = {:.3}, \
+         d(end) = {:.3}; area error of the last (failing step's) sample {:.2e}",
+        d[0],
+        c.d_at(25.0),
+        c.d_at(50.0),
+        c.d_at(70.0),
+        d[d.len() - 1],
+        c.samples[c.samples.len() - 1].area_error
+    );
+    // The classifier: migration undetermined (series shorter than 100 time units, no
+    // oscillation cycles) — disagrees with the paper and with the d series above.
+    assert_eq!(v.migration, Migration::Undetermined, "{}", v.reason);
+    // Dynamics tank-treading, as in the paper.
+    assert_eq!(v.dynamics, Dynamics::TankTreading, "{}", v.reason);
+    let incl = v.dynamics_report.inclination_deg.unwrap();
+    assert!((-30.0..-10.0).contains(&incl), "inclination {incl}°");
+    // Never settled, so no early stop: the early-stopped run is the full run.
+    assert!(!v.settled, "{}", v.reason);
+    assert_eq!(c.settled_at, None, "stopped early, unexpectedly");
+    assert_early_stop_agrees(&c);
+}
+
+fn taylor_green_scene(
+    ca: f64,
+    lambda: f64,
+    center: [f64; 2],
+    points: usize,
+    dt: f64,
+    duration: f64,
+) -> String {
+    format!(
+        r#"{{
+  "flow": {{"kind": "taylor_green", "vortex_size": 18}}, "capillary": {ca}, "viscosity_ratio": {lambda},
+  "vesicle": {{"reduced_area": 0.6, "center": [{}, {}], "angle_deg": 90}},
+  "duration": {duration},
+  "resolution": {{"points": {points}, "dt": {dt}, "order": 2, "area_length_correction": true}},
+  "output": {{"every": 50}}
+}}"#,
+        center[0], center[1]
+    )
+}
+
+/// Taylor–Green, Ca = 17, λ = 10, started 0.1ℓ from the vortex centre (the paper's Fig. 1d).
+///
+/// DISAGREES WITH THE PAPER, which reports outward migration and tumbling. Our refinement study
+/// (N = 32 and 64, dt = 1e-3 and 5e-4, agreeing to 1 %) and this N = 48 run show instead:
+/// d rises from 1.80 R to 2.63 R at t ≈ 32 during one flip, then falls steadily (1.27 R at
+/// t = 80, 0.72 R at t = 150) and enters the centre disc d < 0.5 R at t ≈ 190; it stays there
+/// (crosses the centre at t ≈ 290 and sits at d ≈ 0.25 R up to t = 450). θ turns through one
+/// half-turn (0 → −π, most of it in the first ~40 time units, approaching −π slowly) and then
+/// stays aligned: no repeated tumbling.
+///
+/// The classifier says `inward` (decisive: at the centre for 10 time units, t ≈ 200) and
+/// `undetermined` dynamics: θ spans 1.004–1.005 half-turns (−3.155 rad at most) over 190
+/// analysed time units — one flip, not the contract's "winds through π … repeatedly", which the
+/// classifier reads as two half-turns. (An earlier rule also accepted one half-turn over 100
+/// time units and called this `tumbling`, with a meaningless "period" of ≈ 153, the time to
+/// first pass −π; it was aligned with the contract's definition, not with this case.)
+///
+/// Early stop: duration 450 (not 200) so that the settled verdict (t ≈ 200) comes before
+/// half of it; the early-stopped run simulates ≈ 44–45 % of the duration.
+/// (Ranges: two solver versions of the same day, before and after a change of its
+/// redistribution policy; the labels did not change.)
+#[test]
+fn taylor_green_fig1d_lambda10_near_centre() {
+    let c = run_case(
+        "Taylor–Green λ=10 centre",
+        &taylor_green_scene(17.0, 10.0, [7.2, 9.0], 48, 0.001, 450.0),
+    );
+    let v = &c.verdict_full;
+    assert_eq!(c.status, Status::Completed);
+    eprintln!(
+        "[Taylor–Green λ=10 centre] d(0) = {:.3}, d(32) = {:.3}, d(100) = {:.3}, d(150) = {:.3}, \
+         d(200) = {:.3}, d(300) = {:.3}, d(end) = {:.3}; θ(40) = {:.3}, θ(150) = {:.3}",
+        c.d_at(0.0),
+        c.d_at(32.0),
+        c.d_at(100.0),
+        c.d_at(150.0),
+        c.d_at(200.0),
+        c.d_at(300.0),
+        c.d_at(c.final_t),
+        c.at(40.0).theta_unwrapped.unwrap(),
+        c.at(150.0).theta_unwrapped.unwrap()
+    );
+    // Inward (the paper: outward); the vesicle never leaves its cell.
+    assert_eq!(v.migration, Migration::Inward, "{}", v.reason);
+    assert!(!v.migration_report.left_start_cell);
+    let arrived = v
+        .migration_report
+        .reached_center_at
+        .expect("reached centre");
+    assert!(
+        (170.0..220.0).contains(&arrived),
+        "reached centre at {arrived}"
+    );
+    assert!(c.d_at(200.0) < 0.5 && c.d_at(c.final_t) < 0.5);
+    // One flip, then locked: not tumbling (which needs θ to wind repeatedly), not tank-treading.
+    assert_eq!(v.dynamics, Dynamics::Undetermined, "{}", v.reason);
+    let h = v.dynamics_report.theta_half_turns;
+    assert!((1.0..1.05).contains(&h), "θ half-turns {h}");
+    assert_eq!(v.dynamics_report.tumbling_period, None);
+    // Settled at the decisive centre event, before half of the duration.
+    assert!(v.settled, "{}", v.reason);
+    let t = c.settled_at.expect("settles at the centre event");
+    assert!(
+        c.early_fraction() <= 0.5,
+        "early stop at t = {t} is {:.1} % of the duration",
+        100.0 * c.early_fraction()
+    );
+    assert_early_stop_agrees(&c);
+}
+
+/// Taylor–Green, λ = 1, started near the cell edge (0.12ℓ from it, the paper's Fig. 1c), at the
+/// spec's two readings of the paper's Ca: 17 and 40.5.
+///
+/// The paper: inward migration and tank-treading. Measured (N = 32, dt = 1e-3, correction on;
+/// earlier runs at N = 64, dt = 5e-4 agree): d falls from 6.84 R to 1.35 R at t = 100 and
+/// 0.78 R at t = 120 (Ca = 17; Ca = 40.5: 1.54 R and 0.95 R), a steady trend (−0.072 ± 0.0003
+/// R per time unit over 78 cycle averages at Ca = 17, −0.069 ± 0.0003 over 82 at Ca = 40.5;
+/// the trend itself settled): `inward`, as in the paper, at both Ca. θ stays bounded
+/// (0.2–0.5 rad, 0.16 half-turns) and α winds ≈ 2.5 turns up to t ≈ 90, but then stops
+/// winding as the vesicle nears the centre and co-rotates with the vortex core: over the last
+/// half (t = 60–120) α turns only 0.30 (Ca = 17) and 0.47 (Ca = 40.5) of a turn, below the
+/// classifier's one turn, so dynamics is `undetermined`, not the paper's tank-treading
+/// (θ is bounded, as in the paper; the membrane's tank-treading is slower than the rule
+/// assumes). Neither run settles (dynamics never final), so early stop saves nothing here.
+/// These labels and numbers (to 1 %) held both before and after a change of the solver's
+/// redistribution policy that took the refused area/length corrections at N = 32 from ≈ 107,000
+/// of 120,000 steps (area error 1.7e-3) to none (area error 4e-5).
+#[test]
+fn taylor_green_fig1c_lambda1_near_edge() {
+    let mut cases = Vec::new();
+    for ca in [17.0, 40.5] {
+        let c = run_case(
+            &format!("Taylor–Green λ=1 edge Ca={ca}"),
+            &taylor_green_scene(ca, 1.0, [2.16, 9.0], 32, 0.001, 120.0),
+        );
+        eprintln!(
+            "[{}] d(0) = {:.3}, d(50) = {:.3}, d(100) = {:.3}, d(end) = {:.3}; θ(100) = {:.3}",
+            c.name,
+            c.d_at(0.0),
+            c.d_at(50.0),
+            c.d_at(100.0),
+            c.d_at(c.final_t),
+            c.at(100.0).theta_unwrapped.unwrap()
+        );
+        let v = &c.verdict_full;
+        assert_eq!(c.status, Status::Completed);
+        assert_eq!(v.migration, Migration::Inward, "{}", v.reason);
+        assert!(!v.migration_report.left_start_cell);
+        assert!(c.d_at(100.0) < 2.0, "d(100) = {}", c.d_at(100.0));
+        // Bounded θ, but α stops winding near the centre: undetermined (see above).
+        assert_eq!(v.dynamics, Dynamics::Undetermined, "{}", v.reason);
+        assert!(v.dynamics_report.theta_half_turns < 0.5, "{}", v.reason);
+        assert!(
+            v.dynamics_report.alpha_turns_last_half < 1.0,
+            "{}",
+            v.reason
+        );
+        assert!(!v.settled, "{}", v.reason);
+        assert_eq!(c.settled_at, None);
+        assert_early_stop_agrees(&c);
+        cases.push(c);
+    }
+    // The paper's Ca is uncertain between 17 and 40.5: both give the same migration label.
+    assert_eq!(
+        cases[0].verdict_full.migration,
+        cases[1].verdict_full.migration
+    );
+}

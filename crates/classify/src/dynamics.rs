@@ -159,7 +159,10 @@ pub(crate) fn analyse(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     let alpha_turns = (all[all.len() - 1] - all[0]).abs() / (2.0 * PI);
     report.alpha_turns_last_half = alpha_turns;
 
-    if half_turns >= 2.0 || (half_turns >= 1.0 && duration >= th.long_duration) {
+    // "Winds through π or more, in one sense, repeatedly" (physics contract): two half-turns.
+    // A single flip followed by a locked orientation is not tumbling (seen in Taylor–Green at
+    // Ca = 17, λ = 10, started 0.1ℓ from the centre: one half-turn, then co-rotation).
+    if half_turns >= 2.0 {
         report.tumbling_period = tumbling_period(&a.t, &a.theta);
         let settled = half_turns >= 3.0;
         report.reason = format!(
@@ -174,8 +177,7 @@ pub(crate) fn analyse(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     }
     if half_turns >= 1.0 {
         report.reason = format!(
-            "θ completed one half-turn ({half_turns:.2}) but the series is shorter than {} time units",
-            th.long_duration
+            "θ completed one half-turn ({half_turns:.2}) but not repeatedly (tumbling needs two)"
         );
         return undetermined(report);
     }

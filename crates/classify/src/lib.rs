@@ -80,7 +80,7 @@
 //! disc d < `center_radius`, where the frame follows a vanishing v∞(c)), θ and α are stitched
 //! across gaps keeping only their change modulo π and 2π. With H = (max θ − min θ)/π
 //! completed half-turns and the analysed span T ≥ `min_dynamics_duration`:
-//! tumbling if H ≥ 2, or H ≥ 1 and T ≥ `long_duration`; tank-treading if H < 1, θ stays within a
+//! tumbling if H ≥ 2 (the contract's "repeatedly"); tank-treading if H < 1, θ stays within a
 //! quarter turn (π/2) over the last half of T and α winds through at least one turn (2π) over
 //! that last half; otherwise undetermined. Tumbling
 //! period: mean spacing of the first passages of θ through θ₀ ∓ kπ (after the first, which
@@ -102,7 +102,7 @@
 //! | field | default | why |
 //! |---|---|---|
 //! | `min_dynamics_duration` | 10 | one membrane turn in shear takes 4π/γ̇ ≈ 12.6 (a circle turns at γ̇/2), the Taylor–Green core turns once per 2; below 10 the reorientation from the start angle (up to π/2) dominates θ |
-//! | `long_duration` | 100 | two orbits near a Taylor–Green cell edge (≈ 50 each, spec): one completed half-turn over that long is not the start transient (< π/2), and θ bounded that long while α winds (≈ 8 turns at 0.5 rad per time unit) is a steady state |
+//! | `long_duration` | 100 | two orbits near a Taylor–Green cell edge (≈ 50 each, spec): θ bounded that long while α winds (≈ 8 turns at 0.5 rad per time unit) is a steady state |
 //! | `min_trend_duration` | 100 | the same two orbits: a shorter "trend" can be one orbit's excursion of d; the spec expects drifts near the edge to take hundreds of time units |
 //! | `min_cycles` | 4 | four d-oscillations make one orbit near the edge (spec); four averages leave two degrees of freedom for the slope's error; settling needs 8 (two orbits) |
 //! | `significance` | 3 | 3σ: a false call about once in 370 judgements if the averages scatter normally (more often with few averages: Student's t) |

@@ -30,7 +30,7 @@ pub fn restore_area_and_length(
     for iter in 0..8 {
         let g = Geometry::new(&x, &y, sp);
         let (ra, rl) = (g.area() - area0, g.length() - length0);
-        if ra.abs() <= 1e-13 * area0 && rl.abs() <= 1e-13 * length0 {
+        if ra.abs() <= 1e-12 * area0 && rl.abs() <= 1e-12 * length0 {
             let moved = (0..x.len())
                 .map(|k| (x[k] - x0[k]).hypot(y[k] - y0[k]))
                 .fold(0.0, f64::max);

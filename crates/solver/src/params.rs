@@ -16,11 +16,16 @@ pub struct Numerics {
     pub area_length_correction: bool,
     /// Redistribute the nodes to equal arclength when their spacing drifts apart.
     pub redistribute: bool,
-    /// ... when the largest node spacing exceeds the smallest by this factor. Resampling costs a
-    /// little area and length each time (about 1e-6 of the length for a 3:1 spacing ratio), so
-    /// it is done only when needed: at 1.5 a λ = 10 Taylor–Green run at N = 32 that otherwise
-    /// blows up (spacing ratio 7 after 35 time units) stays stable.
+    /// ... when the largest node spacing exceeds the smallest by this factor, and at most once
+    /// every `redistribute_interval` steps. Resampling an under-resolved curve injects
+    /// grid-scale noise, so it is done only when needed and the noise is given time to be damped
+    /// by bending: redistributing at every step past a ratio of 1.5 destabilised a Taylor–Green
+    /// run at Ca = 80, λ = 100, N = 48 (61 redistributions, area error 9 % at t = 0.7), while
+    /// never redistributing let a λ = 10 run at N = 32 bunch its nodes to a ratio of 7 and blow
+    /// up. With 2 and 200 steps both run.
     pub redistribute_ratio: f64,
+    /// Fewest steps between two redistributions.
+    pub redistribute_interval: u64,
     /// Steps between samples sent to observers.
     pub output_every: usize,
     /// A run whose relative area error exceeds this fails: the membrane no longer represents
@@ -42,7 +47,8 @@ impl Numerics {
             order: scene.resolution.order,
             area_length_correction: scene.resolution.area_length_correction,
             redistribute: scene.resolution.redistribute,
-            redistribute_ratio: 1.5,
+            redistribute_ratio: 2.0,
+            redistribute_interval: 200,
             output_every: scene.output.every,
             max_area_error: 0.05,
             max_length_error: 0.05,

@@ -154,7 +154,7 @@ mod tests {
         // ellipse at N = 64 (not band-limited), not the redistribution.
         assert!(spread < 1e-2, "spacing spread {spread}");
         // Measured: area +3.2e-8, length −1.2e-6 for this drastic move (spacing ratio 3 → 1); in a
-        // run nodes are redistributed every step and move by far less.
+        // run nodes are redistributed only past a spacing ratio of 2.
         let (da, dl) = (g.area() / g0.area() - 1.0, g.length() / g0.length() - 1.0);
         assert!(
             da.abs() < 1e-7 && dl.abs() < 5e-6,

@@ -48,6 +48,9 @@ pub struct State {
     /// Steps after which the nodes were redistributed to equal arclength.
     #[serde(default)]
     pub redistributions: u64,
+    /// Step of the last redistribution.
+    #[serde(default)]
+    pub last_redistribution: u64,
     /// Parameter α of the material marker on the current nodes (0: node 0).
     #[serde(default)]
     pub marker: f64,
@@ -142,6 +145,7 @@ impl Simulation {
                 max_length_error: 0.0,
                 corrections_refused: 0,
                 redistributions: 0,
+                last_redistribution: 0,
                 marker: 0.0,
             }
         });
@@ -270,7 +274,11 @@ impl Simulation {
             std::mem::take(&mut self.state.y),
             sol.tension,
         );
-        if self.numerics.redistribute && spacing_ratio(&nx, &ny) > self.numerics.redistribute_ratio
+        let due =
+            self.state.step >= self.state.last_redistribution + self.numerics.redistribute_interval;
+        if self.numerics.redistribute
+            && due
+            && spacing_ratio(&nx, &ny) > self.numerics.redistribute_ratio
         {
             // The new nodes define the new parameter; the previous step (for SBDF2) and the
             // tension are carried to it so every nodal history stays consistent.
@@ -286,6 +294,7 @@ impl Simulation {
             (old_x, old_y, tension) = (f.next().unwrap(), f.next().unwrap(), f.next().unwrap());
             self.state.marker = r.marker;
             self.state.redistributions += 1;
+            self.state.last_redistribution = self.state.step;
         }
         self.state.x = nx;
         self.state.y = ny;

@@ -130,6 +130,11 @@ pub fn run_sweep(args: &SweepArgs) -> Result<SweepReport, CliError> {
                     continue;
                 }
             };
+            // Another process may have finished the point between the check above and our claim.
+            if is_done(&dir) {
+                drop(held);
+                continue;
+            }
             let bar = progress.start(point);
             let mut beat = Heartbeat {
                 held: &mut held,
