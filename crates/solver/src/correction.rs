@@ -104,9 +104,6 @@ mod tests {
         // A perturbation that needs a large displacement is refused, not forced.
         let big: Vec<f64> = x.iter().map(|v| v * 1.2).collect();
         assert!(restore_area_and_length(&big, &y, &sp, g0.area(), g0.length()).is_none());
-        // A perturbation that needs a large displacement is refused, not forced.
-        let big: Vec<f64> = x.iter().map(|v| v * 1.2).collect();
-        assert!(restore_area_and_length(&big, &y, &sp, g0.area(), g0.length()).is_none());
     }
 
     #[test]

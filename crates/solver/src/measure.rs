@@ -2,10 +2,10 @@
 //! tank-treading angle α, flow-line curvature, area and length errors, tension.
 //!
 //! θ is the angle from the imposed velocity direction at the centre to the main axis, modulo π;
-//! α is the angle of the material marker about the centre, in the same rotated frame. The marker
-//! starts at node 0 (the tip of the long axis); nodes move with the membrane velocity, and
-//! arclength redistribution carries the marker's parameter along ([`crate::redistribute`]), so
-//! it stays one material point. Both are unwrapped
+//! α is the angle of the material marker about the centre, in the same rotated frame. The marker is
+//! node 0 (the tip of the long axis at t = 0): nodes move with the membrane velocity and
+//! arclength redistribution keeps node 0 in place ([`crate::redistribute`]), so it stays one
+//! material point. Both are unwrapped
 //! every time step, where increments are far below the wrapping ambiguity (π/2 for θ, π for α).
 
 use crate::flows::Flow;

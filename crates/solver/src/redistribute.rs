@@ -5,8 +5,9 @@
 //! up: in Taylor–Green flow at N = 32 the spacing ratio reached 7 (0.06 to 0.41 R) before a
 //! λ = 10 run blew up. Redistribution is a change of parameter α → α′ with α′ = 2π s(α)/L: the
 //! curve's trigonometric interpolant is evaluated at the old parameters α_k where
-//! s(α_k) = kL/N. The material marker keeps its material identity by moving its parameter the
-//! same way (α_m′ = 2π s(α_m)/L), so the tank-treading angle stays a material quantity.
+//! s(α_k) = kL/N, counted from node 0, which stays where it is: node 0 is the material marker of
+//! the tank-treading angle, and since it is neither moved here nor by anything but the membrane
+//! velocity, it stays one material point.
 
 use crate::spectral::Spectral;
 use rustfft::num_complex::Complex64;
@@ -73,21 +74,13 @@ pub struct Redistributed {
     pub y: Vec<f64>,
     /// The other nodal fields, re-evaluated at the new nodes' parameters, in order.
     pub fields: Vec<Vec<f64>>,
-    /// The marker's new parameter.
-    pub marker: f64,
 }
 
 /// Redistributes `x, y` to equal arclength; `fields` (the previous step of a two-step scheme,
-/// the tension) are re-evaluated at the same parameters so nodal histories stay consistent; the
-/// marker parameter moves with its material point. Cost O(N²) (direct interpolant evaluation
+/// the tension) are re-evaluated at the same parameters so nodal histories stay consistent.
+/// Node 0 is kept in place. Cost O(N²) (direct interpolant evaluation
 /// at N parameters, a few Newton iterations each).
-pub fn redistribute(
-    x: &[f64],
-    y: &[f64],
-    fields: &[&[f64]],
-    marker: f64,
-    sp: &Spectral,
-) -> Redistributed {
+pub fn redistribute(x: &[f64], y: &[f64], fields: &[&[f64]], sp: &Spectral) -> Redistributed {
     let n = x.len();
     let xa = sp.derivative(x, 1);
     let ya = sp.derivative(y, 1);
@@ -113,21 +106,11 @@ pub fn redistribute(
         let i = Interpolant::new(f, sp);
         params.iter().map(|&a| i.eval(a)).collect::<Vec<f64>>()
     };
-    let marker = 2.0 * PI * spd.integral(marker) / length;
     Redistributed {
         x: at_params(x),
         y: at_params(y),
         fields: fields.iter().map(|f| at_params(f)).collect(),
-        marker,
     }
-}
-
-/// Position of the material marker at parameter `a`.
-pub fn marker_position(x: &[f64], y: &[f64], a: f64, sp: &Spectral) -> (f64, f64) {
-    (
-        Interpolant::new(x, sp).eval(a),
-        Interpolant::new(y, sp).eval(a),
-    )
 }
 
 #[cfg(test)]
@@ -145,7 +128,7 @@ mod tests {
         let x: Vec<f64> = t.iter().map(|&t| 3.0 * t.cos()).collect();
         let y: Vec<f64> = t.iter().map(|&t| t.sin()).collect();
         let g0 = Geometry::new(&x, &y, &sp);
-        let r = redistribute(&x, &y, &[], 0.3, &sp);
+        let r = redistribute(&x, &y, &[], &sp);
         let (nx, ny) = (&r.x, &r.y);
         let g = Geometry::new(nx, ny, &sp);
         let mean = g.speed.iter().sum::<f64>() / n as f64;
@@ -167,14 +150,6 @@ mod tests {
                 "node {j} left the curve"
             );
         }
-        // The marker's material point is the same point of the plane.
-        let before = marker_position(&x, &y, 0.3, &sp);
-        let after = marker_position(nx, ny, r.marker, &sp);
-        // To 3e-4 R for this drastic move (the resampled interpolant is not the old one exactly).
-        assert!(
-            (before.0 - after.0).hypot(before.1 - after.1) < 1e-3,
-            "{before:?} vs {after:?}"
-        );
         // Node 0 stays put.
         assert!((nx[0] - 3.0).abs() < 1e-12 && ny[0].abs() < 1e-12);
     }

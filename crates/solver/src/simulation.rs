@@ -51,9 +51,6 @@ pub struct State {
     /// Step of the last redistribution.
     #[serde(default)]
     pub last_redistribution: u64,
-    /// Parameter α of the material marker on the current nodes (0: node 0).
-    #[serde(default)]
-    pub marker: f64,
 }
 
 /// How a run ended.
@@ -146,7 +143,6 @@ impl Simulation {
                 corrections_refused: 0,
                 redistributions: 0,
                 last_redistribution: 0,
-                marker: 0.0,
             }
         });
         let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
@@ -192,12 +188,8 @@ impl Simulation {
 
     fn current_sample(&mut self, geom: &Geometry, update_angles: bool) -> Sample {
         let centre = geom.centroid();
-        let marker = redistribute::marker_position(
-            &geom.x,
-            &geom.y,
-            self.state.marker,
-            self.stepper.spectral(),
-        );
+        // Node 0 is the material marker (see [`crate::redistribute`]).
+        let marker = (geom.x[0], geom.y[0]);
         let threshold = self.numerics.frame_threshold;
         let angles = if update_angles {
             self.state
@@ -286,13 +278,11 @@ impl Simulation {
                 &nx,
                 &ny,
                 &[&old_x, &old_y, &tension],
-                self.state.marker,
                 self.stepper.spectral(),
             );
             (nx, ny) = (r.x, r.y);
             let mut f = r.fields.into_iter();
             (old_x, old_y, tension) = (f.next().unwrap(), f.next().unwrap(), f.next().unwrap());
-            self.state.marker = r.marker;
             self.state.redistributions += 1;
             self.state.last_redistribution = self.state.step;
         }
@@ -360,7 +350,11 @@ impl Simulation {
             }
         }
         while self.state.step < self.total_steps {
+            let before = self.state.step;
             let result = self.step();
+            // A non-finite solution leaves the state at the previous step, whose sample may
+            // already have been delivered.
+            let advanced = self.state.step > before;
             let geom = match &result {
                 Ok(g) => g.clone(),
                 Err(_) => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
@@ -375,7 +369,12 @@ impl Simulation {
                     self.state.t
                 ));
             }
-            if at_output || failure.is_some() {
+            let deliver_now = if advanced {
+                at_output || failure.is_some()
+            } else {
+                failure.is_some() && !at_output
+            };
+            if deliver_now {
                 match deliver(self, observer, &s) {
                     Ok(true) => {}
                     Ok(false) if failure.is_none() => {

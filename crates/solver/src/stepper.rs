@@ -56,8 +56,8 @@ pub struct StepSolution {
 }
 
 impl Stepper {
-    /// Workspace for N nodes and viscosity contrast λ. Cost O(N²) memory, 9N² doubles
-    /// (+4N² with a double layer).
+    /// Workspace for N nodes and viscosity contrast λ. Memory: 14N² doubles (S, the 3N system,
+    /// Dα), +4N² with a double layer, and about 5N² of temporaries per step.
     pub fn new(n: usize, lambda: f64) -> Self {
         let spectral = Spectral::new(n);
         let d_alpha = spectral.derivative_matrix();

@@ -17,6 +17,9 @@ pub struct Checkpoint {
     pub trajectory_bytes: u64,
     /// Bytes of `shapes.csv` likewise.
     pub shapes_bytes: u64,
+    /// Wall-clock seconds of the time loop up to this checkpoint (over all resumes).
+    #[serde(default)]
+    pub wall_seconds: f64,
 }
 
 /// Path of a run directory's checkpoint.
@@ -24,13 +27,15 @@ pub fn path(dir: &Path) -> PathBuf {
     dir.join("checkpoint.json")
 }
 
-/// Saves the state with the current output lengths (the writer must have flushed).
-pub fn save(dir: &Path, state: &State) -> std::io::Result<()> {
+/// Saves the state with the current output lengths (the writer must have flushed) and the wall
+/// time spent so far.
+pub fn save(dir: &Path, state: &State, wall_seconds: f64) -> std::io::Result<()> {
     let len = |f: &str| std::fs::metadata(dir.join(f)).map(|m| m.len());
     let cp = Checkpoint {
         state: state.clone(),
         trajectory_bytes: len("trajectory.csv")?,
         shapes_bytes: len("shapes.csv")?,
+        wall_seconds,
     };
     write_json_atomic(&path(dir), &cp)
 }
@@ -61,15 +66,20 @@ pub struct Checkpointer {
     dir: PathBuf,
     every: u64,
     last: u64,
+    wall_before: f64,
+    start: std::time::Instant,
 }
 
 impl Checkpointer {
-    /// Checkpoints into `dir` every `every` steps, counting from `start_step`.
-    pub fn new(dir: &Path, every: u64, start_step: u64) -> Self {
+    /// Checkpoints into `dir` every `every` steps, counting from `start_step`; `wall_before` is
+    /// the wall time of earlier sessions of this run.
+    pub fn new(dir: &Path, every: u64, start_step: u64, wall_before: f64) -> Self {
         Self {
             dir: dir.to_path_buf(),
             every,
             last: start_step,
+            wall_before,
+            start: std::time::Instant::now(),
         }
     }
 }
@@ -77,7 +87,11 @@ impl Checkpointer {
 impl Observer for Checkpointer {
     fn observe(&mut self, _: &Sample, state: &State) -> Result<bool, ObserverError> {
         if state.step >= self.last + self.every {
-            save(&self.dir, state)?;
+            save(
+                &self.dir,
+                state,
+                self.wall_before + self.start.elapsed().as_secs_f64(),
+            )?;
             self.last = state.step;
         }
         Ok(true)

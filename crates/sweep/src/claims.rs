@@ -3,7 +3,10 @@
 //! `vesphase sweep` processes on one results folder divide the points and never run one twice
 //! at once. A claim holds host, pid and a heartbeat; it is stale when its process is gone (same
 //! host, no `/proc/<pid>`) or its heartbeat is older than [`STALE_AFTER`] (another host).
-//! A stale claim is taken over by renaming it away first: only one taker's rename succeeds.
+//! A stale claim is taken over by renaming it away and checking that what was moved is the
+//! claim judged stale (otherwise it is put back): two takers cannot both win. (A third process
+//! creating a claim in the instant between a mistaken rename and its undoing is not excluded.)
+//! A holder only refreshes or removes a claim that is still its own.
 
 use serde::{Deserialize, Serialize};
 use std::fs::OpenOptions;
@@ -47,12 +50,14 @@ pub fn hostname() -> String {
 }
 
 impl Claim {
-    /// Whether the claiming process is gone.
+    /// Whether the claiming process is gone: its heartbeat is older than [`STALE_AFTER`], or, on
+    /// this host, its pid no longer exists.
     pub fn is_stale(&self) -> bool {
+        let silent = now() - self.heartbeat > STALE_AFTER;
         if self.host == hostname() {
-            return !Path::new(&format!("/proc/{}", self.pid)).exists();
+            return silent || !Path::new(&format!("/proc/{}", self.pid)).exists();
         }
-        now() - self.heartbeat > STALE_AFTER
+        silent
     }
 }
 
@@ -102,46 +107,79 @@ pub fn try_claim(dir: &Path) -> std::io::Result<Attempt> {
                 }));
             }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                match read(dir) {
-                    // A claim being written this instant reads as empty: treat as busy.
-                    None => {
-                        return Ok(Attempt::Busy(Claim {
-                            host: "?".into(),
-                            pid: 0,
-                            since: now(),
-                            heartbeat: now(),
-                        }));
+                let Ok(seen) = std::fs::read(&path) else {
+                    continue;
+                };
+                let parsed: Option<Claim> = serde_json::from_slice(&seen).ok();
+                let stale = match &parsed {
+                    Some(other) => other.is_stale(),
+                    // Empty or torn: a claim being written this instant, or one whose writer died
+                    // between creating and writing it. Give it a few seconds.
+                    None => file_age(&path).is_some_and(|age| age > UNREADABLE_AFTER),
+                };
+                if !stale {
+                    return Ok(Attempt::Busy(parsed.unwrap_or_else(unknown_claim)));
+                }
+                let away = dir.join(format!(
+                    "claim.stale.{}.{}",
+                    std::process::id(),
+                    now() as u64
+                ));
+                if std::fs::rename(&path, &away).is_ok() {
+                    // The rename moved whatever was there at that instant: if it is not the stale
+                    // claim we judged (another taker replaced it, or its owner beat), put it back.
+                    if std::fs::read(&away).ok().as_deref() != Some(&seen[..]) {
+                        let _ = std::fs::hard_link(&away, &path);
+                        let _ = std::fs::remove_file(&away);
+                        return Ok(Attempt::Busy(read(dir).unwrap_or_else(unknown_claim)));
                     }
-                    Some(other) if !other.is_stale() => return Ok(Attempt::Busy(other)),
-                    Some(_) => {
-                        let away = dir.join(format!(
-                            "claim.stale.{}.{}",
-                            std::process::id(),
-                            now() as u64
-                        ));
-                        // Only one taker's rename succeeds; the others loop and find a live claim.
-                        if std::fs::rename(&path, &away).is_ok() {
-                            let _ = std::fs::remove_file(&away);
-                        }
-                    }
+                    let _ = std::fs::remove_file(&away);
                 }
             }
             Err(e) => return Err(e),
         }
     }
-    Ok(Attempt::Busy(read(dir).unwrap_or(Claim {
+    Ok(Attempt::Busy(read(dir).unwrap_or_else(unknown_claim)))
+}
+
+/// Seconds after which an unreadable (empty or torn) claim file counts as abandoned.
+pub const UNREADABLE_AFTER: f64 = 10.0;
+
+fn unknown_claim() -> Claim {
+    Claim {
         host: "?".into(),
         pid: 0,
         since: now(),
         heartbeat: now(),
-    })))
+    }
+}
+
+fn file_age(path: &Path) -> Option<f64> {
+    let modified = std::fs::metadata(path).ok()?.modified().ok()?;
+    Some(
+        SystemTime::now()
+            .duration_since(modified)
+            .ok()?
+            .as_secs_f64(),
+    )
 }
 
 impl Held {
-    /// Refreshes the heartbeat if [`BEAT_EVERY`] seconds have passed (atomic rewrite).
+    /// Whether `claim.json` is still this holder's (same host, pid and claim time).
+    fn still_ours(&self) -> bool {
+        let on_disk: Option<Claim> = std::fs::read(&self.path)
+            .ok()
+            .and_then(|b| serde_json::from_slice(&b).ok());
+        on_disk.is_some_and(|c| {
+            c.host == self.claim.host && c.pid == self.claim.pid && c.since == self.claim.since
+        })
+    }
+
+    /// Refreshes the heartbeat if [`BEAT_EVERY`] seconds have passed (atomic rewrite), unless
+    /// the claim has been taken over.
     pub fn beat(&mut self) {
         let t = now();
-        if t - self.last_beat < BEAT_EVERY {
+        if t - self.last_beat < BEAT_EVERY || !self.still_ours() {
             return;
         }
         self.last_beat = t;
@@ -154,7 +192,9 @@ impl Held {
 
 impl Drop for Held {
     fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.path);
+        if self.still_ours() {
+            let _ = std::fs::remove_file(&self.path);
+        }
     }
 }
 

@@ -258,7 +258,7 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
             (
                 sim,
                 RunWriter::create(dir, true).map_err(io)?,
-                read_wall(dir),
+                cp.wall_seconds,
             )
         }
         None => (
@@ -269,7 +269,7 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
     };
     let mut checkpointer = opts
         .checkpoint_every
-        .map(|k| Checkpointer::new(dir, k, sim.state().step));
+        .map(|k| Checkpointer::new(dir, k, sim.state().step, wall_before));
     let mut interrupt = InterruptObserver;
     let mut extra = opts.extra;
     let start = Instant::now();
@@ -287,9 +287,15 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
     };
     let wall = wall_before + start.elapsed().as_secs_f64();
     writer.flush().map_err(io)?;
-    if interrupted() && matches!(outcome.status, Status::Stopped(_)) {
-        checkpoint::save(dir, sim.state()).map_err(io)?;
-        write_json_atomic(&dir.join("wall.json"), &wall).map_err(io)?;
+    // Ctrl-C, unless the classifier settled at the same sample (then the run is finished).
+    let settled = classify.stop_reason().is_some();
+    if interrupted() && !settled && matches!(outcome.status, Status::Stopped(_)) {
+        if sim.state().step > 0 {
+            checkpoint::save(dir, sim.state(), wall).map_err(io)?;
+        } else {
+            // Nothing simulated yet: the next launch starts afresh (and rewrites the t = 0 row).
+            let _ = std::fs::remove_file(checkpoint::path(dir));
+        }
         return Err(CliError {
             message: format!(
                 "interrupted at t = {:.3}; resume by running the same command again",
@@ -333,7 +339,6 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
     };
     write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
     let _ = std::fs::remove_file(checkpoint::path(dir));
-    let _ = std::fs::remove_file(dir.join("wall.json"));
     if status == "failed" {
         return Err(CliError::failed(format!(
             "run failed: {}; outputs so far kept in {}",
@@ -342,13 +347,6 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
         )));
     }
     Ok(summary)
-}
-
-fn read_wall(dir: &Path) -> f64 {
-    std::fs::read_to_string(dir.join("wall.json"))
-        .ok()
-        .and_then(|t| t.trim().parse().ok())
-        .unwrap_or(0.0)
 }
 
 /// A label's snake_case name, as it serialises.
