@@ -355,12 +355,14 @@ impl Simulation {
             // A non-finite solution leaves the state at the previous step, whose sample may
             // already have been delivered.
             let advanced = self.state.step > before;
-            let geom = match &result {
-                Ok(g) => g.clone(),
-                Err(_) => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
+            let (geom, mut failure) = match result {
+                Ok(g) => (g, None),
+                Err(e) => (
+                    Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
+                    Some(e),
+                ),
             };
-            let s = self.current_sample(&geom, result.is_ok());
-            let mut failure = result.err();
+            let s = self.current_sample(&geom, failure.is_none());
             let at_output = self.state.step % self.numerics.output_every as u64 == 0
                 || self.state.step == self.total_steps;
             if failure.is_none() && at_output && geom.self_intersects() {
