@@ -13,36 +13,38 @@ use crate::spectral::Spectral;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 
-/// Dense arclength derivative D_s = diag(1/|X_α|) Dα (N × N), from the row-major spectral
-/// matrix Dα. Cost O(N²).
-pub fn arclength_derivative(geom: &Geometry, d_alpha: &[f64]) -> Mat<f64> {
+/// Dense arclength derivative D_s = diag(1/|X_α|) Dα (N × N) into `out`, from the row-major
+/// spectral matrix Dα. Cost O(N²).
+pub fn arclength_derivative(geom: &Geometry, d_alpha: &[f64], out: &mut Mat<f64>) {
     let n = geom.len();
-    Mat::from_fn(n, n, |j, k| d_alpha[j * n + k] / geom.speed[j])
+    for k in 0..n {
+        let col = out.col_as_slice_mut(k);
+        for j in 0..n {
+            col[j] = d_alpha[j * n + k] / geom.speed[j];
+        }
+    }
 }
 
-/// Dense bending operator B = D_s⁴ (N × N): −κ B X is the bending force of each coordinate.
-/// Cost: two N × N × N products, 4N³ flops, sequential.
-pub fn bending_matrix(ds: &Mat<f64>) -> Mat<f64> {
-    let n = ds.nrows();
-    let mut ds2 = Mat::<f64>::zeros(n, n);
+/// Dense bending operator B = D_s⁴ (N × N) into `out`, with `scratch` for D_s²:
+/// −κ B X is the bending force of each coordinate. Cost: two N × N × N products, 4N³ flops,
+/// sequential.
+pub fn bending_matrix(ds: &Mat<f64>, scratch: &mut Mat<f64>, out: &mut Mat<f64>) {
     matmul(
-        ds2.as_mut(),
+        scratch.as_mut(),
         Accum::Replace,
         ds.as_ref(),
         ds.as_ref(),
         1.0,
         Par::Seq,
     );
-    let mut b = Mat::<f64>::zeros(n, n);
     matmul(
-        b.as_mut(),
+        out.as_mut(),
         Accum::Replace,
-        ds2.as_ref(),
-        ds2.as_ref(),
+        scratch.as_ref(),
+        scratch.as_ref(),
         1.0,
         Par::Seq,
     );
-    b
 }
 
 /// ∂_s f at the nodes, by FFT.
@@ -127,7 +129,9 @@ mod tests {
             .map(|&t| 0.6 * t.sin() + 0.1 * (3.0 * t).cos())
             .collect();
         let g = Geometry::new(&x, &y, &sp);
-        let b = bending_matrix(&arclength_derivative(&g, &sp.derivative_matrix()));
+        let (mut ds, mut scratch, mut b) = (Mat::zeros(n, n), Mat::zeros(n, n), Mat::zeros(n, n));
+        arclength_derivative(&g, &sp.derivative_matrix(), &mut ds);
+        bending_matrix(&ds, &mut scratch, &mut b);
         let (fx, _) = bending_force(&g, &sp);
         let scale = fx.iter().map(|v| v.abs()).fold(0.0, f64::max);
         for j in 0..n {

@@ -7,7 +7,7 @@
 use crate::correction;
 use crate::flows::Flow;
 use crate::geometry::Geometry;
-use crate::measure::{self, Monitor, Sample};
+use crate::measure::{self, Angles, Monitor, Sample};
 use crate::observer::Observer;
 use crate::params::Numerics;
 use crate::redistribute;
@@ -86,6 +86,9 @@ pub struct Simulation {
     stepper: Stepper,
     state: State,
     total_steps: u64,
+    /// Geometry of the current nodes, kept from the end of the last step: it is the frozen
+    /// geometry X* of the next first-order step. Derived, so not part of [`State`].
+    geometry: Option<Geometry>,
 }
 
 impl Simulation {
@@ -153,6 +156,7 @@ impl Simulation {
             stepper,
             state,
             total_steps,
+            geometry: None,
         }
     }
 
@@ -186,22 +190,27 @@ impl Simulation {
         self.stepper.has_double_layer()
     }
 
-    fn current_sample(&mut self, geom: &Geometry, update_angles: bool) -> Sample {
+    /// θ and α of the current geometry; `advance` moves the unwrapping on (once per step),
+    /// otherwise the angles are measured against it without changing it.
+    fn angles(&mut self, geom: &Geometry, advance: bool) -> Angles {
         let centre = geom.centroid();
         // Node 0 is the material marker (see [`crate::redistribute`]).
         let marker = (geom.x[0], geom.y[0]);
         let threshold = self.numerics.frame_threshold;
-        let angles = if update_angles {
+        if advance {
             self.state
                 .monitor
                 .update(geom, marker, centre, &self.flow, threshold)
         } else {
-            // Re-measure without advancing the unwrapping (the state already holds this step).
             self.state
                 .monitor
                 .clone()
                 .update(geom, marker, centre, &self.flow, threshold)
-        };
+        }
+    }
+
+    /// The sample observers receive, from the geometry and its angles.
+    fn sample(&self, geom: &Geometry, angles: Angles) -> Sample {
         measure::sample(
             self.state.step,
             self.state.t,
@@ -221,7 +230,7 @@ impl Simulation {
         let n = self.numerics.points;
         let dt = self.numerics.dt * self.flow.time_unit();
         let second = self.numerics.order == 2 && self.state.previous.is_some();
-        let (star_x, star_y, hist, beta) = if second {
+        let (star, hist, beta) = if second {
             let (px, py) = self.state.previous.as_ref().unwrap();
             let sx: Vec<f64> = (0..n).map(|j| 2.0 * self.state.x[j] - px[j]).collect();
             let sy: Vec<f64> = (0..n).map(|j| 2.0 * self.state.y[j] - py[j]).collect();
@@ -229,19 +238,30 @@ impl Simulation {
                 .map(|j| (4.0 * self.state.x[j] - px[j]) / 3.0)
                 .chain((0..n).map(|j| (4.0 * self.state.y[j] - py[j]) / 3.0))
                 .collect();
-            (sx, sy, hist, 1.5 / dt)
+            (
+                Geometry::new(&sx, &sy, self.stepper.spectral()),
+                hist,
+                1.5 / dt,
+            )
         } else {
             let hist: Vec<f64> = self.state.x.iter().chain(&self.state.y).copied().collect();
-            (self.state.x.clone(), self.state.y.clone(), hist, 1.0 / dt)
+            let star = match self.geometry.take() {
+                Some(g) => g,
+                None => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
+            };
+            (star, hist, 1.0 / dt)
         };
-        let star = Geometry::new(&star_x, &star_y, self.stepper.spectral());
         let mut vinf = vec![0.0; 2 * n];
         for j in 0..n {
-            let (vx, vy) = self.flow.velocity(star_x[j], star_y[j]);
+            let (vx, vy) = self.flow.velocity(star.x[j], star.y[j]);
             vinf[j] = vx;
             vinf[n + j] = vy;
         }
         let sol = self.stepper.solve(&star, &hist, &vinf, beta);
+        if !second {
+            // Still the geometry of the current nodes, should this step fail.
+            self.geometry = Some(star);
+        }
         if !sol
             .position
             .iter()
@@ -288,6 +308,7 @@ impl Simulation {
         }
         self.state.x = nx;
         self.state.y = ny;
+        self.geometry = None; // the nodes moved; the caller gets the new geometry
         if self.numerics.order == 2 {
             self.state.previous = Some((old_x, old_y));
         }
@@ -333,7 +354,9 @@ impl Simulation {
             };
         if self.state.step == 0 {
             let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
-            let s = self.current_sample(&geom, true);
+            let angles = self.angles(&geom, true);
+            let s = self.sample(&geom, angles);
+            self.geometry = Some(geom);
             match deliver(self, observer, &s) {
                 Ok(true) => {}
                 Ok(false) => {
@@ -357,12 +380,15 @@ impl Simulation {
             let advanced = self.state.step > before;
             let (geom, mut failure) = match result {
                 Ok(g) => (g, None),
-                Err(e) => (
-                    Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
-                    Some(e),
-                ),
+                Err(e) => {
+                    let g = match self.geometry.take() {
+                        Some(g) if !advanced => g,
+                        _ => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
+                    };
+                    (g, Some(e))
+                }
             };
-            let s = self.current_sample(&geom, failure.is_none());
+            let angles = self.angles(&geom, failure.is_none());
             let at_output = self.state.step % self.numerics.output_every as u64 == 0
                 || self.state.step == self.total_steps;
             if failure.is_none() && at_output && geom.self_intersects() {
@@ -377,6 +403,7 @@ impl Simulation {
                 failure.is_some() && !at_output
             };
             if deliver_now {
+                let s = self.sample(&geom, angles);
                 match deliver(self, observer, &s) {
                     Ok(true) => {}
                     Ok(false) if failure.is_none() => {
@@ -396,6 +423,7 @@ impl Simulation {
             if let Some(reason) = failure {
                 return finish(self, Status::Failed(reason));
             }
+            self.geometry = Some(geom);
         }
         finish(self, Status::Completed)
     }

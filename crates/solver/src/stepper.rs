@@ -42,6 +42,12 @@ pub struct Stepper {
     double: Option<Mat<f64>>,
     system: Mat<f64>,
     rhs: Mat<f64>,
+    /// Per-step N × N workspace: D_s, D_s², B = D_s⁴, and T's blocks D_s diag(t_x), D_s diag(t_y).
+    ds: Mat<f64>,
+    ds2: Mat<f64>,
+    bending: Mat<f64>,
+    tension_x: Mat<f64>,
+    tension_y: Mat<f64>,
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
     buffer: MemBuffer,
@@ -74,6 +80,11 @@ impl Stepper {
             double: (lambda != 1.0).then(|| Mat::zeros(2 * n, 2 * n)),
             system: Mat::zeros(m, m),
             rhs: Mat::zeros(m, 1),
+            ds: Mat::zeros(n, n),
+            ds2: Mat::zeros(n, n),
+            bending: Mat::zeros(n, n),
+            tension_x: Mat::zeros(n, n),
+            tension_y: Mat::zeros(n, n),
             perm: vec![0; m],
             perm_inv: vec![0; m],
             buffer: MemBuffer::new(req),
@@ -111,8 +122,9 @@ impl Stepper {
     /// S·B, S·T, Div, P and the right-hand side. Cost ≈ 20N³ flops (matrix products).
     pub fn assemble_system(&mut self, star: &Geometry, hist: &[f64], vinf: &[f64], beta: f64) {
         let n = self.n;
-        let ds = membrane::arclength_derivative(star, &self.d_alpha);
-        let bending = membrane::bending_matrix(&ds);
+        membrane::arclength_derivative(star, &self.d_alpha, &mut self.ds);
+        membrane::bending_matrix(&self.ds, &mut self.ds2, &mut self.bending);
+        let (ds, bending) = (&self.ds, &self.bending);
         let mut a = self.system.as_mut();
         let s = self.single.as_ref();
         // Top-left: (κ/β) S·blockdiag(B, B), one N-column block at a time.
@@ -128,8 +140,18 @@ impl Stepper {
             );
         }
         // Top-right: −(1/β) S·T with T = [D_s diag(t_x); D_s diag(t_y)].
-        let tension_x = Mat::from_fn(n, n, |j, k| ds[(j, k)] * star.tx[k]);
-        let tension_y = Mat::from_fn(n, n, |j, k| ds[(j, k)] * star.ty[k]);
+        for k in 0..n {
+            let (tx, ty) = (star.tx[k], star.ty[k]);
+            let (cx, cy) = (
+                self.tension_x.col_as_slice_mut(k),
+                self.tension_y.col_as_slice_mut(k),
+            );
+            for (j, d) in ds.col_as_slice(k).iter().enumerate() {
+                cx[j] = d * tx;
+                cy[j] = d * ty;
+            }
+        }
+        let (tension_x, tension_y) = (&self.tension_x, &self.tension_y);
         let mut top_right = a.rb_mut().submatrix_mut(0, 2 * n, 2 * n, n);
         matmul(
             top_right.rb_mut(),
