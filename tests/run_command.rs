@@ -1,22 +1,10 @@
 //! End-to-end: the `vesphase run` command on real scene files — outputs, bad input, a run that
 //! blows up, and never overwriting a result.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-fn vesphase(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_vesphase"))
-        .args(args)
-        .output()
-        .expect("run vesphase")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("vesphase-e2e-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
+use common::{scratch, vesphase};
 
 const SHEAR: &str = r#"{
   "flow": {"kind": "shear"}, "capillary": 2, "viscosity_ratio": 1,

@@ -21,20 +21,8 @@ const POINTS: usize = 4;
 /// duration / dt.
 const TOTAL_STEPS: u64 = 30_000;
 
-fn vesphase(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_vesphase"))
-        .args(args)
-        .output()
-        .expect("run vesphase")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("vesphase-sweep-e2e-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+mod common;
+use common::{scratch, vesphase};
 
 fn write_spec(dir: &Path, text: &str) -> String {
     let p = dir.join("spec.json");
