@@ -67,7 +67,8 @@
 //!    moving average over the median cycle length, which follows a curved trend;
 //! 2. d is averaged over each whole cycle (piecewise-linear integral), which removes the
 //!    oscillation; if d does not oscillate at all (RMS about the quadratic below
-//!    `oscillation_floor`) it is averaged over 2 `min_cycles` equal blocks instead;
+//!    `oscillation_floor`, or d monotone) it is averaged over 2 `min_cycles` equal blocks
+//!    instead;
 //! 3. a least-squares line through the averages gives the drift rate and its standard error;
 //!    the label is inward / outward when |slope| > `significance` standard errors, the total
 //!    drift (slope × the span the averages cover) is at least `min_drift`, the series covers
@@ -115,8 +116,23 @@
 //! | `swing_amplitude_deg` | 10 | the value: an order above the fraction of a degree that sampling noise puts on a resolved steady θ, and the amplitude is measured over whole swing cycles so a steady angle with noise reads ≪ 10° |
 //! | `max_area_error` | 0.01 | a 1 % area change moves the reduced area ν = 4πA/L² by 1 % (0.006 at ν = 0.6): past that the run no longer models the vesicle it started as; with its correction on the solver keeps the error near 1e-14 |
 //!
-//! The defaults are the same for every flow; a [`Context`] carries its own [`Thresholds`] to
-//! change them.
+//! The defaults are the same for every flow but one ([`Thresholds::for_flow`]); a [`Context`]
+//! carries its own [`Thresholds`] to change them.
+//!
+//! **Taylor–Couette** (`min_trend_duration` 20, `long_duration` 30). The two 100-time-unit
+//! windows above are sized by the Taylor–Green orbit, along which the flow a vesicle sees
+//! changes (flow-line curvature and strain vary around a cell), so d and θ swing once per
+//! orbit and a state must be seen over two orbits. (a/r) e_θ is axisymmetric: along a circular
+//! orbit the flow in the vesicle's frame is steady, d = r changes only by migration and θ is
+//! steady once the start transient (the reorientation from the start angle,
+//! `min_dynamics_duration` = 10) is over. The windows only need to cover that transient with a
+//! margin: a trend over 20 (twice the transient) and a tank-treading state held for 30 (its
+//! last half, 15, free of the transient, while α must still wind a full turn in it). The other
+//! guards are unchanged: a 5σ slope over 8 block means, a total drift of 1 R, a later half
+//! drifting the same way (which an exponential relaxation onto a steady radius fails).
+//! Measured on the paper's Fig. 2 case (λ = 1, a = −40, start at 10 R; `tests/labels.rs`):
+//! d falls smoothly from 10 R, inward and tank-treading, both settled by t ≈ 40, long before
+//! the vesicle reaches the singular core of a/r at t ≈ 76.6.
 
 mod classifier;
 mod dynamics;

@@ -310,7 +310,10 @@ fn averages(t: &[f64], d: &[f64], th: &Thresholds) -> Option<Averages> {
     let resid = quadratic_residuals(t, d)?;
     let prim = Primitive::new(t, d);
     let rms = (resid.iter().map(|r| r * r).sum::<f64>() / resid.len() as f64).sqrt();
-    if rms < th.oscillation_floor {
+    // A monotone d has no oscillation to average out, however badly a quadratic fits it (an
+    // accelerating drift, as into the core of Taylor–Couette).
+    let monotone = d.windows(2).all(|w| w[1] <= w[0]) || d.windows(2).all(|w| w[1] >= w[0]);
+    if rms < th.oscillation_floor || monotone {
         // No oscillation worth the name: d is its own cycle average; fit block means.
         let blocks = (2 * th.min_cycles).max(4);
         let (t0, t1) = (t[0], t[t.len() - 1]);

@@ -107,12 +107,26 @@ pub struct Context {
     pub thresholds: Thresholds,
 }
 
+impl Thresholds {
+    /// The thresholds for a flow: [`Thresholds::default`], except in Taylor–Couette, where the
+    /// two windows sized by the Taylor–Green orbit are shortened (`min_trend_duration` 20,
+    /// `long_duration` 30; the crate documentation gives the reasons).
+    pub fn for_flow(flow: &FlowKind) -> Self {
+        let mut th = Self::default();
+        if matches!(flow, FlowKind::TaylorCouette) {
+            th.min_trend_duration = 20.0;
+            th.long_duration = 30.0;
+        }
+        th
+    }
+}
+
 impl Context {
-    /// The flow with the default thresholds.
+    /// The flow with its thresholds, [`Thresholds::for_flow`].
     pub fn new(flow: FlowKind) -> Self {
         Self {
+            thresholds: Thresholds::for_flow(&flow),
             flow,
-            thresholds: Thresholds::default(),
         }
     }
 
