@@ -28,6 +28,7 @@
 //! - what is measured: [`measure`]; who listens: [`observer`]; numerical knobs: [`params`];
 //!   the scene file: [`scene`].
 
+pub mod adaptive;
 pub mod correction;
 pub mod double_layer;
 pub mod flows;
@@ -50,5 +51,5 @@ pub use geometry::Geometry;
 pub use measure::Sample;
 pub use observer::{Fanout, Observer, ObserverError};
 pub use params::Numerics;
-pub use scene::{Scene, SceneError};
+pub use scene::{Preset, Resolution, Scene, SceneError};
 pub use simulation::{Outcome, Simulation, State, Status};

@@ -1,5 +1,6 @@
 //! Every numerical knob of a run, in one place, with the reason for each default.
 
+use crate::adaptive::Controller;
 use crate::scene::Scene;
 use serde::{Deserialize, Serialize};
 
@@ -8,8 +9,10 @@ use serde::{Deserialize, Serialize};
 pub struct Numerics {
     /// Membrane nodes N.
     pub points: usize,
-    /// Time step in the flow's time unit.
+    /// Time step in the flow's time unit: the fixed step, or the largest adaptive one.
     pub dt: f64,
+    /// Adaptive stepping ([`crate::adaptive`]); `None` for the fixed step `dt`.
+    pub adaptive: Option<Controller>,
     /// 1: semi-implicit Euler; 2: SBDF2 (first step by order 1).
     pub order: u8,
     /// Restore A0 and L0 after every step.
@@ -44,6 +47,10 @@ impl Numerics {
         Self {
             points: scene.resolution.points,
             dt: scene.resolution.dt,
+            adaptive: scene
+                .resolution
+                .tolerance
+                .map(|tol| Controller::new(tol, scene.duration, scene.resolution.dt)),
             order: scene.resolution.order,
             area_length_correction: scene.resolution.area_length_correction,
             redistribute: scene.resolution.redistribute,

@@ -60,33 +60,148 @@ pub struct VesicleSpec {
 }
 
 /// Discretisation of one run.
+///
+/// In a scene file either explicit — `points` and `dt` (a fixed step) or `tolerance` (an
+/// adaptive step, with `dt` its upper bound) — or a named [`Preset`] with any field
+/// overriding it: `{"preset": "balanced"}`, `{"preset": "fast", "points": 48}`. The resolved
+/// values are what is serialized (with the preset's name, for the record), so a written
+/// scene reads back to the same numerics.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "ResolutionFile")]
 pub struct Resolution {
+    /// The preset these values started from, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<Preset>,
     /// Membrane nodes N: even, at least 16.
     pub points: usize,
-    /// Time step, in the flow's time unit.
+    /// Time step, in the flow's time unit: the fixed step, or with `tolerance` the largest
+    /// step the adaptive control may take.
     pub dt: f64,
+    /// Adaptive time stepping ([`crate::adaptive`]): the area and length error a run may
+    /// accumulate over its whole duration. `None`: the fixed step `dt`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
     /// Time-stepping order: 1 (semi-implicit Euler) or 2 (SBDF2 with extrapolated geometry).
-    #[serde(default = "order_one")]
     pub order: u8,
     /// After each step, restore the initial area and length by the smallest normal
     /// displacement ([`crate::correction`]). Off by default.
-    #[serde(default)]
     pub area_length_correction: bool,
     /// After each step, move the nodes along the membrane to equal arclength
     /// ([`crate::redistribute`]); the material marker is tracked through it. On by default:
     /// without it tank-treading bunches the nodes and coarse runs blow up.
-    #[serde(default = "yes")]
     pub redistribute: bool,
 }
 
-fn yes() -> bool {
-    true
+/// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
+/// measurements of `vesphase accuracy` (README, "Speed against accuracy").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Preset {
+    /// N = 32, tolerance 1e-2, steps up to 5e-3: the cheapest setting that keeps the labels.
+    Fast,
+    /// N = 48, tolerance 1e-3, steps up to 2e-3: the sweep default.
+    Balanced,
+    /// N = 96, tolerance 1e-5, steps up to 1e-3 (the paper's driver: N = 96, Δt ≤ 1e-3).
+    Accurate,
 }
 
-fn order_one() -> u8 {
-    1
+impl Preset {
+    pub const ALL: [Preset; 3] = [Preset::Fast, Preset::Balanced, Preset::Accurate];
+
+    /// The preset's resolution. All three use SBDF2 with the area/length correction and
+    /// arclength redistribution.
+    pub fn resolution(self) -> Resolution {
+        let (points, dt, tolerance) = match self {
+            Preset::Fast => (32, 5e-3, 1e-2),
+            Preset::Balanced => (48, 2e-3, 1e-3),
+            Preset::Accurate => (96, 1e-3, 1e-5),
+        };
+        Resolution {
+            preset: Some(self),
+            points,
+            dt,
+            tolerance: Some(tolerance),
+            order: 2,
+            area_length_correction: true,
+            redistribute: true,
+        }
+    }
+
+    /// The name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Fast => "fast",
+            Preset::Balanced => "balanced",
+            Preset::Accurate => "accurate",
+        }
+    }
+}
+
+/// Largest step of an adaptive run whose scene gives a tolerance and no `dt` (time units).
+pub const DEFAULT_MAX_DT: f64 = 1e-2;
+
+/// `resolution` as written in a scene file: every field optional, resolved by
+/// [`Resolution::try_from`].
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ResolutionFile {
+    preset: Option<Preset>,
+    points: Option<usize>,
+    dt: Option<f64>,
+    tolerance: Option<f64>,
+    order: Option<u8>,
+    area_length_correction: Option<bool>,
+    redistribute: Option<bool>,
+}
+
+impl TryFrom<ResolutionFile> for Resolution {
+    type Error = String;
+
+    fn try_from(f: ResolutionFile) -> Result<Self, String> {
+        let mut r = match f.preset {
+            Some(p) => p.resolution(),
+            None => {
+                let points = f.points.ok_or(
+                    "resolution.points: required unless a preset is given (\"preset\": \"fast\" | \"balanced\" | \"accurate\")",
+                )?;
+                let dt = match (f.dt, f.tolerance) {
+                    (Some(dt), _) => dt,
+                    (None, Some(_)) => DEFAULT_MAX_DT,
+                    (None, None) => {
+                        return Err("resolution.dt: give a fixed step `dt` or an adaptive `tolerance` (or a preset)".into());
+                    }
+                };
+                Resolution {
+                    preset: None,
+                    points,
+                    dt,
+                    tolerance: None,
+                    order: 1,
+                    area_length_correction: false,
+                    redistribute: true,
+                }
+            }
+        };
+        if let Some(n) = f.points {
+            r.points = n;
+        }
+        if let Some(dt) = f.dt {
+            r.dt = dt;
+        }
+        if f.tolerance.is_some() {
+            r.tolerance = f.tolerance;
+        }
+        if let Some(o) = f.order {
+            r.order = o;
+        }
+        if let Some(c) = f.area_length_correction {
+            r.area_length_correction = c;
+        }
+        if let Some(c) = f.redistribute {
+            r.redistribute = c;
+        }
+        Ok(r)
+    }
 }
 
 /// Output cadence.
@@ -127,6 +242,9 @@ fn bad(field: &str, message: String) -> Result<(), SceneError> {
     })
 }
 
+/// Smallest reduced area the solver is tested on; below it [`Scene::warnings`] warns.
+pub const TESTED_MIN_REDUCED_AREA: f64 = 0.4;
+
 /// Upper bound on N: the dense step costs O(N³) and N = 1024 is already minutes per time unit.
 pub const MAX_POINTS: usize = 1024;
 
@@ -144,6 +262,33 @@ impl Scene {
     /// The capillary number, or 0 for flows that do not use it.
     pub fn capillary_or_zero(&self) -> f64 {
         self.capillary.unwrap_or(0.0)
+    }
+
+    /// Values inside the allowed ranges but outside the range the solver was tested on
+    /// (README, "Stability at the extremes"), one line each, naming the field.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        let nu = self.vesicle.reduced_area;
+        if nu < TESTED_MIN_REDUCED_AREA {
+            w.push(format!(
+                "vesicle.reduced_area: {nu} is below the tested range [{TESTED_MIN_REDUCED_AREA}, 1]: the elongated start shape has sharp tips that N = {} may not resolve; check the result against a finer run (vesphase accuracy)",
+                self.resolution.points
+            ));
+        }
+        if let Some(ca) = self.capillary.filter(|_| self.flow.needs_capillary()) {
+            if !(1e-2..=80.0).contains(&ca) {
+                w.push(format!(
+                    "capillary: {ca} is outside the tested range [0.01, 80]"
+                ));
+            }
+        }
+        if !(1.0..=100.0).contains(&self.viscosity_ratio) {
+            w.push(format!(
+                "viscosity_ratio: {} is outside the tested range [1, 100]",
+                self.viscosity_ratio
+            ));
+        }
+        w
     }
 
     /// Checks every value against its allowed range; the error names the first bad field.
@@ -250,6 +395,16 @@ impl Scene {
                 format!("must not exceed duration ({}), got {dt}", self.duration),
             );
         }
+        if let Some(tol) = self.resolution.tolerance {
+            if !(tol > 0.0 && tol < 1.0) {
+                return bad(
+                    "resolution.tolerance",
+                    format!(
+                        "must be in (0, 1) (relative area and length error over the run), got {tol}"
+                    ),
+                );
+            }
+        }
         if !matches!(self.resolution.order, 1 | 2) {
             return bad(
                 "resolution.order",
@@ -322,6 +477,33 @@ mod tests {
         ))
         .unwrap_err();
         assert!(err.message.contains("size"), "{err}");
+    }
+
+    #[test]
+    fn presets_resolve_and_fields_override_them() {
+        use serde_json::json;
+        let s = with("/resolution", json!({"preset": "balanced"})).unwrap();
+        assert_eq!(s.resolution, Preset::Balanced.resolution());
+        assert_eq!(s.resolution.points, 48);
+        let s = with("/resolution", json!({"preset": "fast", "points": 64})).unwrap();
+        assert_eq!(s.resolution.points, 64);
+        assert_eq!(s.resolution.tolerance, Preset::Fast.resolution().tolerance);
+        // The written form reads back to the same numerics.
+        let text = serde_json::to_string(&s).unwrap();
+        assert_eq!(Scene::from_json(&text).unwrap(), s);
+        // A tolerance without a dt: the default largest step.
+        let s = with("/resolution", json!({"points": 32, "tolerance": 1e-3})).unwrap();
+        assert_eq!(s.resolution.dt, DEFAULT_MAX_DT);
+        for (value, needle) in [
+            (json!({"dt": 1e-3}), "resolution.points"),
+            (json!({"points": 32}), "resolution.dt"),
+            (json!({"preset": "quick"}), "quick"),
+        ] {
+            let err = with("/resolution", value.clone()).unwrap_err();
+            assert!(err.message.contains(needle), "{value}: {err}");
+        }
+        let err = with("/resolution", json!({"points": 32, "tolerance": 2.0})).unwrap_err();
+        assert_eq!(err.field, "resolution.tolerance");
     }
 
     #[test]

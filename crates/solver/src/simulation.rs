@@ -4,6 +4,7 @@
 //! ([`crate::stepper`]) → new nodes → checks (finite, area and length errors) → measures
 //! ([`crate::measure`]) → every `output.every` steps a sample to the observer.
 
+use crate::adaptive::Controller;
 use crate::correction;
 use crate::flows::Flow;
 use crate::geometry::Geometry;
@@ -51,6 +52,27 @@ pub struct State {
     /// Step of the last redistribution.
     #[serde(default)]
     pub last_redistribution: u64,
+    /// Size of the last accepted step (time units); 0 before the first.
+    #[serde(default)]
+    pub last_dt: f64,
+    /// Adaptive stepping: the size of the next step to try (time units); 0 before the first.
+    #[serde(default)]
+    pub next_dt: f64,
+    /// Adaptive stepping: attempted steps rejected for exceeding the tolerance.
+    #[serde(default)]
+    pub rejected_steps: u64,
+    /// Adaptive stepping: the relative area/length change per time unit that does not fall
+    /// with Δt (the spatial discretisation's; see [`crate::adaptive`]), as last fitted; 0
+    /// where none showed.
+    #[serde(default)]
+    pub spatial_error_rate: f64,
+    /// Adaptive stepping: steps taken above the tolerance because a retry at a smaller Δt
+    /// did not reduce the error (see [`Simulation::step`]).
+    #[serde(default)]
+    pub uncontrolled_steps: u64,
+    /// Adaptive stepping: consecutive steps taken at the smallest step size.
+    #[serde(default)]
+    pub steps_at_min_dt: u64,
 }
 
 /// How a run ended.
@@ -146,6 +168,12 @@ impl Simulation {
                 corrections_refused: 0,
                 redistributions: 0,
                 last_redistribution: 0,
+                last_dt: 0.0,
+                next_dt: 0.0,
+                rejected_steps: 0,
+                spatial_error_rate: 0.0,
+                uncontrolled_steps: 0,
+                steps_at_min_dt: 0,
             }
         });
         let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
@@ -180,9 +208,35 @@ impl Simulation {
         &self.state
     }
 
-    /// Steps the scene's duration takes: ⌈duration/Δt⌉.
+    /// Steps the scene's duration takes at the fixed step: ⌈duration/Δt⌉ (with adaptive
+    /// stepping, the count at the largest step: a lower bound).
     pub fn total_steps(&self) -> u64 {
         self.total_steps
+    }
+
+    /// Whether the run has reached the scene's duration.
+    pub fn finished(&self) -> bool {
+        match self.numerics.adaptive {
+            None => self.state.step >= self.total_steps,
+            // The last adaptive step is cut to end exactly at the duration.
+            Some(_) => self.state.t >= self.scene.duration,
+        }
+    }
+
+    /// The size of the next step (time units): the fixed step, or the controller's, cut to end
+    /// exactly at the duration.
+    fn next_dt(&self) -> f64 {
+        match &self.numerics.adaptive {
+            None => self.numerics.dt,
+            Some(c) => {
+                let dt = if self.state.next_dt > 0.0 {
+                    self.state.next_dt
+                } else {
+                    c.initial_dt()
+                };
+                dt.min(self.scene.duration - self.state.t)
+            }
+        }
     }
 
     /// Whether the model contains a double-layer operator (only for λ ≠ 1).
@@ -211,10 +265,15 @@ impl Simulation {
 
     /// The sample observers receive, from the geometry and its angles.
     fn sample(&self, geom: &Geometry, angles: Angles) -> Sample {
+        let dt = if self.state.last_dt > 0.0 {
+            self.state.last_dt
+        } else {
+            self.next_dt()
+        };
         measure::sample(
             self.state.step,
             self.state.t,
-            self.numerics.dt,
+            dt,
             geom,
             angles,
             &self.flow,
@@ -224,55 +283,141 @@ impl Simulation {
         )
     }
 
-    /// Takes one time step. Returns the new geometry, or the reason the run failed.
-    /// Cost: one assembly and one dense LU of size 3N (see [`Stepper`]).
+    /// Takes one time step (with adaptive stepping: one accepted step, after as many rejected
+    /// attempts as the tolerance needs). Returns the new geometry, or the reason the run
+    /// failed. Cost per attempt: one assembly and one dense LU of size 3N (see [`Stepper`]).
     pub fn step(&mut self) -> Result<Geometry, String> {
         let n = self.numerics.points;
-        let dt = self.numerics.dt * self.flow.time_unit();
-        let second = self.numerics.order == 2 && self.state.previous.is_some();
-        let (star, hist, beta) = if second {
-            let (px, py) = self.state.previous.as_ref().unwrap();
-            let sx: Vec<f64> = (0..n).map(|j| 2.0 * self.state.x[j] - px[j]).collect();
-            let sy: Vec<f64> = (0..n).map(|j| 2.0 * self.state.y[j] - py[j]).collect();
-            let hist: Vec<f64> = (0..n)
-                .map(|j| (4.0 * self.state.x[j] - px[j]) / 3.0)
-                .chain((0..n).map(|j| (4.0 * self.state.y[j] - py[j]) / 3.0))
-                .collect();
-            (
-                Geometry::new(&sx, &sy, self.stepper.spectral()),
-                hist,
-                1.5 / dt,
-            )
-        } else {
-            let hist: Vec<f64> = self.state.x.iter().chain(&self.state.y).copied().collect();
-            let star = match self.geometry.take() {
-                Some(g) => g,
-                None => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
+        // The last rejected attempt of this step (Δt, error, order), for the spatial fit.
+        let mut rejected: Option<(f64, f64, u8)> = None;
+        let (sol, dt) = loop {
+            let dt = self.next_dt();
+            let second = self.numerics.order == 2 && self.state.previous.is_some();
+            let star_owned;
+            let (star, hist, beta) = if second {
+                let (px, py) = self.state.previous.as_ref().unwrap();
+                // Variable-step SBDF2 with ω = Δt_n/Δt_{n−1}:
+                // ((1+2ω)/(1+ω)) X^{n+1} − (1+ω) X^n + (ω²/(1+ω)) X^{n−1} = Δt_n F(X*),
+                // X* = (1+ω) X^n − ω X^{n−1}. ω = 1 is the constant-step scheme.
+                let omega = if self.state.last_dt > 0.0 {
+                    dt / self.state.last_dt
+                } else {
+                    1.0
+                };
+                let (star, hist, a0) = if omega == 1.0 {
+                    let sx: Vec<f64> = (0..n).map(|j| 2.0 * self.state.x[j] - px[j]).collect();
+                    let sy: Vec<f64> = (0..n).map(|j| 2.0 * self.state.y[j] - py[j]).collect();
+                    let hist: Vec<f64> = (0..n)
+                        .map(|j| (4.0 * self.state.x[j] - px[j]) / 3.0)
+                        .chain((0..n).map(|j| (4.0 * self.state.y[j] - py[j]) / 3.0))
+                        .collect();
+                    ((sx, sy), hist, 1.5)
+                } else {
+                    let a0 = (1.0 + 2.0 * omega) / (1.0 + omega);
+                    let (c1, c2) = ((1.0 + omega) / a0, omega * omega / (1.0 + omega) / a0);
+                    let sx: Vec<f64> = (0..n)
+                        .map(|j| (1.0 + omega) * self.state.x[j] - omega * px[j])
+                        .collect();
+                    let sy: Vec<f64> = (0..n)
+                        .map(|j| (1.0 + omega) * self.state.y[j] - omega * py[j])
+                        .collect();
+                    let hist: Vec<f64> = (0..n)
+                        .map(|j| c1 * self.state.x[j] - c2 * px[j])
+                        .chain((0..n).map(|j| c1 * self.state.y[j] - c2 * py[j]))
+                        .collect();
+                    ((sx, sy), hist, a0)
+                };
+                star_owned = Geometry::new(&star.0, &star.1, self.stepper.spectral());
+                (&star_owned, hist, a0 / (dt * self.flow.time_unit()))
+            } else {
+                let hist: Vec<f64> = self.state.x.iter().chain(&self.state.y).copied().collect();
+                if self.geometry.is_none() {
+                    self.geometry = Some(Geometry::new(
+                        &self.state.x,
+                        &self.state.y,
+                        self.stepper.spectral(),
+                    ));
+                }
+                // The geometry of the current nodes stays cached: a retry or a failure
+                // reuses it.
+                let star = self.geometry.as_ref().unwrap();
+                (star, hist, 1.0 / (dt * self.flow.time_unit()))
             };
-            (star, hist, 1.0 / dt)
+            let mut vinf = vec![0.0; 2 * n];
+            for j in 0..n {
+                let (vx, vy) = self.flow.velocity(star.x[j], star.y[j]);
+                vinf[j] = vx;
+                vinf[n + j] = vy;
+            }
+            let sol = self.stepper.solve(star, &hist, &vinf, beta);
+            if !sol
+                .position
+                .iter()
+                .chain(&sol.tension)
+                .all(|v| v.is_finite())
+            {
+                return Err(format!(
+                    "non-finite solution at step {}",
+                    self.state.step + 1
+                ));
+            }
+            let Some(controller) = self.numerics.adaptive else {
+                break (sol, dt);
+            };
+            // The step's error: its change of area and length, before any correction.
+            // The cached geometry, where there is one, is that of the current nodes.
+            let (a_now, l_now) = match self.geometry.as_ref() {
+                Some(g) => (g.area(), g.length()),
+                None => {
+                    let g = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
+                    (g.area(), g.length())
+                }
+            };
+            let raw = Geometry::new(
+                &sol.position[..n],
+                &sol.position[n..],
+                self.stepper.spectral(),
+            );
+            let error = ((raw.area() - a_now).abs() / self.state.area0)
+                .max((raw.length() - l_now).abs() / self.state.length0);
+            let order = if second { 2 } else { 1 };
+            if let Some((dt1, e1, o1)) = rejected.filter(|r| r.2 == order) {
+                if let Some(a) = Controller::spatial_rate(dt1, e1, dt, error, o1) {
+                    self.state.spatial_error_rate = a;
+                }
+            }
+            let decision = controller.judge(dt, order, error, self.state.spatial_error_rate);
+            self.state.next_dt = decision.next_dt;
+            if decision.accept {
+                self.state.steps_at_min_dt = 0;
+                break (sol, dt);
+            }
+            // An error that fell by less than the step did is no truncation error (that falls
+            // at least as Δt²): the stiffest bending modes relaxing fully within any step, at
+            // the start or after a redistribution. No smaller step removes it: take this one.
+            if let Some((dt1, e1, _)) = rejected.filter(|r| r.2 == order) {
+                if error >= e1 * (dt / dt1) {
+                    self.state.uncontrolled_steps += 1;
+                    break (sol, dt);
+                }
+            }
+            if decision.give_up {
+                // At the smallest step: take it (a stiff start can need a few), but a run
+                // held there is stalled, not resolved.
+                self.state.uncontrolled_steps += 1;
+                self.state.steps_at_min_dt += 1;
+                if self.state.steps_at_min_dt > MAX_STEPS_AT_MIN_DT {
+                    return Err(format!(
+                        "adaptive step: tolerance {:e} not reachable at N = {n}: {MAX_STEPS_AT_MIN_DT} steps in a row at the smallest step {dt:.2e} still changed area/length by {error:.2e}; raise resolution.tolerance or resolution.points",
+                        controller.tolerance
+                    ));
+                }
+                break (sol, dt);
+            }
+            self.state.rejected_steps += 1;
+            rejected = Some((dt, error, order));
         };
-        let mut vinf = vec![0.0; 2 * n];
-        for j in 0..n {
-            let (vx, vy) = self.flow.velocity(star.x[j], star.y[j]);
-            vinf[j] = vx;
-            vinf[n + j] = vy;
-        }
-        let sol = self.stepper.solve(&star, &hist, &vinf, beta);
-        if !second {
-            // Still the geometry of the current nodes, should this step fail.
-            self.geometry = Some(star);
-        }
-        if !sol
-            .position
-            .iter()
-            .chain(&sol.tension)
-            .all(|v| v.is_finite())
-        {
-            return Err(format!(
-                "non-finite solution at step {}",
-                self.state.step + 1
-            ));
-        }
+
         let (mut nx, mut ny) = (sol.position[..n].to_vec(), sol.position[n..].to_vec());
         if self.numerics.area_length_correction {
             let (a0, l0) = (self.state.area0, self.state.length0);
@@ -314,7 +459,14 @@ impl Simulation {
         }
         self.state.tension = tension;
         self.state.step += 1;
-        self.state.t = self.state.step as f64 * self.numerics.dt;
+        self.state.last_dt = dt;
+        self.state.t = match self.numerics.adaptive {
+            // t = step·Δt, not a running sum, so a fixed-step run's clock does not drift.
+            None => self.state.step as f64 * self.numerics.dt,
+            // The last step was cut to land on the duration: land there exactly.
+            Some(_) if dt == self.scene.duration - (self.state.t) => self.scene.duration,
+            Some(_) => self.state.t + dt,
+        };
         let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
         let area_error = (geom.area() - self.state.area0).abs() / self.state.area0;
         let length_error = (geom.length() - self.state.length0).abs() / self.state.length0;
@@ -372,7 +524,7 @@ impl Simulation {
                 Err(e) => return finish(self, Status::Failed(e)),
             }
         }
-        while self.state.step < self.total_steps {
+        while !self.finished() {
             let before = self.state.step;
             let result = self.step();
             // A non-finite solution leaves the state at the previous step, whose sample may
@@ -389,8 +541,8 @@ impl Simulation {
                 }
             };
             let angles = self.angles(&geom, failure.is_none());
-            let at_output = self.state.step % self.numerics.output_every as u64 == 0
-                || self.state.step == self.total_steps;
+            let at_output =
+                self.state.step % self.numerics.output_every as u64 == 0 || self.finished();
             if failure.is_none() && at_output && geom.self_intersects() {
                 failure = Some(format!(
                     "membrane self-intersects at t = {:.4}",
@@ -428,6 +580,10 @@ impl Simulation {
         finish(self, Status::Completed)
     }
 }
+
+/// Consecutive steps at the controller's smallest step after which an adaptive run fails as
+/// stalled: 1000 steps of 10⁻⁴ of the largest are a tenth of one largest step.
+const MAX_STEPS_AT_MIN_DT: u64 = 1000;
 
 /// Largest over smallest distance between neighbouring nodes.
 fn spacing_ratio(x: &[f64], y: &[f64]) -> f64 {

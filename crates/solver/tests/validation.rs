@@ -248,3 +248,74 @@ fn shear_tank_treading_angle_is_resolution_independent() {
         "{wind_c} vs {wind_f}"
     );
 }
+
+/// Steps, rejected steps and the final max(area error, length error) of a run.
+fn error_and_steps(json: &str) -> (u64, u64, f64) {
+    let s = scene(json);
+    let (rows, state) = run(&s);
+    let last = rows.last().unwrap();
+    assert!((last.t - s.duration).abs() < 1e-12, "ended at {}", last.t);
+    (
+        state.step,
+        state.rejected_steps,
+        last.area_error.max(last.length_error),
+    )
+}
+
+#[test]
+fn adaptive_stepping_meets_its_tolerance_with_fewer_steps_than_a_fixed_step() {
+    // Relaxation of a ν = 0.6 ellipse (3 time units, N = 64) and tank-treading in shear
+    // (Ca = 2, 30 time units, N = 48); SBDF2 without the area/length correction, so the
+    // errors are the scheme's own.
+    let relax = |res: &str| {
+        format!(
+            r#"{{"flow": {{"kind": "quiescent"}}, "vesicle": {{"reduced_area": 0.6, "center": [0, 0], "angle_deg": 30}},
+                "duration": 3, "resolution": {{"points": 64, "order": 2, {res}}}, "output": {{"every": 10}}}}"#
+        )
+    };
+    let shear = |res: &str| {
+        format!(
+            r#"{{"flow": {{"kind": "shear"}}, "capillary": 2, "vesicle": {{"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45}},
+                "duration": 30, "resolution": {{"points": 48, "order": 2, {res}}}, "output": {{"every": 10}}}}"#
+        )
+    };
+    let cases = [
+        (
+            "relaxation",
+            relax(r#""tolerance": 1e-4, "dt": 0.05"#),
+            relax(r#""dt": 1e-3"#),
+            1e-4,
+        ),
+        (
+            "shear",
+            shear(r#""tolerance": 1e-5, "dt": 0.05"#),
+            shear(r#""dt": 1e-3"#),
+            1e-5,
+        ),
+    ];
+    for (name, adaptive, fixed, tol) in cases {
+        let (steps_a, rejected, err_a) = error_and_steps(&adaptive);
+        let (steps_f, _, err_f) = error_and_steps(&fixed);
+        eprintln!(
+            "{name}: tolerance {tol:e}: {steps_a} steps ({rejected} rejected), error {err_a:.2e}; \
+             fixed Δt = 1e-3: {steps_f} steps, error {err_f:.2e}"
+        );
+        // Measured: relaxation 128 steps (7 rejected), 2.4e-5 against 3000 steps, 7.0e-5;
+        // shear 2156 steps (11 rejected), 1.23e-5 against 30000 steps, 2.8e-5. "Within a small
+        // factor": each step is held to its share of the tolerance, and the steps the
+        // controller cannot control (round-off floor, stiff start; see `adaptive`) add a little.
+        assert!(
+            err_a <= 2.0 * tol,
+            "{name}: error {err_a:e} above twice the tolerance {tol:e}"
+        );
+        assert!(
+            err_a > 1e-3 * tol,
+            "{name}: error {err_a:e}: the step is far too small"
+        );
+        assert!(err_a <= err_f, "{name}: less accurate than the fixed step");
+        assert!(
+            5 * steps_a < steps_f,
+            "{name}: {steps_a} adaptive steps, {steps_f} fixed"
+        );
+    }
+}
