@@ -154,7 +154,8 @@ fn unknown_claim() -> Claim {
     }
 }
 
-fn file_age(path: &Path) -> Option<f64> {
+/// Seconds since `path` was last modified.
+pub fn file_age(path: &Path) -> Option<f64> {
     let modified = std::fs::metadata(path).ok()?.modified().ok()?;
     Some(
         SystemTime::now()

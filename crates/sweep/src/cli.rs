@@ -1,11 +1,11 @@
-//! The `vesphase` command line: `run`, `sweep`, `plot`, `classify`.
+//! The `vesphase` command line: `run`, `sweep`, `plot`, `classify`, `status`, `accuracy`.
 
 use crate::run::{
     CliError, PointSummary, RunOptions, classifier_context, execute, install_interrupt_handler,
     load_scene, prepare_output_dir,
 };
 use crate::sweep::{SweepArgs, run_sweep};
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
 /// vesphase: a 2D vesicle in Taylor–Green, shear and Taylor–Couette Stokes flows.
@@ -54,6 +54,16 @@ enum Command {
         /// A run directory (holding scene.json or summary.json, and trajectory.csv).
         dir: PathBuf,
     },
+    /// Show where a sweep stands: points done, running (claiming host, claim age; stale claims
+    /// flagged), failed and pending (reads the results folder only).
+    Status {
+        /// The sweep's results folder, e.g. results/tg-phase-quick, or the --results folder.
+        dir: PathBuf,
+    },
+    /// Measure speed against accuracy: run a scene on a ladder of resolutions (the presets,
+    /// and N × tolerance × aids on/off) against the finest, and write accuracy.csv,
+    /// accuracy.json and accuracy.svg into --out.
+    Accuracy(AccuracyArgs),
 }
 
 /// Parses the arguments and runs the command; returns the process exit code.
@@ -77,6 +87,9 @@ fn dispatch(cli: Cli) -> Result<(), CliError> {
             no_early_stop,
         } => {
             let scene = load_scene(&scene)?;
+            for w in scene.warnings() {
+                eprintln!("warning: {w}");
+            }
             prepare_output_dir(&out, force)?;
             let mut progress = crate::progress::RunProgress::new(scene.duration);
             let result = execute(
@@ -169,5 +182,116 @@ fn dispatch(cli: Cli) -> Result<(), CliError> {
             );
             Ok(())
         }
+        Command::Status { dir } => crate::status::print_status(&dir),
+        Command::Accuracy(args) => accuracy(args),
     }
+}
+
+/// `vesphase accuracy` arguments.
+#[derive(Args)]
+struct AccuracyArgs {
+    /// Scene file (JSON); its resolution is replaced by each rung's.
+    scene: PathBuf,
+    /// Output directory.
+    #[arg(long)]
+    out: PathBuf,
+    /// Node counts of the ladder.
+    #[arg(long, value_delimiter = ',', default_values_t = [16, 32, 64])]
+    points: Vec<usize>,
+    /// Adaptive tolerances of the ladder.
+    #[arg(long, value_delimiter = ',', default_values_t = [1e-2, 1e-3, 1e-4])]
+    tolerances: Vec<f64>,
+    /// Largest time step of the ladder's rungs (time units); presets keep their own.
+    #[arg(long, default_value_t = 5e-3)]
+    max_dt: f64,
+    /// Simulated time instead of the scene's duration.
+    #[arg(long)]
+    duration: Option<f64>,
+    /// The reference rung (default: the `accurate` preset).
+    #[arg(long, default_value = "accurate")]
+    reference: String,
+    /// Rungs run at once (one core each); default 1, so wall times are one core's alone.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Overwrite an earlier accuracy.csv in --out.
+    #[arg(long)]
+    force: bool,
+}
+
+fn accuracy(a: AccuracyArgs) -> Result<(), CliError> {
+    use crate::accuracy::{ladder, run_ladder, write_outputs};
+    let mut scene = load_scene(&a.scene)?;
+    for w in scene.warnings() {
+        eprintln!("warning: {w}");
+    }
+    if let Some(d) = a.duration {
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(CliError::input(format!("--duration: must be > 0, got {d}")));
+        }
+        scene.duration = d;
+    }
+    if a.jobs == 0 {
+        return Err(CliError::input("--jobs: must be >= 1, got 0"));
+    }
+    if !(a.max_dt > 0.0 && a.max_dt <= scene.duration) {
+        return Err(CliError::input(format!(
+            "--max-dt: must be in (0, duration = {}], got {}",
+            scene.duration, a.max_dt
+        )));
+    }
+    let rungs = ladder(&a.points, &a.tolerances, a.max_dt);
+    // Every rung must be a valid scene: check them all before simulating any.
+    for r in &rungs {
+        let mut s = scene.clone();
+        s.resolution = r.resolution.clone();
+        s.validate()
+            .map_err(|e| CliError::input(format!("rung {}: {e}", r.name)))?;
+    }
+    if !rungs.iter().any(|r| r.name == a.reference) {
+        let names: Vec<&str> = rungs.iter().map(|r| r.name.as_str()).collect();
+        return Err(CliError::input(format!(
+            "--reference: no rung named {:?}; rungs: {}",
+            a.reference,
+            names.join(", ")
+        )));
+    }
+    if a.out.join("accuracy.csv").exists() && !a.force {
+        return Err(CliError::input(format!(
+            "{}: already holds accuracy.csv; pass --force to overwrite it",
+            a.out.display()
+        )));
+    }
+    eprintln!(
+        "accuracy: {} rungs of {} ({} time units), {} at a time",
+        rungs.len(),
+        a.scene.display(),
+        scene.duration,
+        a.jobs
+    );
+    let report = |r: &crate::accuracy::RungResult| {
+        eprintln!(
+            "  {:<22} {:>9} steps {:>8.2} s  {}  {} / {}",
+            r.name, r.steps, r.wall_seconds, r.status, r.migration, r.dynamics
+        )
+    };
+    let results = run_ladder(&scene, &rungs, a.jobs, &report).map_err(CliError::failed)?;
+    let reference = results
+        .iter()
+        .find(|r| r.name == a.reference)
+        .expect("the reference rung was checked to exist")
+        .clone();
+    let title = format!(
+        "{}: speed against accuracy",
+        a.scene
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    );
+    write_outputs(&a.out, &results, &reference, &title)
+        .map_err(|e| CliError::failed(format!("{}: {e}", a.out.display())))?;
+    eprintln!(
+        "wrote {}/accuracy.csv, accuracy.json, accuracy.svg",
+        a.out.display()
+    );
+    Ok(())
 }

@@ -9,6 +9,8 @@
 //! state and feed the classifier; the sweep collects per-point summaries into `summary.csv`; the
 //! figure is drawn from `summary.csv` alone.
 
+pub mod accuracy;
+pub mod accuracy_plot;
 pub mod checkpoint;
 pub mod claims;
 pub mod cli;
@@ -18,5 +20,6 @@ pub mod plot;
 pub mod progress;
 pub mod run;
 pub mod spec;
+pub mod status;
 pub mod sweep;
 pub mod table;

@@ -54,6 +54,18 @@ pub struct PointSummary {
     /// Steps after which the nodes were redistributed to equal arclength.
     #[serde(default)]
     pub redistributions: u64,
+    /// Adaptive stepping: attempted steps rejected for exceeding the tolerance (0 at a fixed
+    /// step).
+    #[serde(default)]
+    pub rejected_steps: u64,
+    /// Adaptive stepping: area/length change per time unit that no Δt removes (the spatial
+    /// discretisation's), as last fitted; 0 where none showed.
+    #[serde(default)]
+    pub spatial_error_rate: f64,
+    /// Adaptive stepping: steps taken above the tolerance because a smaller Δt did not reduce
+    /// their error.
+    #[serde(default)]
+    pub uncontrolled_steps: u64,
     /// Whether the double-layer operator was part of the model (λ ≠ 1).
     pub double_layer: bool,
     /// Which tension `mean_tension` in trajectory.csv holds.
@@ -323,6 +335,9 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
         max_length_error: state.max_length_error,
         corrections_refused: state.corrections_refused,
         redistributions: state.redistributions,
+        rejected_steps: state.rejected_steps,
+        spatial_error_rate: state.spatial_error_rate,
+        uncontrolled_steps: state.uncontrolled_steps,
         double_layer: sim.has_double_layer(),
         tension_convention:
             "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2"
