@@ -17,15 +17,17 @@
 //! `max_shrink` times the last (a noisy e must not swing Δt by orders of magnitude), and never
 //! above the scene's `dt`.
 //!
-//! **The spatial part.** The measured change is not all time-stepping error: a discrete
-//! velocity whose flux ∮u·n ds is not exactly zero (the spatial error of an under-resolved N,
-//! or of the stiff bending forces at small Ca) changes the area at a rate a per time unit, so
-//! e ≈ a Δt + b Δt^{p+1}, and no Δt brings a Δt below ε Δt / T when a > ε / T. When a retry
-//! at a smaller step shows this (its error fell by less than the truncation law predicts),
-//! a and b are fitted through the two attempts ([`spatial_rate`]) and from then on only the
-//! part that Δt controls, e − a Δt, is held to the tolerance; a is reported (the run's
-//! `spatial_error_rate`) — with the area/length correction on it is removed after every step,
-//! without it it accumulates, and the answer is a finer N, not a smaller Δt.
+//! **Errors no Δt controls.** The measured change is not all time-stepping error. When a step
+//! is rejected and retried at a smaller Δt, the two attempts give the error's observed order
+//! q = ln(e₁/e₂)/ln(Δt₁/Δt₂) ([`observed_order`]); a truncation error's local part falls at
+//! least as Δt² (q ≥ 2), so a retry with q < 1 shows an error the step size does not control:
+//! the stiffest bending modes relaxing fully within any step (q ≈ 0: the start ellipse at small
+//! Ca), or a rate set by the spatial discretisation (q ≈ 1: a discrete velocity whose flux
+//! ∮u·n ds is not zero, at an under-resolved N). The retry is taken and the next step goes back
+//! to the size that was rejected (the smaller one did not help); the rate e₂/Δt₂ of the second
+//! kind is reported (`spatial_error_rate`): with the area/length correction on it is removed
+//! after every step, without it it accumulates, and the answer is a finer N, not a smaller Δt.
+//! A run that still ends up at the smallest step for 1000 steps in a row fails and says so.
 
 use serde::{Deserialize, Serialize};
 
@@ -36,6 +38,21 @@ use serde::{Deserialize, Serialize};
 /// Ca = 10⁻², ν = 0.95, N = 48: 3.5·10⁻¹¹ at Δt = 2·10⁻⁷), which no step size controls. A run
 /// of 10⁵ steps all at this floor gathers at most 10⁻⁵, the finest preset's tolerance.
 pub const ERROR_FLOOR: f64 = 1e-10;
+
+/// Below this observed order a retry's error is not one the step size controls.
+pub const CONTROLLED_ORDER: f64 = 1.0;
+
+/// q = ln(e₁/e₂)/ln(Δt₁/Δt₂) for two attempts of one step (Δt₂ < Δt₁); `None` if an error
+/// is zero. Cost O(1).
+pub fn observed_order(dt1: f64, e1: f64, dt2: f64, e2: f64) -> Option<f64> {
+    (e1 > 0.0 && e2 > 0.0 && dt1 > dt2).then(|| (e1 / e2).ln() / (dt1 / dt2).ln())
+}
+
+/// Whether a retry (`dt2`, `e2`) of a rejected attempt (`dt1`, `e1`) shows an error the step
+/// size does not control (observed order below [`CONTROLLED_ORDER`]).
+pub fn uncontrolled(dt1: f64, e1: f64, dt2: f64, e2: f64) -> bool {
+    observed_order(dt1, e1, dt2, e2).is_some_and(|q| q < CONTROLLED_ORDER)
+}
 
 /// The step-size controller's constants.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -91,11 +108,10 @@ impl Controller {
     }
 
     /// Judges a step of size `dt` and order `order` (1 or 2) that changed area and length by
-    /// the relative amount `error`, of which `spatial_rate · dt` is the spatial part (0 if not
-    /// known). Cost O(1).
-    pub fn judge(&self, dt: f64, order: u8, error: f64, spatial_rate: f64) -> Decision {
+    /// the relative amount `error`. Cost O(1).
+    pub fn judge(&self, dt: f64, order: u8, error: f64) -> Decision {
         let allowed = (self.tolerance * dt / self.duration).max(ERROR_FLOOR);
-        let ratio = (error - spatial_rate * dt).max(0.0) / allowed;
+        let ratio = error / allowed;
         let p = f64::from(order.max(1));
         // r = 0 (an exact step) grows by the most allowed.
         let optimal = if ratio > 0.0 {
@@ -119,22 +135,6 @@ impl Controller {
         }
     }
 
-    /// The spatial error rate a (per time unit) from two attempts of the same step, at `dt1`
-    /// with error `e1` and at `dt2 < dt1` with `e2`, when they show one: e/Δt = a + b Δt^p
-    /// through both points gives a > 0 only if the error fell by less than the truncation
-    /// law Δt^{p+1} alone predicts. `None` otherwise. Cost O(1).
-    pub fn spatial_rate(dt1: f64, e1: f64, dt2: f64, e2: f64, order: u8) -> Option<f64> {
-        let p = i32::from(order.max(1));
-        let (y1, y2) = (e1 / dt1, e2 / dt2);
-        let (x1, x2) = (dt1.powi(p), dt2.powi(p));
-        if !(x1 > x2) {
-            return None;
-        }
-        let b = (y1 - y2) / (x1 - x2);
-        let a = y1 - b * x1;
-        (a > 0.0 && a.is_finite()).then_some(a.min(y2))
-    }
-
     /// The first step: a tenth of the largest, so that the first order-1 step of an SBDF2 run
     /// (whose error is an order larger) rarely needs a retry.
     pub fn initial_dt(&self) -> f64 {
@@ -151,62 +151,56 @@ mod tests {
         let c = Controller::new(1e-3, 10.0, 1.0);
         // Allowed per step at dt = 0.01: 1e-6. An error of 1e-6/8 at order 2: r = 1/8,
         // optimal factor 0.9 · 8^{1/2} = 2.55, clamped to 1.5.
-        let d = c.judge(0.01, 2, 1e-6 / 8.0, 0.0);
+        let d = c.judge(0.01, 2, 1e-6 / 8.0);
         assert!(d.accept);
         assert!((d.ratio - 0.125).abs() < 1e-12);
         assert!((d.next_dt - 0.015).abs() < 1e-15);
         // r = 0.81 at order 2: factor 0.9/0.9 = 1.
-        let d = c.judge(0.01, 2, 0.81e-6, 0.0);
+        let d = c.judge(0.01, 2, 0.81e-6);
         assert!(d.accept);
         assert!((d.next_dt - 0.01).abs() < 1e-15, "{}", d.next_dt);
         // Order 1, r = 0.5: factor 0.9 · 2 = 1.8, clamped to 1.5.
-        assert!((c.judge(0.01, 1, 0.5e-6, 0.0).next_dt - 0.015).abs() < 1e-15);
+        assert!((c.judge(0.01, 1, 0.5e-6).next_dt - 0.015).abs() < 1e-15);
     }
 
     #[test]
     fn rejects_above_tolerance_and_shrinks() {
         let c = Controller::new(1e-3, 10.0, 1.0);
         // r = 4 at order 2: factor 0.9/2 = 0.45.
-        let d = c.judge(0.01, 2, 4e-6, 0.0);
+        let d = c.judge(0.01, 2, 4e-6);
         assert!(!d.accept);
         assert!((d.next_dt - 0.0045).abs() < 1e-15, "{}", d.next_dt);
         // r = 1e6: the shrink bound.
-        let d = c.judge(0.01, 2, 1.0, 0.0);
+        let d = c.judge(0.01, 2, 1.0);
         assert!(!d.accept);
         assert!((d.next_dt - 0.002).abs() < 1e-15);
         // Just above 1: retried at no more than the safety factor.
-        let d = c.judge(0.01, 2, 1.01e-6, 0.0);
+        let d = c.judge(0.01, 2, 1.01e-6);
         assert!(!d.accept);
         assert!(d.next_dt <= 0.009 + 1e-15);
     }
 
     #[test]
-    fn the_spatial_part_is_fitted_and_left_out_of_the_budget() {
-        // e = a Δt + b Δt³ (order 2) with a = 1e-4, b = 10.
-        let e = |dt: f64| 1e-4 * dt + 10.0 * dt.powi(3);
-        let a = Controller::spatial_rate(0.01, e(0.01), 0.004, e(0.004), 2).unwrap();
-        assert!((a - 1e-4).abs() < 1e-12, "{a}");
-        // A pure truncation error shows no spatial part.
+    fn retries_tell_controlled_from_uncontrolled_errors() {
+        // Truncation of an order-2 step: e ∝ Δt³, q = 3; of an order-1 step, q = 2.
         let t = |dt: f64| 10.0 * dt.powi(3);
-        assert_eq!(
-            Controller::spatial_rate(0.01, t(0.01), 0.004, t(0.004), 2),
-            None
-        );
-        // With a known, only b Δt³ counts: at Δt = 0.001 it is 1e-8, allowed 1e-7 (ε = 1e-3,
-        // T = 10): accepted, where the whole error (1.1e-7) would have been rejected.
-        let c = Controller::new(1e-3, 10.0, 1.0);
-        assert!(!c.judge(0.001, 2, e(0.001), 0.0).accept);
-        assert!(c.judge(0.001, 2, e(0.001), 1e-4).accept);
+        assert!((observed_order(0.01, t(0.01), 0.004, t(0.004)).unwrap() - 3.0).abs() < 1e-12);
+        assert!(!uncontrolled(0.01, t(0.01), 0.004, t(0.004)));
+        assert!(!uncontrolled(0.01, 1e-4, 0.005, 2.5e-5));
+        // Constant (q = 0) and proportional to Δt with a little truncation (q < 1).
+        assert!(uncontrolled(0.01, 3e-10, 0.004, 3e-10));
+        assert!(uncontrolled(0.01, 1.1e-6, 0.004, 4.5e-7));
+        assert_eq!(observed_order(0.01, 0.0, 0.004, 1e-9), None);
     }
 
     #[test]
     fn bounded_by_the_largest_and_smallest_step() {
         let c = Controller::new(1e-3, 10.0, 0.01);
-        assert_eq!(c.judge(0.01, 2, 0.0, 0.0).next_dt, 0.01);
+        assert_eq!(c.judge(0.01, 2, 0.0).next_dt, 0.01);
         // Rejected at the smallest step: no smaller step is tried.
-        let d = c.judge(c.min_dt, 2, 1.0, 0.0);
+        let d = c.judge(c.min_dt, 2, 1.0);
         assert!(!d.accept && d.give_up);
         assert_eq!(d.next_dt, c.min_dt);
-        assert!(!c.judge(10.0 * c.min_dt, 2, 1.0, 0.0).give_up);
+        assert!(!c.judge(10.0 * c.min_dt, 2, 1.0).give_up);
     }
 }

@@ -35,7 +35,8 @@ pub struct Scene {
     pub vesicle: VesicleSpec,
     /// Simulated time, in the flow's time unit.
     pub duration: f64,
-    /// Discretisation.
+    /// Discretisation; the `balanced` preset when left out.
+    #[serde(default = "balanced")]
     pub resolution: Resolution,
     /// What is written, and how often.
     #[serde(default)]
@@ -44,6 +45,10 @@ pub struct Scene {
 
 fn one() -> f64 {
     1.0
+}
+
+fn balanced() -> Resolution {
+    Preset::Balanced.resolution()
 }
 
 /// The initial vesicle: an ellipse of the given reduced area, area π.
@@ -491,6 +496,11 @@ mod tests {
         // The written form reads back to the same numerics.
         let text = serde_json::to_string(&s).unwrap();
         assert_eq!(Scene::from_json(&text).unwrap(), s);
+        // No resolution at all: balanced.
+        let mut v: serde_json::Value = serde_json::from_str(GOOD).unwrap();
+        v.as_object_mut().unwrap().remove("resolution");
+        let s = Scene::from_json(&v.to_string()).unwrap();
+        assert_eq!(s.resolution, Preset::Balanced.resolution());
         // A tolerance without a dt: the default largest step.
         let s = with("/resolution", json!({"points": 32, "tolerance": 1e-3})).unwrap();
         assert_eq!(s.resolution.dt, DEFAULT_MAX_DT);

@@ -4,7 +4,7 @@
 //! ([`crate::stepper`]) → new nodes → checks (finite, area and length errors) → measures
 //! ([`crate::measure`]) → every `output.every` steps a sample to the observer.
 
-use crate::adaptive::Controller;
+use crate::adaptive;
 use crate::correction;
 use crate::flows::Flow;
 use crate::geometry::Geometry;
@@ -62,7 +62,7 @@ pub struct State {
     #[serde(default)]
     pub rejected_steps: u64,
     /// Adaptive stepping: the relative area/length change per time unit that does not fall
-    /// with Δt (the spatial discretisation's; see [`crate::adaptive`]), as last fitted; 0
+    /// with Δt (the spatial discretisation's; see [`crate::adaptive`]), as last measured; 0
     /// where none showed.
     #[serde(default)]
     pub spatial_error_rate: f64,
@@ -381,23 +381,21 @@ impl Simulation {
             let error = ((raw.area() - a_now).abs() / self.state.area0)
                 .max((raw.length() - l_now).abs() / self.state.length0);
             let order = if second { 2 } else { 1 };
-            if let Some((dt1, e1, o1)) = rejected.filter(|r| r.2 == order) {
-                if let Some(a) = Controller::spatial_rate(dt1, e1, dt, error, o1) {
-                    self.state.spatial_error_rate = a;
-                }
-            }
-            let decision = controller.judge(dt, order, error, self.state.spatial_error_rate);
+            let decision = controller.judge(dt, order, error);
             self.state.next_dt = decision.next_dt;
             if decision.accept {
                 self.state.steps_at_min_dt = 0;
                 break (sol, dt);
             }
-            // An error that fell by less than the step did is no truncation error (that falls
-            // at least as Δt²): the stiffest bending modes relaxing fully within any step, at
-            // the start or after a redistribution. No smaller step removes it: take this one.
+            // A retry whose error did not fall like a truncation error: no smaller step helps
+            // (see `adaptive`); take it, and try the rejected size again next.
             if let Some((dt1, e1, _)) = rejected.filter(|r| r.2 == order) {
-                if error >= e1 * (dt / dt1) {
+                if adaptive::uncontrolled(dt1, e1, dt, error) {
+                    if adaptive::observed_order(dt1, e1, dt, error).is_some_and(|q| q > 0.5) {
+                        self.state.spatial_error_rate = error / dt;
+                    }
                     self.state.uncontrolled_steps += 1;
+                    self.state.next_dt = dt1;
                     break (sol, dt);
                 }
             }

@@ -300,10 +300,10 @@ fn adaptive_stepping_meets_its_tolerance_with_fewer_steps_than_a_fixed_step() {
             "{name}: tolerance {tol:e}: {steps_a} steps ({rejected} rejected), error {err_a:.2e}; \
              fixed Δt = 1e-3: {steps_f} steps, error {err_f:.2e}"
         );
-        // Measured: relaxation 128 steps (7 rejected), 2.4e-5 against 3000 steps, 7.0e-5;
-        // shear 2156 steps (11 rejected), 1.23e-5 against 30000 steps, 2.8e-5. "Within a small
+        // Measured: relaxation 142 steps (5 rejected), 1.6e-5 against 3000 steps, 7.0e-5;
+        // shear 2478 steps (8 rejected), 8.3e-6 against 30000 steps, 2.8e-5. "Within a small
         // factor": each step is held to its share of the tolerance, and the steps the
-        // controller cannot control (round-off floor, stiff start; see `adaptive`) add a little.
+        // controller cannot control (round-off floor, stiff start; see `adaptive`) may add.
         assert!(
             err_a <= 2.0 * tol,
             "{name}: error {err_a:e} above twice the tolerance {tol:e}"
