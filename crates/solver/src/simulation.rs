@@ -415,6 +415,12 @@ impl Simulation {
             self.state.rejected_steps += 1;
             rejected = Some((dt, error, order));
         };
+        if self.numerics.adaptive.is_some() && self.state.step >= STALL_FACTOR * self.total_steps {
+            return Err(format!(
+                "adaptive step: stalled: {} steps, {STALL_FACTOR} times as many as the largest step needs for the whole duration, at t = {:.4}; raise resolution.tolerance or resolution.points",
+                self.state.step, self.state.t
+            ));
+        }
 
         let (mut nx, mut ny) = (sol.position[..n].to_vec(), sol.position[n..].to_vec());
         if self.numerics.area_length_correction {
@@ -582,6 +588,10 @@ impl Simulation {
 /// Consecutive steps at the controller's smallest step after which an adaptive run fails as
 /// stalled: 1000 steps of 10⁻⁴ of the largest are a tenth of one largest step.
 const MAX_STEPS_AT_MIN_DT: u64 = 1000;
+
+/// An adaptive run that has taken this many times the steps its largest step needs for the
+/// whole duration fails as stalled (the tolerance is out of reach at its N).
+const STALL_FACTOR: u64 = 20;
 
 /// Largest over smallest distance between neighbouring nodes.
 fn spacing_ratio(x: &[f64], y: &[f64]) -> f64 {

@@ -7,8 +7,8 @@
 //! unless `--reference` names another) is the reference. Per rung, `accuracy.csv` holds the
 //! cost (steps, rejected steps, wall seconds on one core, and the time and wall seconds at
 //! which an early-stopped run would have ended), the errors (largest area and length error;
-//! distance of the final centre from the reference's, in R; inclination and tumbling-period
-//! differences) and the labels, with whether they match the reference's.
+//! distance of the final centre from the reference's and difference of the final dispersions,
+//! in R; inclination and tumbling-period differences) and the labels, with whether they match the reference's.
 //! `accuracy.svg` plots centre error against wall time with the Pareto front
 //! ([`crate::accuracy_plot`]).
 //!
@@ -16,7 +16,7 @@
 
 use crate::output::write_bytes_atomic;
 use crate::run::ClassifyObserver;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
 use vesphase_classify::Verdict;
@@ -63,7 +63,7 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
 }
 
 /// What one rung measured.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct RungResult {
     pub name: String,
     pub points: usize,
@@ -82,6 +82,9 @@ pub struct RungResult {
     pub max_length_error: f64,
     pub final_time: f64,
     pub final_center: (f64, f64),
+    /// Distance from the flow's reference point at the end (R); `None` in shear.
+    #[serde(default)]
+    pub final_dispersion: Option<f64>,
     pub migration: String,
     pub dynamics: String,
     /// The labels an early-stopped run ends with.
@@ -98,7 +101,7 @@ struct Watch {
     plain: ClassifyObserver,
     start: Instant,
     settled: Option<(f64, f64, Verdict)>,
-    last: Option<(f64, f64, f64)>,
+    last: Option<(f64, f64, f64, Option<f64>)>,
 }
 
 impl Observer for Watch {
@@ -108,7 +111,7 @@ impl Observer for Watch {
             let wall = self.start.elapsed().as_secs_f64();
             self.settled = Some((sample.t, wall, self.early.classifier.verdict()));
         }
-        self.last = Some((sample.t, sample.cx, sample.cy));
+        self.last = Some((sample.t, sample.cx, sample.cy, sample.dispersion));
         Ok(true)
     }
 }
@@ -134,6 +137,7 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
         max_length_error: f64::NAN,
         final_time: 0.0,
         final_center: (f64::NAN, f64::NAN),
+        final_dispersion: None,
         migration: "undetermined".into(),
         dynamics: "undetermined".into(),
         early_migration: "undetermined".into(),
@@ -166,9 +170,10 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
     result.rejected_steps = state.rejected_steps;
     result.max_area_error = state.max_area_error;
     result.max_length_error = state.max_length_error;
-    if let Some((t, cx, cy)) = watch.last {
+    if let Some((t, cx, cy, d)) = watch.last {
         result.final_time = t;
         result.final_center = (cx, cy);
+        result.final_dispersion = d;
     }
     let full = watch.plain.classifier.verdict();
     result.migration = full.migration.to_string();
@@ -193,6 +198,9 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
 pub struct Comparison {
     /// |c − c_ref| at the common final time (R); `None` if either run failed.
     pub center_error: Option<f64>,
+    /// |d − d_ref| at the common final time (R): blind to the phase of an orbit about the
+    /// reference point, which `center_error` is not.
+    pub dispersion_error: Option<f64>,
     pub inclination_error_deg: Option<f64>,
     pub tumbling_period_error: Option<f64>,
     /// Both labels of the full run equal the reference's.
@@ -209,6 +217,11 @@ pub fn compare(r: &RungResult, reference: &RungResult) -> Comparison {
             (r.final_center.0 - reference.final_center.0)
                 .hypot(r.final_center.1 - reference.final_center.1)
         }),
+        dispersion_error: if ok(r) && ok(reference) {
+            diff(r.final_dispersion, reference.final_dispersion)
+        } else {
+            None
+        },
         inclination_error_deg: diff(r.inclination_deg, reference.inclination_deg),
         tumbling_period_error: diff(r.tumbling_period, reference.tumbling_period),
         labels_match: r.migration == reference.migration && r.dynamics == reference.dynamics,
@@ -269,6 +282,7 @@ pub fn accuracy_csv(results: &[RungResult], reference: &RungResult) -> std::io::
         "max_area_error",
         "max_length_error",
         "center_error",
+        "dispersion_error",
         "inclination_error_deg",
         "tumbling_period_error",
         "migration",
@@ -294,6 +308,7 @@ pub fn accuracy_csv(results: &[RungResult], reference: &RungResult) -> std::io::
             format!("{:.3e}", r.max_area_error),
             format!("{:.3e}", r.max_length_error),
             opt(c.center_error),
+            opt(c.dispersion_error),
             opt(c.inclination_error_deg),
             opt(c.tumbling_period_error),
             r.migration.clone(),
@@ -313,6 +328,7 @@ pub fn write_outputs(
     results: &[RungResult],
     reference: &RungResult,
     title: &str,
+    metric: crate::accuracy_plot::Metric,
 ) -> std::io::Result<()> {
     std::fs::create_dir_all(out)?;
     write_bytes_atomic(
@@ -325,8 +341,19 @@ pub fn write_outputs(
         .collect();
     let text = serde_json::to_string_pretty(&json).map_err(std::io::Error::other)?;
     write_bytes_atomic(&out.join("accuracy.json"), text.as_bytes())?;
-    let svg = crate::accuracy_plot::render(results, reference, title);
+    let svg = crate::accuracy_plot::render(results, reference, title, metric);
     write_bytes_atomic(&out.join("accuracy.svg"), svg.as_bytes())
+}
+
+/// The rung results stored in `accuracy.json` (to redraw without simulating).
+pub fn read_results(out: &Path) -> std::io::Result<Vec<RungResult>> {
+    #[derive(Deserialize)]
+    struct Row {
+        rung: RungResult,
+    }
+    let text = std::fs::read_to_string(out.join("accuracy.json"))?;
+    let rows: Vec<Row> = serde_json::from_str(&text).map_err(std::io::Error::other)?;
+    Ok(rows.into_iter().map(|r| r.rung).collect())
 }
 
 #[cfg(test)]

@@ -1,5 +1,8 @@
 //! `accuracy.svg`: each rung of `vesphase accuracy` as a point — wall seconds (one core)
-//! across, distance of its final centre from the reference's down, both logarithmic — with the
+//! across, its error against the reference down (the difference of the final dispersions,
+//! which is blind to the phase of an orbit about the vortex centre; in shear, where the centre
+//! does not move, the inclination difference), both
+//! logarithmic — with the
 //! Pareto front (the rungs no other rung beats on both) drawn as a staircase. Aids on: filled
 //! discs; aids off: rings; presets: labelled black diamonds. A rung whose labels differ from
 //! the reference's gets a red cross over its marker. Failed rungs and the reference itself
@@ -14,6 +17,27 @@ const AIDS_ON: RGBColor = RGBColor(0x1f, 0x5f, 0xa8);
 const AIDS_OFF: RGBColor = RGBColor(0xd9, 0x6a, 0x12);
 const MISMATCH: RGBColor = RGBColor(0xc8, 0x10, 0x10);
 
+/// The error plotted against wall time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Metric {
+    /// |c − c_ref| at the end (R).
+    Centre,
+    /// |d − d_ref| at the end (R).
+    Dispersion,
+    /// |inclination − inclination_ref| (degrees), tank-treading runs only.
+    Inclination,
+}
+
+impl Metric {
+    fn label(self) -> &'static str {
+        match self {
+            Metric::Centre => "final centre error (R)",
+            Metric::Dispersion => "final dispersion error (R)",
+            Metric::Inclination => "inclination error (degrees)",
+        }
+    }
+}
+
 struct Point {
     wall: f64,
     error: f64,
@@ -23,12 +47,17 @@ struct Point {
 }
 
 /// The points of the rungs that can be plotted.
-fn points(results: &[RungResult], reference: &RungResult) -> Vec<Point> {
+fn points(results: &[RungResult], reference: &RungResult, metric: Metric) -> Vec<Point> {
     results
         .iter()
         .filter_map(|r| {
             let c = compare(r, reference);
-            let error = c.center_error.filter(|e| *e > 0.0)?;
+            let error = match metric {
+                Metric::Centre => c.center_error,
+                Metric::Dispersion => c.dispersion_error,
+                Metric::Inclination => c.inclination_error_deg,
+            }
+            .filter(|e| *e > 0.0)?;
             (r.wall_seconds > 0.0).then(|| Point {
                 wall: r.wall_seconds,
                 error,
@@ -74,13 +103,19 @@ fn decade_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 /// The figure as an SVG document.
-pub fn render(results: &[RungResult], reference: &RungResult, title: &str) -> String {
-    let pts = points(results, reference);
+pub fn render(
+    results: &[RungResult],
+    reference: &RungResult,
+    title: &str,
+    metric: Metric,
+) -> String {
+    let pts = points(results, reference, metric);
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
         // In-memory SVG with the font-less text layout: drawing cannot fail.
-        draw(&root, &pts, reference, title).expect("drawing into an in-memory SVG does not fail");
+        draw(&root, &pts, reference, title, metric)
+            .expect("drawing into an in-memory SVG does not fail");
         root.present()
             .expect("finishing an in-memory SVG does not fail");
     }
@@ -92,11 +127,14 @@ fn draw<DB: DrawingBackend>(
     pts: &[Point],
     reference: &RungResult,
     title: &str,
+    metric: Metric,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let body = root.titled(title, (FONT, 22).into_font())?;
     let xr = decade_range(pts.iter().map(|p| p.wall));
     let yr = decade_range(pts.iter().map(|p| p.error));
+    // Two empty decades on top hold the legend clear of the points.
+    let yr = (yr.0, yr.1 * 100.0);
     let mut chart = ChartBuilder::on(&body)
         .margin(15)
         .x_label_area_size(55)
@@ -112,7 +150,7 @@ fn draw<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .x_desc("wall seconds (one core)")
-        .y_desc("final centre error (R)")
+        .y_desc(metric.label())
         .x_label_formatter(&|v| format!("{v:.0e}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .label_style((FONT, 16).into_font())

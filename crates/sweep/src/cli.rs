@@ -1,4 +1,5 @@
-//! The `vesphase` command line: `run`, `sweep`, `plot`, `classify`, `status`, `accuracy`.
+//! The `vesphase` command line: `run`, `sweep`, `plot`, `classify`, `status`, `accuracy`,
+//! `figure`.
 
 use crate::run::{
     CliError, PointSummary, RunOptions, classifier_context, execute, install_interrupt_handler,
@@ -64,6 +65,10 @@ enum Command {
     /// and N × tolerance × aids on/off) against the finest, and write accuracy.csv,
     /// accuracy.json and accuracy.svg into --out.
     Accuracy(AccuracyArgs),
+    /// Regenerate a figure of the paper under --out (default results/paper): simulate the runs
+    /// it needs that --out/runs does not hold yet (scenes from --scenes), then draw the SVGs
+    /// and write --out/summary.json.
+    Figure(FigureArgs),
 }
 
 /// Parses the arguments and runs the command; returns the process exit code.
@@ -184,7 +189,34 @@ fn dispatch(cli: Cli) -> Result<(), CliError> {
         }
         Command::Status { dir } => crate::status::print_status(&dir),
         Command::Accuracy(args) => accuracy(args),
+        Command::Figure(a) => crate::paper::figure_command(&crate::paper::FigureOptions {
+            name: a.name,
+            out: a.out,
+            scenes: a.scenes,
+            rerun: a.rerun,
+            jobs: a.jobs,
+        }),
     }
+}
+
+/// `vesphase figure` arguments.
+#[derive(Args)]
+struct FigureArgs {
+    /// Which figure: fig1 (also fig1-ca40.5.svg), fig2, fig3, fig5, robustness, or all.
+    #[arg(value_enum)]
+    name: crate::paper::FigureName,
+    /// Output folder: the SVGs, summary.json, and the runs under runs/<run-name>/.
+    #[arg(long, default_value = "results/paper")]
+    out: PathBuf,
+    /// Folder of the runs' scene files, <scenes>/<run-name>.json.
+    #[arg(long, default_value = "sweeps/paper")]
+    scenes: PathBuf,
+    /// Re-simulate every run of the figure, even those already stored.
+    #[arg(long)]
+    rerun: bool,
+    /// Runs simulated at once (one core each).
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
 }
 
 /// `vesphase accuracy` arguments.
@@ -216,6 +248,9 @@ struct AccuracyArgs {
     /// Overwrite an earlier accuracy.csv in --out.
     #[arg(long)]
     force: bool,
+    /// Redraw accuracy.csv and accuracy.svg from the accuracy.json in --out (no simulation).
+    #[arg(long)]
+    replot: bool,
 }
 
 fn accuracy(a: AccuracyArgs) -> Result<(), CliError> {
@@ -238,6 +273,37 @@ fn accuracy(a: AccuracyArgs) -> Result<(), CliError> {
             "--max-dt: must be in (0, duration = {}], got {}",
             scene.duration, a.max_dt
         )));
+    }
+    // Shear has no reference point: the centre stays put, the inclination tells.
+    let metric = match scene.flow {
+        vesphase_solver::FlowSpec::Shear => crate::accuracy_plot::Metric::Inclination,
+        _ => crate::accuracy_plot::Metric::Dispersion,
+    };
+    let title = format!(
+        "{}: speed against accuracy",
+        a.scene
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    );
+    if a.replot {
+        let results = crate::accuracy::read_results(&a.out)
+            .map_err(|e| CliError::input(format!("{}/accuracy.json: {e}", a.out.display())))?;
+        let reference = results
+            .iter()
+            .find(|r| r.name == a.reference)
+            .ok_or_else(|| {
+                CliError::input(format!(
+                    "--reference: no rung named {:?} in {}/accuracy.json",
+                    a.reference,
+                    a.out.display()
+                ))
+            })?
+            .clone();
+        write_outputs(&a.out, &results, &reference, &title, metric)
+            .map_err(|e| CliError::failed(format!("{}: {e}", a.out.display())))?;
+        eprintln!("redrew {}/accuracy.csv, accuracy.svg", a.out.display());
+        return Ok(());
     }
     let rungs = ladder(&a.points, &a.tolerances, a.max_dt);
     // Every rung must be a valid scene: check them all before simulating any.
@@ -280,14 +346,7 @@ fn accuracy(a: AccuracyArgs) -> Result<(), CliError> {
         .find(|r| r.name == a.reference)
         .expect("the reference rung was checked to exist")
         .clone();
-    let title = format!(
-        "{}: speed against accuracy",
-        a.scene
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    );
-    write_outputs(&a.out, &results, &reference, &title)
+    write_outputs(&a.out, &results, &reference, &title, metric)
         .map_err(|e| CliError::failed(format!("{}: {e}", a.out.display())))?;
     eprintln!(
         "wrote {}/accuracy.csv, accuracy.json, accuracy.svg",

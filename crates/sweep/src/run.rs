@@ -59,7 +59,7 @@ pub struct PointSummary {
     #[serde(default)]
     pub rejected_steps: u64,
     /// Adaptive stepping: area/length change per time unit that no Δt removes (the spatial
-    /// discretisation's), as last fitted; 0 where none showed.
+    /// discretisation's), as last measured; 0 where none showed.
     #[serde(default)]
     pub spatial_error_rate: f64,
     /// Adaptive stepping: steps taken above the tolerance because a smaller Δt did not reduce
