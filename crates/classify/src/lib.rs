@@ -134,6 +134,23 @@
 //! d falls smoothly from 10 R, inward and tank-treading, both settled by t ≈ 40, long before
 //! the vesicle reaches the singular core of a/r at t ≈ 76.6.
 
+//!
+//! # Labels on the paper's cases (measured; pinned in `tests/labels.rs`)
+//!
+//! | case | resolution | labels |
+//! |---|---|---|
+//! | shear, Ca = 2, λ = 2 | N = 32, Δt = 2e-3 | tank-treading, 11.70° |
+//! | shear, Ca = 2, λ = 6 | N = 32, Δt = 2e-3 | tumbling |
+//! | Taylor–Couette, a = −40, r0 = 10 R, λ = 1 (Fig. 2) | N = 32, Δt = 5e-3 | inward, tank-treading, −19.5°; settled at t = 37.25 |
+//! | Taylor–Green, Ca = 17, λ = 10, 0.1ℓ from the centre (Fig. 1d) | N = 48, Δt = 1e-3 | inward (at the centre from t ≈ 190), dynamics undetermined (one flip of θ): the paper's outward + tumbling does not survive refinement (N = 32, 48, 64; Δt down to 2e-4) |
+//! | Taylor–Green, λ = 1, 0.12ℓ from the edge (Fig. 1c), Ca = 17 | N = 32, Δt = 1e-3: d(100) = 1.348 R; N = 64, Δt = 5e-4: d(100) = 1.340 R | inward, dynamics undetermined at both (θ bounded, but α stops winding near the centre, where the vesicle co-rotates with the vortex core) |
+//! | the same, Ca = 40.5 | N = 32: d(100) = 1.547 R; N = 64: 1.531 R | inward, undetermined at both |
+//!
+//! The Fig. 1c case, open in the spec, is settled here: the same labels at both resolutions and
+//! both readings of Ca. It never settles early (its dynamics label never becomes final), so early
+//! stop saves nothing there; on the Fig. 1d case it saves 55 %, on the Fig. 2 case 51 % of the
+//! full run.
+
 mod classifier;
 mod dynamics;
 mod migration;
