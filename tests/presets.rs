@@ -2,7 +2,8 @@
 //! Taylor–Green cases (Fig. 1c: λ = 1 near the cell edge; Fig. 1d: λ = 10 near the centre) and
 //! on the shear pair λ = 2 (tank-treads) / λ = 6 (tumbles) at Ca = 2. Every run is what
 //! `vesphase run` does: early stop on, so a preset is judged by the labels its user gets.
-//! Release mode; ≈ 4 min on the project's 2-core machine, dominated by `accurate` (N = 96).
+//! Release mode; 311 s in a clean `.ci/run` on the project's 2-core machine, dominated by
+//! `accurate` (N = 96).
 
 use std::time::Instant;
 use vesphase_solver::{Preset, Scene, Simulation};
