@@ -51,8 +51,10 @@ fn run(scene: &Scene) -> (Status, f64, f64, u64, u64) {
 }
 
 /// Every corner at `balanced` — except Taylor–Green Ca = 80, λ = 100, ν = 0.6, which fails at
-/// N = 48 (area error 6 % at t ≈ 1.75: the redistribution of a strongly deformed, barely
-/// resolved membrane injects grid-scale noise; it runs with redistribution off, and at N = 64,
+/// N = 48 (at t ≈ 1.73 the adaptive step is driven to its smallest size and stopped as stalled;
+/// an earlier version of the control let the area error reach 6 % at t ≈ 1.75, and a fixed
+/// Δt = 1e-3 fails too: the redistribution of a strongly deformed, barely resolved membrane
+/// injects grid-scale noise; it runs with redistribution off, and at N = 64,
 /// which this test uses there). The README says so.
 #[test]
 fn every_corner_of_the_parameter_space_runs_at_the_balanced_preset() {
