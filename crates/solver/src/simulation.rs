@@ -288,7 +288,7 @@ impl Simulation {
     /// failed. Cost per attempt: one assembly and one dense LU of size 3N (see [`Stepper`]).
     pub fn step(&mut self) -> Result<Geometry, String> {
         let n = self.numerics.points;
-        // The last rejected attempt of this step (Δt, error, order), for the spatial fit.
+        // The last rejected attempt of this step (Δt, error, order), to judge its retry by.
         let mut rejected: Option<(f64, f64, u8)> = None;
         let (sol, dt) = loop {
             let dt = self.next_dt();
