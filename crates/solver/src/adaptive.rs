@@ -48,10 +48,17 @@ pub fn observed_order(dt1: f64, e1: f64, dt2: f64, e2: f64) -> Option<f64> {
     (e1 > 0.0 && e2 > 0.0 && dt1 > dt2).then(|| (e1 / e2).ln() / (dt1 / dt2).ln())
 }
 
+/// Above this observed order an uncontrolled error grows with Δt: a spatial rate, not the
+/// stiff relaxation (q ≈ 0).
+pub const SPATIAL_ORDER: f64 = 0.5;
+
 /// Whether a retry (`dt2`, `e2`) of a rejected attempt (`dt1`, `e1`) shows an error the step
-/// size does not control (observed order below [`CONTROLLED_ORDER`]).
-pub fn uncontrolled(dt1: f64, e1: f64, dt2: f64, e2: f64) -> bool {
-    observed_order(dt1, e1, dt2, e2).is_some_and(|q| q < CONTROLLED_ORDER)
+/// size does not control (observed order below [`CONTROLLED_ORDER`]): `None` if it is
+/// controlled, else `Some` of its spatial rate e₂/Δt₂ per time unit where the error grows with
+/// Δt (order above [`SPATIAL_ORDER`]), `Some(None)` where it does not (stiff relaxation).
+pub fn uncontrolled(dt1: f64, e1: f64, dt2: f64, e2: f64) -> Option<Option<f64>> {
+    let q = observed_order(dt1, e1, dt2, e2)?;
+    (q < CONTROLLED_ORDER).then(|| (q > SPATIAL_ORDER).then_some(e2 / dt2))
 }
 
 /// The step-size controller's constants.
@@ -185,11 +192,13 @@ mod tests {
         // Truncation of an order-2 step: e ∝ Δt³, q = 3; of an order-1 step, q = 2.
         let t = |dt: f64| 10.0 * dt.powi(3);
         assert!((observed_order(0.01, t(0.01), 0.004, t(0.004)).unwrap() - 3.0).abs() < 1e-12);
-        assert!(!uncontrolled(0.01, t(0.01), 0.004, t(0.004)));
-        assert!(!uncontrolled(0.01, 1e-4, 0.005, 2.5e-5));
-        // Constant (q = 0) and proportional to Δt with a little truncation (q < 1).
-        assert!(uncontrolled(0.01, 3e-10, 0.004, 3e-10));
-        assert!(uncontrolled(0.01, 1.1e-6, 0.004, 4.5e-7));
+        assert_eq!(uncontrolled(0.01, t(0.01), 0.004, t(0.004)), None);
+        assert_eq!(uncontrolled(0.01, 1e-4, 0.005, 2.5e-5), None);
+        // Constant (q = 0): stiff, no rate; proportional to Δt with a little truncation
+        // (q < 1): a spatial rate e₂/Δt₂.
+        assert_eq!(uncontrolled(0.01, 3e-10, 0.004, 3e-10), Some(None));
+        let rate = uncontrolled(0.01, 1.1e-6, 0.004, 4.5e-7).unwrap().unwrap();
+        assert!((rate - 4.5e-7 / 0.004).abs() < 1e-18);
         assert_eq!(observed_order(0.01, 0.0, 0.004, 1e-9), None);
     }
 

@@ -390,9 +390,9 @@ impl Simulation {
             // A retry whose error did not fall like a truncation error: no smaller step helps
             // (see `adaptive`); take it, and try the rejected size again next.
             if let Some((dt1, e1, _)) = rejected.filter(|r| r.2 == order) {
-                if adaptive::uncontrolled(dt1, e1, dt, error) {
-                    if adaptive::observed_order(dt1, e1, dt, error).is_some_and(|q| q > 0.5) {
-                        self.state.spatial_error_rate = error / dt;
+                if let Some(rate) = adaptive::uncontrolled(dt1, e1, dt, error) {
+                    if let Some(rate) = rate {
+                        self.state.spatial_error_rate = rate;
                     }
                     self.state.uncontrolled_steps += 1;
                     self.state.next_dt = dt1;
