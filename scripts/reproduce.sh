@@ -43,7 +43,7 @@ elapsed() { # seconds -> "1 h 02 min 03 s"
 }
 
 start=$SECONDS
-cargo build --release -p vesphase-sweep --bin vesphase
+cargo build --release -p vesphase-cli --bin vesphase
 vesphase=target/release/vesphase
 built=$SECONDS
 

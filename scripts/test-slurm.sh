@@ -161,7 +161,7 @@ if [[ -z "${VESPHASE:-}" ]]; then
         say "target/release/vesphase is newer than every source: using it"
     else
         say "building target/release/vesphase (cargo build --release)"
-        timeout "$(left)" flock /tmp/vesphase-cargo.lock cargo build --release -q -p vesphase-sweep --bin vesphase ||
+        timeout "$(left)" flock /tmp/vesphase-cargo.lock cargo build --release -q -p vesphase-cli --bin vesphase ||
             fail "cargo build"
     fi
 fi

@@ -2,12 +2,13 @@
 //! real runs of the scenes in its `scenes/` folder: N = 16, 2–3 time units, about 20 rows
 //! each). Every figure is re-plotted without simulating, and each SVG carries its axis
 //! labels, legend entries, title and exactly one curve per run (counted by the run's ink, as
-//! `paper_plot` draws it); a missing run is simulated, `--rerun` and an edited scene force a
+//! `vesphase_study::paper::draw` draws it); a missing run is simulated, `--rerun` and an edited scene force a
 //! new run, and bad input exits 2 naming the path.
 
 use std::path::{Path, PathBuf};
-use vesphase_sweep::paper_plot::{
-    FIG3_INK, RUN_INKS, SNAPSHOT_INKS, TRAJECTORY_INK, dash_ink, hex,
+use vesphase_sweep::plot::svg::hex;
+use vesphase_study::paper::draw::{
+    FIG3_INK, RUN_INKS, SNAPSHOT_INKS, TRAJECTORY_INK, dash_ink,
 };
 
 mod common;
@@ -251,7 +252,7 @@ fn fig5_strips_mark_the_material_node_and_state_the_bracket() {
     for ink in &RUN_INKS[..4] {
         assert_eq!(
             curves(&svg, *ink),
-            vesphase_sweep::paper_series::FIG5_SNAPSHOTS
+            vesphase_study::paper::draw::series::FIG5_SNAPSHOTS
         );
     }
 }

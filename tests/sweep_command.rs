@@ -590,7 +590,7 @@ fn attr<'s>(line: &'s str, name: &str) -> Option<&'s str> {
     Some(&line[start..start + len])
 }
 
-/// Data markers as (circles, triangles, squares, crosses), counted the way plot.rs's own tests
+/// Data markers as (circles, triangles, squares, crosses), counted the way the phase diagram's own tests
 /// do: one element per marker in an ink used by nothing else in the figure.
 fn svg_markers(svg: &str) -> (usize, usize, usize, usize) {
     let count = |tag: &str, colour_attr: &str, ink: &str| {

@@ -25,7 +25,7 @@
 //!   [`double_layer`]; membrane forces and inextensibility: [`membrane`];
 //!   area and length correction: [`correction`]; arclength redistribution: [`redistribute`];
 //! - imposed flows: [`flows`]; one time step: [`stepper`]; the run: [`simulation`];
-//! - what is measured: [`measure`]; who listens: [`observer`]; numerical knobs: [`params`];
+//! - what is measured: [`measure`]; who listens: [`observer`], and what it is given: [`state`]; numerical knobs: [`params`];
 //!   the scene file: [`scene`].
 
 pub mod adaptive;
@@ -44,6 +44,7 @@ pub mod shape;
 pub mod simulation;
 pub mod single_layer;
 pub mod spectral;
+pub mod state;
 pub mod stepper;
 
 pub use flows::{Flow, FlowSpec};
@@ -52,4 +53,5 @@ pub use measure::Sample;
 pub use observer::{Fanout, Observer, ObserverError};
 pub use params::Numerics;
 pub use scene::{Preset, Resolution, Scene, SceneError};
-pub use simulation::{Outcome, Simulation, State, Status};
+pub use simulation::{Outcome, Simulation, Status};
+pub use state::State;

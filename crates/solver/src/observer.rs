@@ -3,7 +3,7 @@
 //! the run cleanly; the simulation does not know who asked.
 
 use crate::measure::Sample;
-use crate::simulation::State;
+use crate::state::State;
 
 /// Error an observer may raise (an I/O failure, typically); the run stops with it.
 pub type ObserverError = Box<dyn std::error::Error + Send + Sync>;

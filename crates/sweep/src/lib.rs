@@ -1,29 +1,39 @@
 //! # vesphase-sweep
 //!
-//! The user-facing layer of vesphase. It runs one scene (`vesphase run`), launches and resumes
-//! (Ca, λ) grids across cores (`vesphase sweep`), relabels finished runs (`vesphase classify`)
-//! and regenerates the phase diagram from stored results (`vesphase plot`). The `vesphase`
-//! binary is a thin command line over this crate.
+//! Runs scenes and grids of them, and draws the phase diagram. Three jobs, one folder each:
 //!
-//! Data flows one way: the solver produces samples; observers here write them, checkpoint the
-//! state and feed the classifier; the sweep collects per-point summaries into `summary.csv`; the
-//! figure is drawn from `summary.csv` alone.
+//! - [`run`]: one scene in one directory — the simulation with its observers (trajectory and
+//!   shape writer, checkpoints, the classifier with early stop, Ctrl-C) and its `summary.json`.
+//!   `vesphase run` is [`run::execute`]; so is every point of a sweep.
+//! - [`grid`]: a (Ca, λ) sweep — the spec and its points, scheduling across cores, claims
+//!   that let several processes (a Slurm array) share one results folder, `summary.csv`, and
+//!   [`grid::status`]. `vesphase sweep` is [`grid::run_sweep`].
+//! - [`plot`]: the phase diagram as SVG from stored results alone, and the SVG helpers
+//!   (fonts, colour bars, ticks, rasters) every figure of the project shares.
+//!
+//! Data flows one way: the solver produces samples; observers in [`run`] write them,
+//! checkpoint the state and feed the classifier; [`grid`] collects per-point summaries into
+//! `summary.csv`; [`plot`] reads `summary.csv`. The studies (`vesphase-study`) and the command
+//! line (`vesphase-cli`) build on this crate; it knows neither.
+//!
+//! ```no_run
+//! use vesphase_sweep::grid::{SweepArgs, Silent, run_sweep};
+//! let report = run_sweep(
+//!     &SweepArgs {
+//!         spec_path: "sweeps/tg-phase-quick.json".into(),
+//!         results: "results".into(),
+//!         jobs: 2,
+//!     },
+//!     &Silent,
+//! )
+//! .unwrap();
+//! println!("{} of {} points failed", report.failed, report.total);
+//! ```
 
-pub mod accuracy;
-pub mod accuracy_plot;
-pub mod checkpoint;
-pub mod claims;
-pub mod cli;
-pub mod figure;
-pub mod output;
-pub mod paper;
-pub mod paper_fields;
-pub mod paper_plot;
-pub mod paper_series;
+pub mod atomic;
+pub mod error;
+pub mod grid;
 pub mod plot;
-pub mod progress;
 pub mod run;
-pub mod spec;
-pub mod status;
-pub mod sweep;
-pub mod table;
+
+pub use error::CliError;

@@ -1,0 +1,129 @@
+//! The command line's definitions: every subcommand, its arguments and their help.
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+use vesphase_study::paper::FigureName;
+
+/// vesphase: a 2D vesicle in Taylor–Green, shear and Taylor–Couette Stokes flows.
+#[derive(Parser)]
+#[command(name = "vesphase", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Run one scene and write trajectory.csv, shapes.csv and summary.json into --out.
+    Run {
+        /// Scene file (JSON).
+        scene: PathBuf,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+        /// Overwrite an earlier result in --out.
+        #[arg(long)]
+        force: bool,
+        /// Simulate the whole duration even when the labels are settled earlier.
+        #[arg(long)]
+        no_early_stop: bool,
+    },
+    /// Launch a (Ca, λ) sweep, or resume it: finished points are kept, interrupted ones continue
+    /// from their checkpoint, new points of an edited grid are added.
+    Sweep {
+        /// Sweep file (JSON).
+        spec: PathBuf,
+        /// Parent folder of the sweep's results folder.
+        #[arg(long, default_value = "results")]
+        results: PathBuf,
+        /// Points run at once (one core each); default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
+    },
+    /// Regenerate phase-diagram.svg of a sweep from its stored results (no simulation).
+    Plot {
+        /// The sweep's results folder, e.g. results/tg-phase-quick.
+        dir: PathBuf,
+    },
+    /// Relabel a finished run from its trajectory.csv (no simulation); prints the verdict.
+    Classify {
+        /// A run directory (holding scene.json or summary.json, and trajectory.csv).
+        dir: PathBuf,
+    },
+    /// Show where a sweep stands: points done, running (claiming host, claim age; stale claims
+    /// flagged), failed and pending (reads the results folder only).
+    Status {
+        /// The sweep's results folder, e.g. results/tg-phase-quick, or the --results folder.
+        dir: PathBuf,
+    },
+    /// Measure speed against accuracy: run a scene on a ladder of resolutions (the presets,
+    /// and N × tolerance × aids on/off) against the finest, and write accuracy.csv,
+    /// accuracy.json and accuracy.svg into --out.
+    Accuracy(AccuracyArgs),
+    /// Regenerate a figure of the paper under --out (default results/paper): simulate the runs
+    /// it needs that --out/runs does not hold yet (scenes from --scenes), then draw the SVGs
+    /// and write --out/summary.json.
+    Figure(FigureArgs),
+}
+
+/// `vesphase figure` arguments.
+#[derive(Args)]
+pub struct FigureArgs {
+    /// Which figure: fig1 (also fig1-ca40.5.svg), fig2, fig3, fig5, robustness, or all.
+    #[arg(value_parser = figure_name())]
+    pub name: FigureName,
+    /// Output folder: the SVGs, summary.json, and the runs under runs/<run-name>/.
+    #[arg(long, default_value = "results/paper")]
+    pub out: PathBuf,
+    /// Folder of the runs' scene files, <scenes>/<run-name>.json.
+    #[arg(long, default_value = "sweeps/paper")]
+    pub scenes: PathBuf,
+    /// Re-simulate every run of the figure, even those already stored.
+    #[arg(long)]
+    pub rerun: bool,
+    /// Runs simulated at once (one core each).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+}
+
+/// `vesphase accuracy` arguments.
+#[derive(Args)]
+pub struct AccuracyArgs {
+    /// Scene file (JSON); its resolution is replaced by each rung's.
+    pub scene: PathBuf,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Node counts of the ladder.
+    #[arg(long, value_delimiter = ',', default_values_t = [16, 32, 64])]
+    pub points: Vec<usize>,
+    /// Adaptive tolerances of the ladder.
+    #[arg(long, value_delimiter = ',', default_values_t = [1e-2, 1e-3, 1e-4])]
+    pub tolerances: Vec<f64>,
+    /// Largest time step of the ladder's rungs (time units); presets keep their own.
+    #[arg(long, default_value_t = 5e-3)]
+    pub max_dt: f64,
+    /// Simulated time instead of the scene's duration.
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// The reference rung (default: the `accurate` preset).
+    #[arg(long, default_value = "accurate")]
+    pub reference: String,
+    /// Rungs run at once (one core each); default 1, so wall times are one core's alone.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Overwrite an earlier accuracy.csv in --out.
+    #[arg(long)]
+    pub force: bool,
+    /// Redraw accuracy.csv and accuracy.svg from the accuracy.json in --out (no simulation).
+    #[arg(long)]
+    pub replot: bool,
+}
+
+
+/// The figure names as clap's possible values (listed in `--help` and in its errors).
+fn figure_name() -> impl clap::builder::TypedValueParser<Value = FigureName> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(FigureName::ALL.map(|f| f.name()))
+        .map(|s: String| FigureName::from_name(&s).expect("a possible value is a figure name"))
+}

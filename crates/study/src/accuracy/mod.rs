@@ -1,0 +1,61 @@
+//! `vesphase accuracy SCENE`: the speed-against-accuracy trade of one scene, measured.
+//!
+//! The scene is run on a ladder of resolutions — every N of `--points` × every tolerance of
+//! `--tolerances` × low-resolution aids (area/length correction and arclength
+//! redistribution) on and off, plus the three presets — each to the full duration, with no
+//! early stop, so that all end at the same time. The finest rung (the `accurate` preset,
+//! unless `--reference` names another) is the reference. Per rung, `accuracy.csv` holds the
+//! cost (steps, rejected steps, wall seconds on one core, and the time and wall seconds at
+//! which an early-stopped run would have ended), the errors (largest area and length error;
+//! distance of the final centre from the reference's and difference of the final dispersions,
+//! in R; inclination and tumbling-period differences) and the labels, with whether they match the reference's.
+//! `accuracy.svg` plots centre error against wall time with the Pareto front
+//! ([`plot`]); the rungs and their comparison with the
+//! reference are [`ladder`].
+//!
+//! Rungs run in parallel (`--jobs`), one core each; each rung's wall time is its own thread's.
+
+pub mod ladder;
+pub mod plot;
+
+pub use ladder::{Rung, RungResult, ladder, run_ladder, run_rung};
+
+use ladder::{accuracy_csv, compare};
+use serde::Deserialize;
+use std::path::Path;
+use vesphase_sweep::atomic::write_bytes_atomic;
+
+/// Writes `accuracy.csv`, `accuracy.json` (every number, for scripts) and `accuracy.svg` into
+/// `out`.
+pub fn write_outputs(
+    out: &Path,
+    results: &[RungResult],
+    reference: &RungResult,
+    title: &str,
+    metric: plot::Metric,
+) -> std::io::Result<()> {
+    std::fs::create_dir_all(out)?;
+    write_bytes_atomic(
+        &out.join("accuracy.csv"),
+        accuracy_csv(results, reference)?.as_bytes(),
+    )?;
+    let json: Vec<_> = results
+        .iter()
+        .map(|r| serde_json::json!({"rung": r, "against_reference": compare(r, reference)}))
+        .collect();
+    let text = serde_json::to_string_pretty(&json).map_err(std::io::Error::other)?;
+    write_bytes_atomic(&out.join("accuracy.json"), text.as_bytes())?;
+    let svg = plot::render(results, reference, title, metric);
+    write_bytes_atomic(&out.join("accuracy.svg"), svg.as_bytes())
+}
+
+/// The rung results stored in `accuracy.json` (to redraw without simulating).
+pub fn read_results(out: &Path) -> std::io::Result<Vec<RungResult>> {
+    #[derive(Deserialize)]
+    struct Row {
+        rung: RungResult,
+    }
+    let text = std::fs::read_to_string(out.join("accuracy.json"))?;
+    let rows: Vec<Row> = serde_json::from_str(&text).map_err(std::io::Error::other)?;
+    Ok(rows.into_iter().map(|r| r.rung).collect())
+}

@@ -1,0 +1,358 @@
+//! `vesphase figure NAME`: the paper's figures (Kabacaoglu & Lushi, *Cross-stream migration of
+//! a vesicle in vortical flows*) regenerated from this project's own runs.
+//!
+//! Each figure names the runs it needs ([`RUNS`]); each run is one scene file
+//! `<scenes>/<name>.json` (default `sweeps/paper/`, so a reader sees exactly what is
+//! simulated) and one folder `<out>/runs/<name>/` written by the same code path as
+//! `vesphase run` ([`vesphase_sweep::run::execute`]), plus the scene as `scene.json` so `vesphase
+//! classify` works on it. A stored run is re-plotted, not re-simulated, unless `--rerun` is
+//! given, its scene file has changed since, or it was stopped early and the figure now needs
+//! the full time series. An interrupted run (Ctrl-C) resumes from its checkpoint. After the
+//! figures, `<out>/summary.json` lists every stored run (name, scene file, status, final time,
+//! labels, start and end dispersion, inclination or tumbling period) and one line per run of
+//! this command is printed.
+
+pub mod data;
+pub mod draw;
+pub mod flow_field;
+pub mod record;
+pub mod runs;
+
+pub use runs::{FigureName, RUNS, RunDef, scene_path};
+
+use data::{RunData, load_run};
+use record::{PaperSummary, one_line, record};
+use runs::run_def;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use vesphase_solver::Scene;
+use vesphase_sweep::atomic::{write_bytes_atomic, write_json_atomic};
+use vesphase_sweep::error::CliError;
+use vesphase_sweep::run::{
+    PointSummary, ProgressFactory, RunOptions, execute, load_scene, prepare_output_dir,
+};
+
+/// Options of `vesphase figure`.
+pub struct FigureOptions {
+    /// Which figure.
+    pub name: FigureName,
+    /// Output folder (SVGs, summary.json, runs/).
+    pub out: PathBuf,
+    /// Folder of the scene files.
+    pub scenes: PathBuf,
+    /// Re-simulate even stored runs.
+    pub rerun: bool,
+    /// Runs simulated at once.
+    pub jobs: usize,
+    /// A progress display for each run simulated while only one runs at a time.
+    pub progress: ProgressFactory,
+}
+
+/// Why a run must be simulated, or `None` if its stored result is reused.
+fn needs_run(def: &RunDef, dir: &Path, scene: Option<&Scene>, rerun: bool) -> Option<String> {
+    if rerun {
+        return Some("--rerun".into());
+    }
+    let Some(stored) = read_summary(dir) else {
+        return Some("not stored yet".into());
+    };
+    if let Some(scene) = scene {
+        if &stored.scene != scene {
+            return Some("its scene file changed since it was run".into());
+        }
+    }
+    if !def.early_stop && stored.stopped_early {
+        return Some("it was stopped early and the figure needs the whole run".into());
+    }
+    None
+}
+
+fn read_summary(dir: &Path) -> Option<PointSummary> {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()
+}
+
+/// Runs `scene` into `dir` like `vesphase run` (resuming a checkpoint of the same scene).
+/// A failed run is not an error here: its summary and rows are kept and plotted.
+fn simulate(
+    def: &RunDef,
+    scene: &Scene,
+    dir: &Path,
+    progress: Option<ProgressFactory>,
+) -> Result<(), CliError> {
+    let scene_json = dir.join("scene.json");
+    let same_scene = std::fs::read_to_string(&scene_json)
+        .ok()
+        .and_then(|t| Scene::from_json(&t).ok())
+        .is_some_and(|s| &s == scene);
+    let resume =
+        same_scene && dir.join("checkpoint.json").exists() && !dir.join("summary.json").exists();
+    if !resume {
+        prepare_output_dir(dir, true)?;
+        let _ = std::fs::remove_file(dir.join("checkpoint.json"));
+        let text = serde_json::to_string_pretty(scene).unwrap_or_default() + "\n";
+        write_bytes_atomic(&scene_json, text.as_bytes())
+            .map_err(|e| CliError::failed(format!("{}: {e}", scene_json.display())))?;
+    }
+    let mut bar = progress.map(|p| p(scene.duration));
+    let mut extra: Vec<&mut dyn vesphase_solver::Observer> = Vec::new();
+    if let Some(b) = bar.as_mut() {
+        extra.push(b.observer());
+    }
+    let result = execute(
+        scene,
+        dir,
+        RunOptions {
+            resume,
+            checkpoint_every: Some(20_000),
+            early_stop: def.early_stop,
+            extra,
+        },
+    );
+    if let Some(b) = &bar {
+        b.finish();
+    }
+    match result {
+        Ok(_) => Ok(()),
+        // Failed with its summary written (exit code 1): plotted like any other run.
+        Err(e) if e.code == 1 && dir.join("summary.json").exists() => {
+            eprintln!("  {}: {}", def.name, e.message);
+            Ok(())
+        }
+        Err(e) => Err(e),
+    }
+}
+
+fn write_svg(
+    out: &Path,
+    file: &str,
+    svg: &str,
+    written: &mut Vec<PathBuf>,
+) -> Result<(), CliError> {
+    let p = out.join(file);
+    write_bytes_atomic(&p, svg.as_bytes())
+        .map_err(|e| CliError::failed(format!("{}: {e}", p.display())))?;
+    written.push(p);
+    Ok(())
+}
+
+/// Title prefix of every figure.
+const SOURCE: &str = "vesphase, after Kabacaoglu & Lushi";
+
+/// Draws figure `f` from loaded runs into `out`.
+fn draw(
+    f: FigureName,
+    loaded: &[RunData],
+    out: &Path,
+    written: &mut Vec<PathBuf>,
+) -> Result<(), CliError> {
+    let get = |n: &str| -> &RunData {
+        loaded
+            .iter()
+            .find(|r| r.name == n)
+            .expect("every figure's runs were loaded")
+    };
+    match f {
+        FigureName::Fig1 => {
+            for (ca, file, (a, b)) in [
+                ("17", "fig1.svg", ("tg-l1-ca17-edge", "tg-l10-ca17-centre")),
+                (
+                    "40.5",
+                    "fig1-ca40.5.svg",
+                    ("tg-l1-ca40.5-edge", "tg-l10-ca40.5-centre"),
+                ),
+            ] {
+                let svg = draw::fig1::fig1(
+                    &format!("Fig. 1 ({SOURCE}): a vesicle in Taylor–Green vortices, Ca = {ca}"),
+                    get(a),
+                    get(b),
+                );
+                write_svg(out, file, &svg, written)?;
+            }
+        }
+        FigureName::Fig2 => {
+            let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
+            let svg = draw::series::fig2(
+                &format!("Fig. 2 ({SOURCE}): vesicles in Taylor–Couette flow, a = −40, r0 = 10 R"),
+                &runs,
+            );
+            write_svg(out, "fig2.svg", &svg, written)?;
+        }
+        FigureName::Fig3 => {
+            let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
+            let svg = draw::series::fig3(
+                &format!("Fig. 3 ({SOURCE}): dispersion and angles of the Fig. 1 vesicles"),
+                &runs,
+            );
+            write_svg(out, "fig3.svg", &svg, written)?;
+        }
+        FigureName::Fig5 => {
+            let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
+            let svg = draw::series::fig5(
+                &format!("Fig. 5 ({SOURCE}): shear flow, Ca = 2, ν = 0.6, λ = 2 … 5"),
+                &runs,
+            );
+            write_svg(out, "fig5.svg", &svg, written)?;
+        }
+        FigureName::Robustness => {
+            let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
+            let svg = draw::series::robustness(
+                &format!("Robustness ({SOURCE}): dispersion d(t), Ca = 17"),
+                &runs,
+            );
+            write_svg(out, "robustness.svg", &svg, written)?;
+        }
+        FigureName::All => unreachable!("expanded before drawing"),
+    }
+    Ok(())
+}
+
+/// `vesphase figure`: simulate what is missing, draw, write `summary.json`.
+pub fn figure_command(opts: &FigureOptions) -> Result<(), CliError> {
+    if opts.jobs == 0 {
+        return Err(CliError::input("--jobs: must be >= 1, got 0"));
+    }
+    let runs_dir = opts.out.join("runs");
+    let names = opts.name.runs();
+    // Read and check every scene before simulating anything.
+    let mut todo: Vec<(RunDef, Scene, String)> = Vec::new();
+    for name in &names {
+        let def = run_def(name);
+        let path = scene_path(&opts.scenes, name);
+        let dir = runs_dir.join(name);
+        let scene = if path.exists() {
+            Some(load_scene(&path)?)
+        } else {
+            None
+        };
+        if let Some(why) = needs_run(&def, &dir, scene.as_ref(), opts.rerun) {
+            let Some(scene) = scene else {
+                return Err(CliError::input(format!(
+                    "{}: cannot read the scene of run {name} ({why}); pass --scenes DIR",
+                    path.display()
+                )));
+            };
+            for w in scene.warnings() {
+                eprintln!("warning: {}: {w}", path.display());
+            }
+            todo.push((def, scene, why));
+        } else if scene.is_none() {
+            eprintln!(
+                "note: {}: missing; re-plotting the stored run {name}",
+                path.display()
+            );
+        }
+    }
+    if !todo.is_empty() {
+        vesphase_sweep::run::install_interrupt_handler();
+        std::fs::create_dir_all(&runs_dir)
+            .map_err(|e| CliError::input(format!("{}: cannot create: {e}", runs_dir.display())))?;
+        let jobs = opts.jobs.min(todo.len());
+        eprintln!(
+            "figure {}: simulating {} run(s), {} at a time",
+            opts.name.name(),
+            todo.len(),
+            jobs
+        );
+        let queue = Mutex::new(todo.iter().collect::<std::collections::VecDeque<_>>());
+        let first_error: Mutex<Option<CliError>> = Mutex::new(None);
+        std::thread::scope(|s| {
+            for _ in 0..jobs {
+                s.spawn(|| {
+                    loop {
+                        if first_error.lock().unwrap().is_some() {
+                            return;
+                        }
+                        let Some((def, scene, why)) = queue.lock().unwrap().pop_front() else {
+                            return;
+                        };
+                        let dir = runs_dir.join(def.name);
+                        eprintln!(
+                            "  {}: simulating ({why}; early stop {})",
+                            def.name,
+                            if def.early_stop { "on" } else { "off" }
+                        );
+                        let start = std::time::Instant::now();
+                        match simulate(def, scene, &dir, (jobs == 1).then_some(opts.progress)) {
+                            Ok(()) => eprintln!(
+                                "  {}: done in {:.1} s",
+                                def.name,
+                                start.elapsed().as_secs_f64()
+                            ),
+                            Err(e) => {
+                                first_error.lock().unwrap().get_or_insert(e);
+                                return;
+                            }
+                        }
+                    }
+                });
+            }
+        });
+        if let Some(e) = first_error.into_inner().unwrap() {
+            return Err(e);
+        }
+    }
+    // Load every run of this command, then draw.
+    let mut loaded: Vec<RunData> = Vec::new();
+    for name in &names {
+        loaded.push(load_run(name, &runs_dir.join(name))?);
+    }
+    let mut written = Vec::new();
+    for f in opts.name.expand() {
+        draw(f, &loaded, &opts.out, &mut written)?;
+    }
+    // summary.json covers every stored run, not only this command's.
+    let mut records = Vec::new();
+    for def in RUNS {
+        let dir = runs_dir.join(def.name);
+        let run = if let Some(r) = loaded.iter().find(|r| r.name == def.name) {
+            r.clone()
+        } else if dir.join("summary.json").exists() {
+            match load_run(def.name, &dir) {
+                Ok(r) => r,
+                Err(e) => {
+                    eprintln!("note: left out of summary.json: {}", e.message);
+                    continue;
+                }
+            }
+        } else {
+            continue;
+        };
+        records.push(record(def, &scene_path(&opts.scenes, def.name), &run));
+    }
+    let shear: Vec<(f64, &str)> = records
+        .iter()
+        .filter(|r| FigureName::Fig5.runs().contains(&r.name.as_str()))
+        .map(|r| (r.viscosity_ratio, r.dynamics.as_str()))
+        .collect();
+    let fig5_critical_lambda = (shear.len() == FigureName::Fig5.runs().len())
+        .then(|| data::critical_bracket(&shear))
+        .flatten()
+        .map(|(a, b)| [a, b]);
+    let mut figures: Vec<String> = std::fs::read_dir(&opts.out)
+        .map(|d| {
+            d.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| n.ends_with(".svg"))
+                .collect()
+        })
+        .unwrap_or_default();
+    figures.sort();
+    let summary_path = opts.out.join("summary.json");
+    write_json_atomic(
+        &summary_path,
+        &PaperSummary {
+            runs: records.clone(),
+            fig5_critical_lambda,
+            figures,
+        },
+    )
+    .map_err(|e| CliError::failed(format!("{}: {e}", summary_path.display())))?;
+    for r in records.iter().filter(|r| names.contains(&r.name.as_str())) {
+        println!("{}", one_line(r));
+    }
+    for p in &written {
+        eprintln!("wrote {}", p.display());
+    }
+    eprintln!("wrote {}", summary_path.display());
+    Ok(())
+}

@@ -1,0 +1,360 @@
+//! `vesphase status DIR`: where a sweep stands, read from its results folder alone, so a user can
+//! watch a sweep that processes on other machines (a Slurm job array) are running from a login
+//! node. Every point of the grid in `spec.json` is one of: done (`summary.json`, completed or
+//! stopped early), failed (`summary.json` with status `failed`), running (`claim.json`: host,
+//! pid, claim age, heartbeat, how far its trajectory got; a stale claim is flagged) or pending
+//! (nothing yet, or a checkpoint a later sweep resumes from). Nothing is written.
+//!
+//! DIR is a sweep's results folder (`results/<name>`, holding `spec.json`) or the folder given
+//! to `vesphase sweep --results`, in which case every sweep in it is reported.
+
+use super::claims::{self, Claim, STALE_AFTER, UNREADABLE_AFTER};
+use crate::error::CliError;
+use super::spec::{Point, SweepSpec};
+use super::{point_dir, read_summary};
+use std::fmt::Write as _;
+use std::io::{Read, Seek, SeekFrom};
+use std::path::{Path, PathBuf};
+
+/// Where one sweep stands.
+#[derive(Debug)]
+pub struct SweepStatus {
+    /// The sweep's name (from its `spec.json`).
+    pub name: String,
+    /// Its results folder.
+    pub root: PathBuf,
+    /// Points in the grid.
+    pub total: usize,
+    /// Finished points (completed or stopped early).
+    pub done: usize,
+    /// Of those, stopped early because their labels were settled.
+    pub stopped_early: usize,
+    /// Points held by a claim, live or stale, in grid order.
+    pub running: Vec<Running>,
+    /// Failed points and why, in grid order.
+    pub failed: Vec<(Point, String)>,
+    /// Points nobody holds and nobody has finished.
+    pub pending: usize,
+    /// Of those, points with a checkpoint to resume from.
+    pub pending_checkpointed: usize,
+    /// Folders under `points/` that are not in the grid (left by an earlier, edited grid).
+    pub outside_grid: usize,
+}
+
+/// A claimed, unfinished point.
+#[derive(Debug)]
+pub struct Running {
+    /// The point.
+    pub point: Point,
+    /// Its claim; `None` when `claim.json` is empty or torn (being written, or its writer died).
+    pub claim: Option<Claim>,
+    /// Why the claim is stale (its holder is gone and the next sweep takes the point over).
+    pub stale: Option<String>,
+    /// Time of the last complete row of the point's trajectory.
+    pub t: Option<f64>,
+}
+
+impl SweepStatus {
+    /// Running points whose claim is stale.
+    pub fn stale(&self) -> usize {
+        self.running.iter().filter(|r| r.stale.is_some()).count()
+    }
+
+    /// The one-line total.
+    pub fn total_line(&self) -> String {
+        format!(
+            "total: {} points: {} done, {} running ({} stale), {} failed, {} pending",
+            self.total,
+            self.done,
+            self.running.len(),
+            self.stale(),
+            self.failed.len(),
+            self.pending
+        )
+    }
+
+    /// The report: a header, one line per category, one line per running or failed point, the
+    /// total. Done and pending points are only counted: a grid can hold hundreds of them.
+    pub fn render(&self, now: f64) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "{}: {}", self.name, self.root.display());
+        let early = if self.stopped_early > 0 {
+            format!(" ({} stopped early, labels settled)", self.stopped_early)
+        } else {
+            String::new()
+        };
+        let _ = writeln!(s, "  done     {}{early}", self.done);
+        let _ = writeln!(s, "  running  {}", self.running.len());
+        for r in &self.running {
+            let _ = writeln!(s, "    {}: {}", label(&r.point), running_detail(r, now));
+        }
+        let _ = writeln!(s, "  failed   {}", self.failed.len());
+        for (p, reason) in &self.failed {
+            let _ = writeln!(s, "    {}: {reason}", label(p));
+        }
+        let resumable = if self.pending_checkpointed > 0 {
+            format!(" ({} with a checkpoint)", self.pending_checkpointed)
+        } else {
+            String::new()
+        };
+        let _ = writeln!(s, "  pending  {}{resumable}", self.pending);
+        if self.outside_grid > 0 {
+            let _ = writeln!(
+                s,
+                "  ({} folders under points/ are not in the current grid)",
+                self.outside_grid
+            );
+        }
+        let _ = writeln!(s, "{}", self.total_line());
+        s
+    }
+}
+
+/// `Ca = …, λ = … [key]` (with the start when the grid has several).
+fn label(p: &Point) -> String {
+    let start = if p.start_index > 0 {
+        format!(", start {}", p.start_index)
+    } else {
+        String::new()
+    };
+    format!(
+        "Ca = {}, λ = {}{start} [{}]",
+        short(p.scene.capillary_or_zero()),
+        short(p.scene.viscosity_ratio),
+        p.key
+    )
+}
+
+/// Four decimals at most, trailing zeros dropped: log-spaced axes have long values.
+fn short(x: f64) -> String {
+    let s = format!("{x:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
+}
+
+/// `12 s`, `3 min 4 s`, `2 h 5 min`.
+pub fn age(seconds: f64) -> String {
+    let s = seconds.max(0.0).round() as u64;
+    match s {
+        0..60 => format!("{s} s"),
+        60..3600 => format!("{} min {} s", s / 60, s % 60),
+        _ => format!("{} h {} min", s / 3600, (s % 3600) / 60),
+    }
+}
+
+fn running_detail(r: &Running, now: f64) -> String {
+    let mut s = match &r.claim {
+        Some(c) => format!(
+            "host {}, pid {}, claimed {} ago, last heartbeat {} ago",
+            c.host,
+            c.pid,
+            age(now - c.since),
+            age(now - c.heartbeat)
+        ),
+        None => "unreadable claim.json".to_string(),
+    };
+    if let Some(t) = r.t {
+        let _ = write!(
+            s,
+            ", at t = {} of {}",
+            short(t),
+            short(r.point.scene.duration)
+        );
+    }
+    if let Some(why) = &r.stale {
+        let _ = write!(s, " — STALE ({why}): the next sweep takes it over");
+    }
+    s
+}
+
+/// Why `claim` is stale, or `None` while its holder may be alive. Mirrors
+/// [`Claim::is_stale`], which decides; this only words it.
+fn stale_reason(claim: &Claim, now: f64) -> Option<String> {
+    if !claim.is_stale() {
+        return None;
+    }
+    let silent = now - claim.heartbeat;
+    if silent > STALE_AFTER {
+        Some(format!(
+            "no heartbeat for {}, more than {}",
+            age(silent),
+            age(STALE_AFTER)
+        ))
+    } else {
+        Some(format!("pid {} is gone on this host", claim.pid))
+    }
+}
+
+/// `t` of the last complete row of a trajectory that is being appended to. Reads only the
+/// file's tail: a trajectory can be megabytes.
+fn last_time(path: &Path) -> Option<f64> {
+    let mut f = std::fs::File::open(path).ok()?;
+    let len = f.metadata().ok()?.len();
+    let from = len.saturating_sub(8192);
+    f.seek(SeekFrom::Start(from)).ok()?;
+    let mut bytes = Vec::new();
+    f.read_to_end(&mut bytes).ok()?;
+    let tail = String::from_utf8_lossy(&bytes);
+    // The last line may be half-written: keep only what ends in a newline.
+    let complete = &tail[..tail.rfind('\n')?];
+    let row = complete.rsplit('\n').next()?;
+    row.split(',').next()?.parse().ok()
+}
+
+/// Whether a pending point has a checkpoint: the next sweep resumes it rather than starts it.
+fn has_checkpoint(dir: &Path) -> bool {
+    crate::run::checkpoint::path(dir).exists()
+}
+
+/// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
+pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
+    let spec_path = root.join("spec.json");
+    let text = std::fs::read_to_string(&spec_path)
+        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", spec_path.display())))?;
+    let (spec, points) = SweepSpec::from_json(&text)
+        .map_err(|e| CliError::input(format!("{}: {e}", spec_path.display())))?;
+    let now = claims::now();
+    let mut st = SweepStatus {
+        name: spec.name.clone(),
+        root: root.to_path_buf(),
+        total: points.len(),
+        done: 0,
+        stopped_early: 0,
+        running: Vec::new(),
+        failed: Vec::new(),
+        pending: 0,
+        pending_checkpointed: 0,
+        outside_grid: 0,
+    };
+    for p in &points {
+        let dir = point_dir(root, p);
+        // A summary wins over a claim: a finishing holder writes its summary before it drops
+        // the claim.
+        if dir.join("summary.json").exists() {
+            match read_summary(&dir) {
+                Some(s) if s.status == "failed" => st.failed.push((
+                    p.clone(),
+                    s.reason.unwrap_or_else(|| "no reason given".into()),
+                )),
+                Some(s) => {
+                    st.done += 1;
+                    if s.stopped_early {
+                        st.stopped_early += 1;
+                    }
+                }
+                None => st
+                    .failed
+                    .push((p.clone(), "summary.json exists but cannot be read".into())),
+            }
+            continue;
+        }
+        let claim_path = dir.join("claim.json");
+        if claim_path.exists() {
+            let claim = claims::read(&dir);
+            let stale = match &claim {
+                Some(c) => stale_reason(c, now),
+                None => claims::file_age(&claim_path)
+                    .filter(|a| *a > UNREADABLE_AFTER)
+                    .map(|a| format!("unreadable for {}", age(a))),
+            };
+            st.running.push(Running {
+                point: p.clone(),
+                claim,
+                stale,
+                t: last_time(&dir.join("trajectory.csv")),
+            });
+            continue;
+        }
+        st.pending += 1;
+        if has_checkpoint(&dir) {
+            st.pending_checkpointed += 1;
+        }
+    }
+    if let Ok(entries) = std::fs::read_dir(root.join("points")) {
+        st.outside_grid = entries
+            .filter_map(|e| e.ok())
+            .filter(|e| e.path().is_dir())
+            .filter(|e| {
+                let name = e.file_name();
+                !points.iter().any(|p| name.to_str() == Some(p.key.as_str()))
+            })
+            .count();
+    }
+    Ok(st)
+}
+
+/// The sweep folders `dir` stands for: itself if it holds `spec.json`, else its subfolders
+/// that do (sorted by name). A missing folder, a file, or a folder with no sweep is an error.
+pub fn sweep_roots(dir: &Path) -> Result<Vec<PathBuf>, CliError> {
+    if !dir.exists() {
+        return Err(CliError::input(format!(
+            "{}: no such folder",
+            dir.display()
+        )));
+    }
+    if !dir.is_dir() {
+        return Err(CliError::input(format!(
+            "{}: is a file; give a sweep's results folder (results/<name>) or the folder given to --results",
+            dir.display()
+        )));
+    }
+    if dir.join("spec.json").exists() {
+        return Ok(vec![dir.to_path_buf()]);
+    }
+    let entries = std::fs::read_dir(dir)
+        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", dir.display())))?;
+    let mut roots: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.join("spec.json").is_file())
+        .collect();
+    roots.sort();
+    if roots.is_empty() {
+        return Err(CliError::input(format!(
+            "{}: not a sweep's results folder (no spec.json) and holds none",
+            dir.display()
+        )));
+    }
+    Ok(roots)
+}
+
+/// `vesphase status DIR`: prints every sweep `DIR` stands for.
+pub fn print_status(dir: &Path) -> Result<(), CliError> {
+    let roots = sweep_roots(dir)?;
+    let now = claims::now();
+    for (i, root) in roots.iter().enumerate() {
+        if i > 0 {
+            println!();
+        }
+        print!("{}", sweep_status(root)?.render(now));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ages_and_numbers_read_short() {
+        assert_eq!(age(0.4), "0 s");
+        assert_eq!(age(59.4), "59 s");
+        assert_eq!(age(125.0), "2 min 5 s");
+        assert_eq!(age(7320.0), "2 h 2 min");
+        assert_eq!(short(1.0), "1");
+        assert_eq!(short(0.31622776601683794), "0.3162");
+        assert_eq!(short(10.0), "10");
+    }
+
+    #[test]
+    fn last_time_skips_a_half_written_row() {
+        let dir = std::env::temp_dir().join(format!("vesphase-status-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("trajectory.csv");
+        std::fs::write(&p, "t,cx\n0,1\n0.5,1\n1.25,1\n2.5,0.9").unwrap();
+        assert_eq!(last_time(&p), Some(1.25));
+        std::fs::write(&p, "t,cx\n").unwrap();
+        assert_eq!(last_time(&p), None, "a header alone is no time");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -1,3 +1,0 @@
-fn main() {
-    std::process::exit(vesphase_sweep::cli::main());
-}

@@ -1,0 +1,55 @@
+//! The phase diagram from a sweep's stored labels (`summary.csv`), no simulation: the points
+//! read back here, the drawing in [`phase_diagram`]; [`svg`] holds what every figure of the
+//! project shares. `vesphase plot` is `crate::grid::render_figure`, which adds the spec's
+//! name and reduced area.
+
+pub mod phase_diagram;
+pub mod svg;
+
+pub use phase_diagram::{PhaseDiagram, PhasePoint, PlotDynamics, PlotMigration, render_svg};
+
+use std::io;
+use std::path::Path;
+
+/// Reads a sweep's stored labels as plot points.
+pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
+    let mut reader = csv::Reader::from_path(root.join("summary.csv")).map_err(io::Error::other)?;
+    let headers = reader.headers().map_err(io::Error::other)?.clone();
+    let col = |name: &str| {
+        headers
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| io::Error::other(format!("summary.csv has no column {name}")))
+    };
+    let (ca, lam, mig, dyn_, status) = (
+        col("capillary")?,
+        col("viscosity_ratio")?,
+        col("migration")?,
+        col("dynamics")?,
+        col("status")?,
+    );
+    let mut points = Vec::new();
+    for rec in reader.records() {
+        let r = rec.map_err(io::Error::other)?;
+        let num = |i: usize| {
+            r[i].parse::<f64>()
+                .map_err(|e| io::Error::other(format!("summary.csv: {e} in {:?}", &r[i])))
+        };
+        points.push(PhasePoint {
+            capillary: num(ca)?,
+            viscosity_ratio: num(lam)?,
+            migration: match &r[mig] {
+                "inward" => PlotMigration::Inward,
+                "outward" => PlotMigration::Outward,
+                _ => PlotMigration::Undetermined,
+            },
+            dynamics: match &r[dyn_] {
+                "tumbling" => PlotDynamics::Tumbling,
+                "tank_treading" => PlotDynamics::TankTreading,
+                _ => PlotDynamics::Undetermined,
+            },
+            failed: &r[status] == "failed",
+        });
+    }
+    Ok(points)
+}

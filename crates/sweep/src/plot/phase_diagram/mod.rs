@@ -1,0 +1,478 @@
+//! The phase diagram (the paper's Fig. 4) rendered as SVG with `plotters`.
+//!
+//! # What is drawn
+//!
+//! * **Axes.** Capillary number `Ca` on the x axis and viscosity contrast `λ` on the y axis,
+//!   both logarithmic (base 10). Each range is the data's `[min / 1.3, max · 1.3]`; a range
+//!   narrower than one decade (a single point, or a single `Ca` or `λ` value) is widened
+//!   symmetrically in log space to exactly one decade around its geometric centre. With no
+//!   plottable point at all the axes default to `[0.1, 10]`.
+//! * **Ticks.** Decades (`…, 0.01, 0.1, 1, 10, 100, …`) when at least three fall inside the
+//!   range, with light grid lines at `2…9 × 10^k`; otherwise the `1, 2, 5 × 10^k` sequence (a
+//!   range of one decade or more always holds at least three of those). Labels are plain
+//!   decimals rounded to six significant digits (`0.01`, `0.5`, `100`), switching to `1e-5`
+//!   style only below `10^-4` or from `10^6` up.
+//! * **Regions.** The plotting rectangle is cut into [`GRID_CELLS`] × [`GRID_CELLS`] cells that
+//!   are uniform in `(log10 Ca, log10 λ)`. Each cell takes the migration label of the data
+//!   point nearest to its centre in the normalised log metric
+//!   `d² = ((log10 Ca − log10 Ca_i) / Sx)² + ((log10 λ − log10 λ_i) / Sy)²`,
+//!   where `Sx`, `Sy` are the log10 spans of the plotted axis ranges (so both axes weigh the
+//!   same regardless of how many decades they cover). Ties go to the earlier point in
+//!   [`PhaseDiagram::points`]. Inward cells are translucent purple and outward cells
+//!   translucent green (the paper: purple = inward, green = outward); cells whose nearest point
+//!   is [`PlotMigration::Undetermined`] or `failed` are a very light translucent grey.
+//!   Horizontal runs of equal cells are merged into one rectangle, so the SVG stays small.
+//! * **Markers**, drawn above the regions, exactly one per plotted point: tumbling = filled
+//!   circle, tank-treading = filled triangle, dynamics undetermined = hollow square, failed =
+//!   red `×` (a failed point shows the cross whatever its labels say, and its region is grey).
+//! * **Legend**, in a strip right of the axes, always with the same six entries in this order:
+//!   `inward`, `outward`, `tumbling`, `tank-treading`, `undetermined`, `failed`.
+//! * **Title**: `Phase diagram, reduced area ν = 0.60`, or `<custom title>, reduced area
+//!   ν = 0.60` when [`PhaseDiagram::title`] is set (ν printed with two decimals).
+//!
+//! Points whose `Ca` or `λ` is not finite and positive cannot sit on a log axis; they are left
+//! out of the figure (no marker, no region) rather than distorting the ranges.
+//!
+//! # Auditing the SVG
+//!
+//! Each data marker is a single SVG element (`<circle>`, `<polygon>`, or `<polyline>`) in an
+//! ink colour used by nothing else in the figure — the legend glyphs use plain black and a
+//! different red — so markers can be counted in the SVG text by colour. The inks are near-black
+//! shades that look identical on screen.
+
+use std::io;
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use super::svg::FONT;
+use super::svg::ticks::{format_tick, log_ticks};
+
+/// Migration direction of a vesicle relative to the vortex centre (shown as the region colour).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotMigration {
+    /// Towards the vortex centre (purple region).
+    Inward,
+    /// Away from the vortex centre, across the vortex array (green region).
+    Outward,
+    /// The classifier could not decide (light grey region).
+    Undetermined,
+}
+
+/// Membrane/orientation dynamics of the vesicle (shown as the marker shape).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotDynamics {
+    /// The orientation angle rotates through ±π/2: filled circle.
+    Tumbling,
+    /// Steady orientation with a rotating membrane: filled triangle.
+    TankTreading,
+    /// The classifier could not decide: hollow square.
+    Undetermined,
+}
+
+/// One run of the sweep, as it appears in the phase diagram.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhasePoint {
+    /// Capillary number `Ca` (x axis); must be finite and positive to be plotted.
+    pub capillary: f64,
+    /// Viscosity contrast `λ` = interior / exterior viscosity (y axis); finite and positive.
+    pub viscosity_ratio: f64,
+    pub migration: PlotMigration,
+    pub dynamics: PlotDynamics,
+    /// The run did not finish (or could not be classified at all): red `×`, grey region.
+    /// Overrides `migration` and `dynamics`.
+    pub failed: bool,
+}
+
+/// Everything the figure shows.
+#[derive(Debug, Clone)]
+pub struct PhaseDiagram<'a> {
+    pub points: &'a [PhasePoint],
+    /// Reduced area ν of the vesicle shared by all points; printed in the title.
+    pub reduced_area: f64,
+    /// Title text; `None` gives "Phase diagram". The reduced area is always appended.
+    pub title: Option<String>,
+}
+
+/// Figure size in pixels.
+pub const SIZE: (u32, u32) = (800, 600);
+/// Region cells per axis (uniform in log10 of each axis).
+pub const GRID_CELLS: usize = 120;
+/// Multiplicative padding on each side of the data range.
+const PAD_FACTOR: f64 = 1.3;
+/// Width of the legend strip on the right.
+const LEGEND_WIDTH: u32 = 185;
+
+
+const INWARD: RGBColor = RGBColor(0x7B, 0x32, 0x94);
+const OUTWARD: RGBColor = RGBColor(0x00, 0x88, 0x37);
+const NEUTRAL: RGBColor = RGBColor(0xA0, 0xA0, 0xA0);
+const REGION_ALPHA: f64 = 0.32;
+const NEUTRAL_ALPHA: f64 = 0.15;
+
+// Data-marker inks: used by nothing else in the figure (see the module docs).
+const INK_TUMBLING: RGBColor = RGBColor(0x10, 0x10, 0x11);
+const INK_TANK_TREADING: RGBColor = RGBColor(0x10, 0x10, 0x12);
+const INK_UNDETERMINED: RGBColor = RGBColor(0x10, 0x10, 0x13);
+const INK_FAILED: RGBColor = RGBColor(0xD7, 0x19, 0x1C);
+// Legend glyph inks.
+const LEGEND_INK: RGBColor = RGBColor(0x00, 0x00, 0x00);
+const LEGEND_RED: RGBColor = RGBColor(0xD7, 0x19, 0x1D);
+
+/// Legend labels, in order.
+pub const LEGEND_ENTRIES: [&str; 6] = [
+    "inward",
+    "outward",
+    "tumbling",
+    "tank-treading",
+    "undetermined",
+    "failed",
+];
+/// x axis description.
+pub const X_LABEL: &str = "capillary number Ca";
+/// y axis description.
+pub const Y_LABEL: &str = "viscosity contrast λ";
+
+/// Writes the figure to `path` atomically: the SVG goes to a hidden temporary file in the same
+/// directory, which is then renamed over `path` (so readers never see a half-written file).
+pub fn render_svg(diagram: &PhaseDiagram, path: &Path) -> io::Result<()> {
+    let svg = render_svg_string(diagram);
+    let file_name = path.file_name().ok_or_else(|| {
+        io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!("not a file path: {}", path.display()),
+        )
+    })?;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}",
+        file_name.to_string_lossy(),
+        std::process::id()
+    ));
+    let write = || -> io::Result<()> {
+        use std::io::Write as _;
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(svg.as_bytes())?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    };
+    write().inspect_err(|_| {
+        let _ = std::fs::remove_file(&tmp);
+    })
+}
+
+/// The figure as an SVG document (exactly what [`render_svg`] writes).
+pub fn render_svg_string(diagram: &PhaseDiagram) -> String {
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
+        // The in-memory SVG backend has no I/O and the built-in (font-less) text layout never
+        // fails, so drawing errors cannot occur here.
+        draw(diagram, &root).expect("drawing into an in-memory SVG buffer does not fail");
+        root.present()
+            .expect("finishing an in-memory SVG buffer does not fail");
+    }
+    buf
+}
+
+/// The title text: custom title or "Phase diagram", then the reduced area.
+fn title_text(diagram: &PhaseDiagram) -> String {
+    format!(
+        "{}, reduced area ν = {:.2}",
+        diagram.title.as_deref().unwrap_or("Phase diagram"),
+        diagram.reduced_area
+    )
+}
+
+/// What a plotted point contributes to its region cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Region {
+    Inward,
+    Outward,
+    Neutral,
+}
+
+/// Marker shape of a plotted point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Marker {
+    Tumbling,
+    TankTreading,
+    Undetermined,
+    Failed,
+}
+
+/// A point that can be placed on the log axes.
+#[derive(Debug, Clone, Copy)]
+struct Placed {
+    ca: f64,
+    lambda: f64,
+    region: Region,
+    marker: Marker,
+}
+
+fn plottable(v: f64) -> bool {
+    v.is_finite() && v > 0.0
+}
+
+fn place(points: &[PhasePoint]) -> Vec<Placed> {
+    points
+        .iter()
+        .filter(|p| plottable(p.capillary) && plottable(p.viscosity_ratio))
+        .map(|p| {
+            let (region, marker) = if p.failed {
+                (Region::Neutral, Marker::Failed)
+            } else {
+                let region = match p.migration {
+                    PlotMigration::Inward => Region::Inward,
+                    PlotMigration::Outward => Region::Outward,
+                    PlotMigration::Undetermined => Region::Neutral,
+                };
+                let marker = match p.dynamics {
+                    PlotDynamics::Tumbling => Marker::Tumbling,
+                    PlotDynamics::TankTreading => Marker::TankTreading,
+                    PlotDynamics::Undetermined => Marker::Undetermined,
+                };
+                (region, marker)
+            };
+            Placed {
+                ca: p.capillary,
+                lambda: p.viscosity_ratio,
+                region,
+                marker,
+            }
+        })
+        .collect()
+}
+
+/// Plotted range of one log axis: `[min / 1.3, max · 1.3]`, widened to at least one decade.
+fn axis_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.1, 10.0);
+    }
+    let (mut a, mut b) = ((lo / PAD_FACTOR).log10(), (hi * PAD_FACTOR).log10());
+    if b - a < 1.0 {
+        let mid = 0.5 * (a + b);
+        a = mid - 0.5;
+        b = mid + 0.5;
+    }
+    (10f64.powf(a), 10f64.powf(b))
+}
+
+
+
+
+
+/// Region label of every grid cell, `cells[row][col]`, row 0 at the bottom (smallest λ),
+/// column 0 at the left (smallest Ca). Empty when there are no points.
+fn region_grid(points: &[Placed], xr: (f64, f64), yr: (f64, f64), n: usize) -> Vec<Vec<Region>> {
+    if points.is_empty() {
+        return Vec::new();
+    }
+    let (x0, x1) = (xr.0.log10(), xr.1.log10());
+    let (y0, y1) = (yr.0.log10(), yr.1.log10());
+    let (sx, sy) = (x1 - x0, y1 - y0);
+    let logs: Vec<(f64, f64, Region)> = points
+        .iter()
+        .map(|p| (p.ca.log10() / sx, p.lambda.log10() / sy, p.region))
+        .collect();
+    (0..n)
+        .map(|row| {
+            let y = (y0 + (row as f64 + 0.5) / n as f64 * sy) / sy;
+            (0..n)
+                .map(|col| {
+                    let x = (x0 + (col as f64 + 0.5) / n as f64 * sx) / sx;
+                    let mut best = (f64::INFINITY, Region::Neutral);
+                    for &(px, py, r) in &logs {
+                        let d = (x - px).powi(2) + (y - py).powi(2);
+                        if d < best.0 {
+                            best = (d, r);
+                        }
+                    }
+                    best.1
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Cell edges of a log axis: `n + 1` values from `lo` to `hi`, exactly `lo` and `hi` at the
+/// ends. Neighbouring cells share the same edge value, so they map to the same pixel: no seams
+/// and no overlaps between translucent rectangles.
+fn edges(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let (a, b) = (lo.log10(), hi.log10());
+    let mut e: Vec<f64> = (0..=n)
+        .map(|i| 10f64.powf(a + (b - a) * i as f64 / n as f64))
+        .collect();
+    e[0] = lo;
+    e[n] = hi;
+    e
+}
+
+fn region_style(r: Region) -> ShapeStyle {
+    match r {
+        Region::Inward => INWARD.mix(REGION_ALPHA).filled(),
+        Region::Outward => OUTWARD.mix(REGION_ALPHA).filled(),
+        Region::Neutral => NEUTRAL.mix(NEUTRAL_ALPHA).filled(),
+    }
+}
+
+// Marker geometry in pixels, relative to the point.
+const CIRCLE_R: i32 = 5;
+const TRIANGLE: [(i32, i32); 3] = [(0, -7), (6, 4), (-6, 4)];
+const SQUARE_H: i32 = 5;
+const CROSS_H: i32 = 6;
+
+fn circle_marker<C: Color>(ink: &C) -> Circle<(i32, i32), i32> {
+    Circle::new((0, 0), CIRCLE_R, ink.filled())
+}
+
+fn triangle_marker<C: Color>(ink: &C) -> Polygon<(i32, i32)> {
+    Polygon::new(TRIANGLE.to_vec(), ink.filled())
+}
+
+/// Hollow square as one polyline starting and ending mid-edge (no visible seam).
+fn square_marker<C: Color>(ink: &C) -> PathElement<(i32, i32)> {
+    let h = SQUARE_H;
+    PathElement::new(
+        vec![(0, -h), (h, -h), (h, h), (-h, h), (-h, -h), (0, -h)],
+        ink.stroke_width(2),
+    )
+}
+
+/// `×` as one polyline: one diagonal, back to the centre, the other diagonal.
+fn cross_marker<C: Color>(ink: &C) -> PathElement<(i32, i32)> {
+    let h = CROSS_H;
+    PathElement::new(
+        vec![(-h, -h), (h, h), (0, 0), (-h, h), (h, -h)],
+        ink.stroke_width(3),
+    )
+}
+
+fn draw<DB: DrawingBackend>(
+    diagram: &PhaseDiagram,
+    root: &DrawingArea<DB, Shift>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let body = root.titled(&title_text(diagram), (FONT, 24).into_font())?;
+    let (plot_area, legend_area) = body.split_horizontally(SIZE.0 - LEGEND_WIDTH);
+
+    let points = place(diagram.points);
+    let xr = axis_range(points.iter().map(|p| p.ca));
+    let yr = axis_range(points.iter().map(|p| p.lambda));
+    let (x_bold, x_light) = log_ticks(xr.0, xr.1);
+    let (y_bold, y_light) = log_ticks(yr.0, yr.1);
+
+    let mut chart = ChartBuilder::on(&plot_area)
+        .margin_top(10)
+        .margin_left(10)
+        .margin_right(15)
+        .margin_bottom(5)
+        .x_label_area_size(55)
+        .y_label_area_size(75)
+        .build_cartesian_2d(
+            (xr.0..xr.1)
+                .log_scale()
+                .with_key_points(x_bold)
+                .with_light_points(x_light),
+            (yr.0..yr.1)
+                .log_scale()
+                .with_key_points(y_bold)
+                .with_light_points(y_light),
+        )?;
+
+    // Regions first, so the grid lines and markers stay on top.
+    let xe = edges(xr.0, xr.1, GRID_CELLS);
+    let ye = edges(yr.0, yr.1, GRID_CELLS);
+    let grid = region_grid(&points, xr, yr, GRID_CELLS);
+    let mut runs = Vec::new();
+    for (row, cells) in grid.iter().enumerate() {
+        let mut start = 0;
+        for col in 1..=cells.len() {
+            if col == cells.len() || cells[col] != cells[start] {
+                runs.push(Rectangle::new(
+                    [(xe[start], ye[row]), (xe[col], ye[row + 1])],
+                    region_style(cells[start]),
+                ));
+                start = col;
+            }
+        }
+    }
+    chart.draw_series(runs)?;
+
+    let fmt = |v: &f64| format_tick(*v);
+    chart
+        .configure_mesh()
+        .x_desc(X_LABEL)
+        .y_desc(Y_LABEL)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .label_style((FONT, 19).into_font())
+        .axis_desc_style((FONT, 21).into_font())
+        .bold_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.35))
+        .light_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.15))
+        .axis_style(BLACK.stroke_width(1))
+        .draw()?;
+    // Close the frame on the top and right (the mesh only draws the left and bottom axes).
+    chart.draw_series([Rectangle::new(
+        [(xr.0, yr.0), (xr.1, yr.1)],
+        BLACK.stroke_width(1),
+    )])?;
+
+    let at = |m: Marker| {
+        points
+            .iter()
+            .filter(move |p| p.marker == m)
+            .map(|p| EmptyElement::at((p.ca, p.lambda)))
+    };
+    chart.draw_series(at(Marker::Tumbling).map(|e| e + circle_marker(&INK_TUMBLING)))?;
+    chart.draw_series(at(Marker::TankTreading).map(|e| e + triangle_marker(&INK_TANK_TREADING)))?;
+    chart.draw_series(at(Marker::Undetermined).map(|e| e + square_marker(&INK_UNDETERMINED)))?;
+    chart.draw_series(at(Marker::Failed).map(|e| e + cross_marker(&INK_FAILED)))?;
+
+    draw_legend(&legend_area)
+}
+
+/// The fixed six-entry legend, in pixel coordinates of the legend strip.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (x0, y0, row_h) = (8, 20, 30);
+    let (w, h) = (LEGEND_WIDTH as i32 - 22, row_h * 6 + 14);
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        RGBColor(0x60, 0x60, 0x60).stroke_width(1),
+    ))?;
+    let font = (FONT, 19).into_font();
+    let gx = x0 + 20; // glyph centre
+    for (i, label) in LEGEND_ENTRIES.iter().enumerate() {
+        let cy = y0 + 7 + row_h * i as i32 + row_h / 2;
+        let swatch =
+            |style: ShapeStyle| Rectangle::new([(gx - 10, cy - 8), (gx + 10, cy + 8)], style);
+        match i {
+            0 => area.draw(&swatch(region_style(Region::Inward)))?,
+            1 => area.draw(&swatch(region_style(Region::Outward)))?,
+            2 => area.draw(&(EmptyElement::at((gx, cy)) + circle_marker(&LEGEND_INK)))?,
+            3 => area.draw(&(EmptyElement::at((gx, cy + 1)) + triangle_marker(&LEGEND_INK)))?,
+            4 => area.draw(&(EmptyElement::at((gx, cy)) + square_marker(&LEGEND_INK)))?,
+            _ => area.draw(&(EmptyElement::at((gx, cy)) + cross_marker(&LEGEND_RED)))?,
+        }
+        area.draw(&Text::new(
+            *label,
+            (gx + 20, cy),
+            font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

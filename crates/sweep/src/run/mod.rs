@@ -1,0 +1,197 @@
+//! One scene in one directory: the simulation with its observers (output writer, checkpoints,
+//! classifier with early stop, Ctrl-C, progress), and its `summary.json`. Used by
+//! `vesphase run` and by every point of a sweep.
+
+pub mod checkpoint;
+pub mod classify;
+pub mod interrupt;
+pub mod output;
+pub mod progress;
+pub mod summary;
+
+pub use classify::{ClassifyObserver, classifier_context, classifier_sample};
+pub use interrupt::{install_interrupt_handler, interrupted};
+pub use progress::{NoProgress, ProgressFactory, RunProgress, no_progress};
+pub use summary::PointSummary;
+
+use crate::error::CliError;
+use checkpoint::Checkpointer;
+use interrupt::InterruptObserver;
+use crate::atomic::write_json_atomic;
+use output::{RUN_FILES, RunWriter};
+use serde::Serialize;
+use std::path::Path;
+use std::time::Instant;
+use vesphase_solver::{Fanout, Observer, Scene, Simulation, Status};
+
+/// Reads and validates a scene file.
+pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", path.display())))?;
+    Scene::from_json(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+}
+
+/// Makes `dir` ready for a run's files: refuses to overwrite an earlier result unless `force`.
+pub fn prepare_output_dir(dir: &Path, force: bool) -> Result<(), CliError> {
+    if dir.exists() {
+        let existing: Vec<&str> = RUN_FILES
+            .iter()
+            .copied()
+            .filter(|f| dir.join(f).exists())
+            .collect();
+        if !existing.is_empty() {
+            if !force {
+                return Err(CliError::input(format!(
+                    "{}: already holds results ({}); choose another --out or pass --force to overwrite",
+                    dir.display(),
+                    existing.join(", ")
+                )));
+            }
+            for f in existing {
+                std::fs::remove_file(dir.join(f))
+                    .map_err(|e| CliError::input(format!("{}: {e}", dir.join(f).display())))?;
+            }
+        }
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::input(format!("{}: cannot create: {e}", dir.display())))
+}
+
+/// How to run a scene.
+pub struct RunOptions<'a> {
+    /// Continue from `checkpoint.json` if the directory has one.
+    pub resume: bool,
+    /// Save a checkpoint every this many steps.
+    pub checkpoint_every: Option<u64>,
+    /// Stop when the classifier's labels are settled.
+    pub early_stop: bool,
+    /// More observers (progress, heartbeat), called after the writer and the classifier.
+    pub extra: Vec<&'a mut dyn Observer>,
+}
+
+/// Runs `scene` into `dir` (which must exist) and writes `summary.json`. A failed run writes
+/// its summary and returns an error; an interrupted one writes a checkpoint, no summary, and
+/// returns an error with code 130.
+pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointSummary, CliError> {
+    let io = |e: std::io::Error| CliError::failed(format!("{}: {e}", dir.display()));
+    let restored = if opts.resume {
+        checkpoint::restore(dir).map_err(io)?
+    } else {
+        None
+    };
+    let mut classify = ClassifyObserver::new(scene, opts.early_stop);
+    let (mut sim, mut writer, wall_before) = match restored {
+        Some(cp) => {
+            let text = std::fs::read_to_string(dir.join("trajectory.csv")).map_err(io)?;
+            let rows = vesphase_classify::parse_trajectory(&text)
+                .map_err(|e| CliError::failed(format!("{}: {e}", dir.display())))?;
+            for r in rows {
+                classify.classifier.push(r);
+                classify.pushed += 1;
+            }
+            let sim =
+                Simulation::resume(scene, cp.state).map_err(|e| CliError::input(e.to_string()))?;
+            (
+                sim,
+                RunWriter::create(dir, true).map_err(io)?,
+                cp.wall_seconds,
+            )
+        }
+        None => (
+            Simulation::new(scene).map_err(|e| CliError::input(e.to_string()))?,
+            RunWriter::create(dir, false).map_err(io)?,
+            0.0,
+        ),
+    };
+    let mut checkpointer = opts
+        .checkpoint_every
+        .map(|k| Checkpointer::new(dir, k, sim.state().step, wall_before));
+    let mut interrupt = InterruptObserver;
+    let mut extra = opts.extra;
+    let start = Instant::now();
+    let outcome = {
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut writer];
+        if let Some(c) = checkpointer.as_mut() {
+            observers.push(c);
+        }
+        observers.push(&mut classify);
+        observers.push(&mut interrupt);
+        for e in extra.iter_mut() {
+            observers.push(&mut **e);
+        }
+        sim.run(&mut Fanout(observers))
+    };
+    let wall = wall_before + start.elapsed().as_secs_f64();
+    writer.flush().map_err(io)?;
+    // Ctrl-C, unless the classifier settled at the same sample (then the run is finished).
+    let settled = classify.stop_reason().is_some();
+    if interrupted() && !settled && matches!(outcome.status, Status::Stopped(_)) {
+        if sim.state().step > 0 {
+            checkpoint::save(dir, sim.state(), wall).map_err(io)?;
+        } else {
+            // Nothing simulated yet: the next launch starts afresh (and rewrites the t = 0 row).
+            let _ = std::fs::remove_file(checkpoint::path(dir));
+        }
+        return Err(CliError {
+            message: format!(
+                "interrupted at t = {:.3}; resume by running the same command again",
+                outcome.t
+            ),
+            code: 130,
+        });
+    }
+    let verdict = classify.classifier.verdict();
+    let state = sim.state();
+    let (status, reason, stopped_early) = match &outcome.status {
+        Status::Completed => ("completed", None, false),
+        Status::Stopped(r) => ("stopped", Some(r.clone()), true),
+        Status::Failed(r) => ("failed", Some(r.clone()), false),
+    };
+    let summary = PointSummary {
+        scene: scene.clone(),
+        status: status.into(),
+        reason: reason.clone(),
+        steps: outcome.steps,
+        final_time: outcome.t,
+        wall_seconds: wall,
+        steps_per_second: outcome.steps as f64 / wall.max(1e-9),
+        max_area_error: state.max_area_error,
+        max_length_error: state.max_length_error,
+        corrections_refused: state.corrections_refused,
+        redistributions: state.redistributions,
+        rejected_steps: state.rejected_steps,
+        spatial_error_rate: state.spatial_error_rate,
+        uncontrolled_steps: state.uncontrolled_steps,
+        double_layer: sim.has_double_layer(),
+        tension_convention:
+            "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2"
+                .into(),
+        migration: label_of(&verdict.migration),
+        dynamics: label_of(&verdict.dynamics),
+        mean_inclination_deg: verdict.dynamics_report.inclination_deg,
+        tumbling_period: verdict.dynamics_report.tumbling_period,
+        tank_treading_frequency: verdict.dynamics_report.tank_treading_frequency,
+        drift_rate: verdict.migration_report.drift_rate,
+        drift_rate_stderr: verdict.migration_report.drift_rate_stderr,
+        stopped_early,
+        classification: serde_json::to_value(&verdict).unwrap_or(serde_json::Value::Null),
+    };
+    write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
+    let _ = std::fs::remove_file(checkpoint::path(dir));
+    if status == "failed" {
+        return Err(CliError::failed(format!(
+            "run failed: {}; outputs so far kept in {}",
+            reason.unwrap_or_default(),
+            dir.display()
+        )));
+    }
+    Ok(summary)
+}
+
+/// A label's snake_case name, as it serialises.
+fn label_of<T: Serialize>(v: &T) -> String {
+    match serde_json::to_value(v) {
+        Ok(serde_json::Value::String(s)) => s,
+        _ => "undetermined".into(),
+    }
+}

@@ -1,0 +1,109 @@
+//! What a run leaves on disk: `trajectory.csv` (one row per sample), `shapes.csv` (node
+//! coordinates per sample, long format) and `summary.json`. Files are written as the run goes
+//! (a crash keeps every row so far) and the summary is written to a temporary name and renamed.
+
+use serde::Serialize;
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+use vesphase_solver::{Observer, ObserverError, Sample, State};
+
+/// The files a run directory holds; an existing directory with any of them is a result.
+pub const RUN_FILES: [&str; 3] = ["trajectory.csv", "shapes.csv", "summary.json"];
+
+/// One row of `trajectory.csv`. Angles in radians; empty cells where undefined (no reference
+/// point, or no orientation frame at a vortex centre).
+#[derive(Serialize)]
+struct TrajectoryRow {
+    t: f64,
+    cx: f64,
+    cy: f64,
+    dispersion: Option<f64>,
+    theta: Option<f64>,
+    theta_unwrapped: Option<f64>,
+    alpha_unwrapped: Option<f64>,
+    area_error: f64,
+    length_error: f64,
+    flow_curvature: Option<f64>,
+    mean_tension: f64,
+    reduced_area: f64,
+    dt: f64,
+    step: u64,
+}
+
+impl From<&Sample> for TrajectoryRow {
+    fn from(s: &Sample) -> Self {
+        Self {
+            t: s.t,
+            cx: s.cx,
+            cy: s.cy,
+            dispersion: s.dispersion,
+            theta: s.theta,
+            theta_unwrapped: s.theta_unwrapped,
+            alpha_unwrapped: s.alpha_unwrapped,
+            area_error: s.area_error,
+            length_error: s.length_error,
+            flow_curvature: s.flow_curvature,
+            mean_tension: s.mean_tension,
+            reduced_area: s.reduced_area,
+            dt: s.dt,
+            step: s.step,
+        }
+    }
+}
+
+/// Observer that streams `trajectory.csv` and `shapes.csv`.
+pub struct RunWriter {
+    trajectory: csv::Writer<BufWriter<File>>,
+    shapes: BufWriter<File>,
+    /// Rows written.
+    pub rows: usize,
+}
+
+impl RunWriter {
+    /// Creates (truncates) both files in `dir`. With `append`, continues existing files instead
+    /// (a resumed run) and writes no header.
+    pub fn create(dir: &Path, append: bool) -> io::Result<Self> {
+        let open = |name: &str| -> io::Result<File> {
+            if append {
+                File::options()
+                    .append(true)
+                    .create(true)
+                    .open(dir.join(name))
+            } else {
+                File::create(dir.join(name))
+            }
+        };
+        let trajectory = csv::WriterBuilder::new()
+            .has_headers(!append)
+            .from_writer(BufWriter::new(open("trajectory.csv")?));
+        let mut shapes = BufWriter::new(open("shapes.csv")?);
+        if !append {
+            writeln!(shapes, "t,node,x,y")?;
+        }
+        Ok(Self {
+            trajectory,
+            shapes,
+            rows: 0,
+        })
+    }
+
+    /// Flushes both files to the OS.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.trajectory.flush()?;
+        self.shapes.flush()
+    }
+}
+
+impl Observer for RunWriter {
+    fn observe(&mut self, sample: &Sample, state: &State) -> Result<bool, ObserverError> {
+        self.trajectory.serialize(TrajectoryRow::from(sample))?;
+        for (j, (x, y)) in state.x.iter().zip(&state.y).enumerate() {
+            writeln!(self.shapes, "{},{j},{x},{y}", sample.t)?;
+        }
+        self.rows += 1;
+        // Flush each row: a killed run keeps everything it computed.
+        self.flush()?;
+        Ok(true)
+    }
+}

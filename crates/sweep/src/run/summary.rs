@@ -1,0 +1,67 @@
+//! `summary.json`: what one run (a sweep point's too) did and what it was labelled.
+
+use serde::{Deserialize, Serialize};
+use vesphase_solver::Scene;
+
+/// `summary.json` of one run (a sweep point's too).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PointSummary {
+    /// The scene exactly as run.
+    pub scene: Scene,
+    /// `completed`, `stopped` (early, labels settled) or `failed`.
+    pub status: String,
+    /// Why it stopped or failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// Time steps taken.
+    pub steps: u64,
+    /// Final time in the flow's time unit.
+    pub final_time: f64,
+    /// Wall-clock seconds of the time loop (over all resumes).
+    pub wall_seconds: f64,
+    /// Steps per wall-clock second.
+    pub steps_per_second: f64,
+    /// Largest relative area error |A − A0|/A0 over the run.
+    pub max_area_error: f64,
+    /// Largest relative length error over the run.
+    pub max_length_error: f64,
+    /// Steps at which the area/length correction was refused (see the solver's `correction`).
+    pub corrections_refused: u64,
+    /// Steps after which the nodes were redistributed to equal arclength.
+    #[serde(default)]
+    pub redistributions: u64,
+    /// Adaptive stepping: attempted steps rejected for exceeding the tolerance (0 at a fixed
+    /// step).
+    #[serde(default)]
+    pub rejected_steps: u64,
+    /// Adaptive stepping: area/length change per time unit that no Δt removes (the spatial
+    /// discretisation's), as last measured; 0 where none showed.
+    #[serde(default)]
+    pub spatial_error_rate: f64,
+    /// Adaptive stepping: steps taken above the tolerance because a smaller Δt did not reduce
+    /// their error.
+    #[serde(default)]
+    pub uncontrolled_steps: u64,
+    /// Whether the double-layer operator was part of the model (λ ≠ 1).
+    pub double_layer: bool,
+    /// Which tension `mean_tension` in trajectory.csv holds.
+    pub tension_convention: String,
+    /// `inward`, `outward` or `undetermined`.
+    pub migration: String,
+    /// `tumbling`, `tank_treading` or `undetermined`.
+    pub dynamics: String,
+    /// Mean inclination θ (degrees) over the settled part, tank-treading only.
+    pub mean_inclination_deg: Option<f64>,
+    /// Time per half-turn of θ (flow time units), tumbling only.
+    pub tumbling_period: Option<f64>,
+    /// Turns of α per time unit, tank-treading only.
+    pub tank_treading_frequency: Option<f64>,
+    /// Trend of cycle-averaged dispersion (R per time unit) and its standard error.
+    pub drift_rate: Option<f64>,
+    /// Standard error of `drift_rate`.
+    pub drift_rate_stderr: Option<f64>,
+    /// Whether the classifier stopped the run before its duration.
+    pub stopped_early: bool,
+    /// The classifier's full verdict.
+    pub classification: serde_json::Value,
+}
