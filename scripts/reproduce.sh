@@ -50,7 +50,8 @@ built=$SECONDS
 "$vesphase" figure all --rerun --jobs "$jobs"
 figures=$SECONDS
 
-"$vesphase" sweep sweeps/tg-phase-paper.json --jobs "$jobs"
+# Exit 3: every point ran, some failed (they are drawn as failed): the figure is still made.
+"$vesphase" sweep sweeps/tg-phase-paper.json --jobs "$jobs" || [ $? -eq 3 ]
 "$vesphase" plot "$sweep_dir"
 mkdir -p results/paper
 cp "$sweep_dir/phase-diagram.svg" results/paper/fig4.svg

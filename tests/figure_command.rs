@@ -6,10 +6,8 @@
 //! new run, and bad input exits 2 naming the path.
 
 use std::path::{Path, PathBuf};
+use vesphase_study::paper::draw::{FIG3_INK, RUN_INKS, SNAPSHOT_INKS, TRAJECTORY_INK, dash_ink};
 use vesphase_sweep::plot::svg::hex;
-use vesphase_study::paper::draw::{
-    FIG3_INK, RUN_INKS, SNAPSHOT_INKS, TRAJECTORY_INK, dash_ink,
-};
 
 mod common;
 use common::{scratch, vesphase};

@@ -122,7 +122,7 @@ fn status_counts_done_running_stale_failed_and_pending() {
     // 6: claimed on another host whose heartbeat stopped 10 minutes ago: stale.
     unfinish(6);
     write_claim(&point(6), "node018", 4343, 900.0, 600.0);
-    // 7: pending, with its checkpoint.
+    // 7: unfinished, with a checkpoint that does not check out: damaged, listed with its file.
     unfinish(7);
     std::fs::write(point(7).join("checkpoint.json"), "{}").unwrap();
 
@@ -134,15 +134,21 @@ fn status_counts_done_running_stale_failed_and_pending() {
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(
         lines.last().copied(),
-        Some("total: 8 points: 2 done, 4 running (2 stale), 1 failed, 1 pending"),
+        Some("total: 8 points: 2 done, 4 running (2 stale), 1 failed, 1 damaged, 0 pending"),
         "{out}"
     );
     assert!(lines.contains(&"  done     2"), "{out}");
     assert!(lines.contains(&"  running  4"), "{out}");
     assert!(lines.contains(&"  failed   1"), "{out}");
+    assert!(lines.contains(&"  pending  0"), "{out}");
     assert!(
-        lines.contains(&"  pending  1 (1 with a checkpoint)"),
+        lines.contains(&"  damaged  1 (the next sweep sets their files aside and reruns them)"),
         "{out}"
+    );
+    let damaged = line_of(&out, &keys[7]);
+    assert!(
+        damaged.contains("checkpoint.json: is not a valid checkpoint"),
+        "{damaged}"
     );
 
     let live = line_of(&out, &keys[3]);
@@ -178,8 +184,8 @@ fn status_counts_done_running_stale_failed_and_pending() {
         fail.contains("area error 6.1e-2 above 5e-2 at t = 3.2"),
         "{fail}"
     );
-    // Done and pending points are counted, not listed.
-    for i in [0, 1, 7] {
+    // Done points are counted, not listed.
+    for i in [0, 1] {
         assert!(!out.contains(&keys[i]), "point {i} listed:\n{out}");
     }
 

@@ -5,7 +5,6 @@
 //! Every point is 16 nodes, 30 000 steps (about 1.5 s of wall clock each), so a whole sweep
 //! takes a few seconds and a SIGKILL reliably lands while points are mid-simulation.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, ExitStatus, Output, Stdio};
 use std::sync::OnceLock;
@@ -22,13 +21,7 @@ const POINTS: usize = 4;
 const TOTAL_STEPS: u64 = 30_000;
 
 mod common;
-use common::{scratch, vesphase};
-
-fn write_spec(dir: &Path, text: &str) -> String {
-    let p = dir.join("spec.json");
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
+use common::{assert_same_results, copy_tree, point_dirs, read, scratch, vesphase, write_spec};
 
 /// `vesphase sweep SPEC --results RESULTS --jobs N` run to completion.
 fn sweep(spec: &str, results: &Path, jobs: usize) -> Output {
@@ -87,22 +80,6 @@ fn poll_until(limit: Duration, mut cond: impl FnMut() -> bool) -> bool {
     true
 }
 
-/// `points/<key>/` directories of a sweep's results folder, by key.
-fn point_dirs(root: &Path) -> BTreeMap<String, PathBuf> {
-    let Ok(entries) = std::fs::read_dir(root.join("points")) else {
-        return BTreeMap::new();
-    };
-    entries
-        .map(|e| e.unwrap())
-        .filter(|e| e.file_type().unwrap().is_dir())
-        .map(|e| (e.file_name().into_string().unwrap(), e.path()))
-        .collect()
-}
-
-fn read(p: &Path) -> Vec<u8> {
-    std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
-}
-
 fn read_json(p: &Path) -> serde_json::Value {
     serde_json::from_slice(&read(p)).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
@@ -132,31 +109,6 @@ fn counts(stderr: &str) -> (usize, usize) {
     assert_eq!(nums.len(), 4, "{line}");
     assert_eq!(nums[0], POINTS, "{line}");
     (nums[1], nums[2])
-}
-
-/// Asserts a finished results folder matches the reference run: the same point keys, every
-/// point finished, summary.csv and every trajectory.csv and shapes.csv byte-identical.
-fn assert_same_results(root: &Path, reference: &Path) {
-    let got = point_dirs(root);
-    let want = point_dirs(reference);
-    assert_eq!(
-        got.keys().collect::<Vec<_>>(),
-        want.keys().collect::<Vec<_>>()
-    );
-    for (key, dir) in &got {
-        assert!(dir.join("summary.json").exists(), "{key}: not finished");
-        for f in ["trajectory.csv", "shapes.csv"] {
-            assert!(
-                read(&dir.join(f)) == read(&want[key].join(f)),
-                "{key}/{f} differs from the reference"
-            );
-        }
-    }
-    assert_eq!(
-        String::from_utf8(read(&root.join("summary.csv"))).unwrap(),
-        String::from_utf8(read(&reference.join("summary.csv"))).unwrap(),
-        "summary.csv differs from the reference"
-    );
 }
 
 /// The reference: the spec run once, uninterrupted, with `--jobs 2` (shared by the tests).
@@ -289,28 +241,6 @@ fn resume_after_sigkill_gives_identical_summary() {
     assert!(step > 0 && step < TOTAL_STEPS, "checkpoint step {step}");
     assert!(traj_len >= kept_bytes);
 
-    // Mark the kept part of the trajectory: one digit of `mean_tension` (which the classifier
-    // does not read) in the first data row. A resume that keeps the rows before the checkpoint
-    // keeps the mark; one that re-ran the point from step 0 would overwrite it.
-    let mut traj = read(&point.join("trajectory.csv"));
-    let text = String::from_utf8(traj.clone()).unwrap();
-    let header = text.lines().next().unwrap();
-    let col = header.split(',').position(|c| c == "mean_tension").unwrap();
-    let row = text.lines().nth(1).unwrap();
-    let field_start =
-        header.len() + 1 + row.split(',').take(col).map(|f| f.len() + 1).sum::<usize>();
-    let mark = field_start
-        + row
-            .split(',')
-            .nth(col)
-            .unwrap()
-            .find(|c: char| c.is_ascii_digit())
-            .unwrap();
-    assert!(mark < kept_bytes, "the mark must lie before the checkpoint");
-    let marked = |bytes: &mut Vec<u8>| bytes[mark] = b'0' + (bytes[mark] - b'0' + 1) % 10;
-    marked(&mut traj);
-    std::fs::write(point.join("trajectory.csv"), &traj).unwrap();
-
     let t = Instant::now();
     let o = sweep(&spec, &results, 2);
     assert_success(&o, "resumed sweep");
@@ -321,6 +251,10 @@ fn resume_after_sigkill_gives_identical_summary() {
         t.elapsed().as_secs_f64()
     );
     assert_eq!(already, done_before, "{stderr}");
+    assert!(
+        !stderr.contains("damaged"),
+        "a plain SIGKILL damages nothing: {stderr}"
+    );
     assert_eq!(already + ran, POINTS, "{stderr}");
 
     // summary.csv is byte-identical to the uninterrupted run's.
@@ -328,16 +262,17 @@ fn resume_after_sigkill_gives_identical_summary() {
         String::from_utf8(read(&root.join("summary.csv"))).unwrap(),
         String::from_utf8(read(&reference.join("summary.csv"))).unwrap()
     );
-    // The resumed point: its kept rows (with the mark) followed by exactly the rows an
-    // uninterrupted run writes — nothing re-run from zero, nothing duplicated or lost.
-    let mut want = read(&reference.join("points").join(key).join("trajectory.csv"));
-    marked(&mut want);
+    // The resumed point continued from its checkpoint (its summary says at which step), and
+    // its rows are exactly an uninterrupted run's: nothing duplicated or lost. (Its kept rows
+    // are checksummed: a changed byte there would make the point damaged and rerun.)
+    let s = read_json(&point.join("summary.json"));
+    assert_eq!(s["resumed_from"], serde_json::json!([step]), "{key}");
+    let want = read(&reference.join("points").join(key).join("trajectory.csv"));
     let got = read(&point.join("trajectory.csv"));
     assert!(
         got == want,
         "{key}: resumed trajectory is not the kept prefix plus the reference's remainder"
     );
-    let s = read_json(&point.join("summary.json"));
     assert_eq!(s["status"], "completed");
     assert_eq!(s["steps"], TOTAL_STEPS);
     eprintln!(
@@ -653,18 +588,6 @@ fn assert_figure(svg: &str, title: &str) {
             1,
             "legend entry {entry:?}"
         );
-    }
-}
-
-fn copy_tree(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        if e.file_type().unwrap().is_dir() {
-            copy_tree(&e.path(), &to.join(e.file_name()));
-        } else {
-            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
-        }
     }
 }
 

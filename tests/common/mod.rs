@@ -1,6 +1,8 @@
-//! Helpers shared by the end-to-end tests.
+//! Helpers shared by the end-to-end tests (each test crate uses some of them).
+#![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// Runs the `vesphase` binary with `args` and waits for it.
@@ -17,4 +19,65 @@ pub fn scratch(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
+}
+
+pub fn write_spec(dir: &Path, text: &str) -> String {
+    let p = dir.join("spec.json");
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// `points/<key>/` directories of a sweep's results folder, by key.
+pub fn point_dirs(root: &Path) -> BTreeMap<String, PathBuf> {
+    let Ok(entries) = std::fs::read_dir(root.join("points")) else {
+        return BTreeMap::new();
+    };
+    entries
+        .map(|e| e.unwrap())
+        .filter(|e| e.file_type().unwrap().is_dir())
+        .map(|e| (e.file_name().into_string().unwrap(), e.path()))
+        .collect()
+}
+
+pub fn read(p: &Path) -> Vec<u8> {
+    std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+pub fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            copy_tree(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+/// Every point finished, and summary.csv and every trajectory.csv and shapes.csv byte-identical
+/// to the reference's; no NUL byte anywhere.
+pub fn assert_same_results(root: &Path, reference: &Path) {
+    let got = point_dirs(root);
+    let want = point_dirs(reference);
+    assert_eq!(
+        got.keys().collect::<Vec<_>>(),
+        want.keys().collect::<Vec<_>>()
+    );
+    for (key, dir) in &got {
+        assert!(dir.join("summary.json").exists(), "{key}: not finished");
+        for f in ["trajectory.csv", "shapes.csv"] {
+            let bytes = read(&dir.join(f));
+            assert!(!bytes.contains(&0), "{key}/{f} holds NUL bytes");
+            assert!(
+                bytes == read(&want[key].join(f)),
+                "{key}/{f} differs from the reference"
+            );
+        }
+    }
+    assert_eq!(
+        String::from_utf8(read(&root.join("summary.csv"))).unwrap(),
+        String::from_utf8(read(&reference.join("summary.csv"))).unwrap(),
+        "summary.csv differs from the reference"
+    );
 }

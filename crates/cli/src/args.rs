@@ -120,7 +120,6 @@ pub struct AccuracyArgs {
     pub replot: bool,
 }
 
-
 /// The figure names as clap's possible values (listed in `--help` and in its errors).
 fn figure_name() -> impl clap::builder::TypedValueParser<Value = FigureName> {
     use clap::builder::TypedValueParser;

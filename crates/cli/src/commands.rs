@@ -12,6 +12,27 @@ use vesphase_sweep::run::{
     prepare_output_dir,
 };
 
+/// Exit code of `vesphase sweep` when every point finished but some failed (diverged): the
+/// sweep ran to its end, the failures are recorded in their summaries. Other codes: 0 all
+/// done, 1 a run or file operation failed, 2 bad input, 130 interrupted.
+pub const EXIT_POINTS_FAILED: i32 = 3;
+
+/// Writes `text` to stdout. A reader that went away (`vesphase classify DIR | head`) ends the
+/// process quietly with exit 0, as a Unix filter does, instead of a panic.
+fn print_out(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => {
+            eprintln!("error: cannot write to stdout: {e}");
+            std::process::exit(1);
+        }
+    }
+}
+
+/// Runs one subcommand.
 pub fn dispatch(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Run {
@@ -25,6 +46,8 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
                 eprintln!("warning: {w}");
             }
             prepare_output_dir(&out, force)?;
+            // Ctrl-C ends the run like a failure: summary (status `interrupted`) and outputs kept.
+            install_interrupt_handler();
             let mut progress = RunBar::new(scene.duration);
             let result = execute(
                 &scene,
@@ -77,14 +100,39 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
                 },
                 &SweepBars::new(),
             )?;
+            let damaged = if r.damaged > 0 {
+                format!(", {} found damaged and rerun", r.damaged)
+            } else {
+                String::new()
+            };
             eprintln!(
-                "sweep: {} points, {} already done, {} run now, {} failed",
+                "sweep: {} points, {} already done, {} run now, {} failed{damaged}",
                 r.total, r.already_done, r.ran, r.failed
             );
             if r.interrupted {
                 return Err(CliError {
-                    message: "interrupted; run the same command again to resume".into(),
+                    message: format!(
+                        "interrupted; run the same command again to resume (results so far in {})",
+                        r.root.display()
+                    ),
                     code: 130,
+                });
+            }
+            let figure = r
+                .figure
+                .as_ref()
+                .map(|f| format!(", phase diagram {}", f.display()))
+                .unwrap_or_default();
+            eprintln!("results: {} (summary.csv{figure})", r.root.display());
+            if r.failed > 0 {
+                return Err(CliError {
+                    message: format!(
+                        "{} of {} points failed (their summaries say why; `vesphase status {}` lists them)",
+                        r.failed,
+                        r.total,
+                        r.root.display()
+                    ),
+                    code: EXIT_POINTS_FAILED,
                 });
             }
             Ok(())
@@ -113,22 +161,26 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             let samples = vesphase_classify::read_trajectory(dir.join("trajectory.csv"))
                 .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
             let verdict = vesphase_classify::classify(&classifier_context(&scene), &samples);
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&verdict).unwrap_or_default()
-            );
+            print_out(&(serde_json::to_string_pretty(&verdict).unwrap_or_default() + "\n"));
             Ok(())
         }
-        Command::Status { dir } => vesphase_sweep::grid::status::print_status(&dir),
+        Command::Status { dir } => {
+            print_out(&vesphase_sweep::grid::status::status_report(&dir)?);
+            Ok(())
+        }
         Command::Accuracy(args) => accuracy_command(args),
-        Command::Figure(a) => paper::figure_command(&FigureOptions {
-            name: a.name,
-            out: a.out,
-            scenes: a.scenes,
-            rerun: a.rerun,
-            jobs: a.jobs,
-            progress: RunBar::boxed,
-        }),
+        Command::Figure(a) => {
+            let lines = paper::figure_command(&FigureOptions {
+                name: a.name,
+                out: a.out,
+                scenes: a.scenes,
+                rerun: a.rerun,
+                jobs: a.jobs,
+                progress: RunBar::boxed,
+            })?;
+            print_out(&lines.iter().map(|l| format!("{l}\n")).collect::<String>());
+            Ok(())
+        }
     }
 }
 

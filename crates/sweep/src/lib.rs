@@ -33,6 +33,7 @@
 pub mod atomic;
 pub mod error;
 pub mod grid;
+pub mod json;
 pub mod plot;
 pub mod run;
 

@@ -61,7 +61,13 @@ pub(super) fn shear_series(
 /// Taylor–Green samples: the centre orbits the cell centre once per 50 time units at
 /// distance d(t) plus uniform noise of ±`noise` R; the vesicle tank-treads (θ ≈ 0.25 with a
 /// small swing, α winding at 0.8 rad/time).
-pub(super) fn tg_series(duration: f64, dt: f64, d: impl Fn(f64) -> f64, noise: f64, seed: u64) -> Vec<Sample> {
+pub(super) fn tg_series(
+    duration: f64,
+    dt: f64,
+    d: impl Fn(f64) -> f64,
+    noise: f64,
+    seed: u64,
+) -> Vec<Sample> {
     let amplitude = noise;
     let mut noise = Noise(seed);
     let n = (duration / dt).round() as usize;

@@ -1,13 +1,13 @@
 //! The ladder of resolutions, one rung's run, and its comparison with the reference rung
 //! (`accuracy.csv`). Nothing here draws.
 
-use vesphase_sweep::run::ClassifyObserver;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 use vesphase_classify::Verdict;
 use vesphase_solver::{
     Observer, ObserverError, Preset, Resolution, Sample, Scene, Simulation, State, Status,
 };
+use vesphase_sweep::run::ClassifyObserver;
 
 /// One resolution of the ladder.
 #[derive(Clone, Debug)]

@@ -9,8 +9,8 @@
 //! (error 0) are not plotted; `accuracy.csv` lists them.
 
 use super::ladder::{RungResult, compare};
-use vesphase_sweep::plot::svg::FONT;
 use plotters::prelude::*;
+use vesphase_sweep::plot::svg::FONT;
 
 const SIZE: (u32, u32) = (820, 600);
 const AIDS_ON: RGBColor = RGBColor(0x1f, 0x5f, 0xa8);

@@ -207,7 +207,7 @@ fn draw(
 }
 
 /// `vesphase figure`: simulate what is missing, draw, write `summary.json`.
-pub fn figure_command(opts: &FigureOptions) -> Result<(), CliError> {
+pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
     if opts.jobs == 0 {
         return Err(CliError::input("--jobs: must be >= 1, got 0"));
     }
@@ -347,12 +347,14 @@ pub fn figure_command(opts: &FigureOptions) -> Result<(), CliError> {
         },
     )
     .map_err(|e| CliError::failed(format!("{}: {e}", summary_path.display())))?;
-    for r in records.iter().filter(|r| names.contains(&r.name.as_str())) {
-        println!("{}", one_line(r));
-    }
+    let lines = records
+        .iter()
+        .filter(|r| names.contains(&r.name.as_str()))
+        .map(one_line)
+        .collect();
     for p in &written {
         eprintln!("wrote {}", p.display());
     }
     eprintln!("wrote {}", summary_path.display());
-    Ok(())
+    Ok(lines)
 }

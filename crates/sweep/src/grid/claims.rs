@@ -7,6 +7,11 @@
 //! claim judged stale (otherwise it is put back): two takers cannot both win. (A third process
 //! creating a claim in the instant between a mistaken rename and its undoing is not excluded.)
 //! A holder only refreshes or removes a claim that is still its own.
+//!
+//! Clocks of different hosts need not agree: a heartbeat more than the timeout in the future
+//! cannot be judged by its age (its host's clock is ahead, or the file was written by hand), so
+//! it is suspect, and the waiting sweep judges it by whether the claim still changes: unchanged
+//! for the timeout on the waiter's own clock, it is taken over ([`Waiting`]).
 
 use serde::{Deserialize, Serialize};
 use std::fs::OpenOptions;
@@ -14,11 +19,16 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
-/// Heartbeats older than this mark a claim from another host as abandoned (seconds). A running
-/// point beats every [`BEAT_EVERY`] seconds, so this is ten missed beats.
+/// Heartbeats older than this mark a claim from another host as abandoned (seconds), unless the
+/// sweep's spec sets `claim_timeout`. A running point beats every tenth of the timeout
+/// ([`beat_every`]), so this is ten missed beats.
 pub const STALE_AFTER: f64 = 300.0;
-/// Seconds between heartbeats of a running point.
-pub const BEAT_EVERY: f64 = 30.0;
+
+/// Seconds between heartbeats of a running point under `timeout`: ten beats per timeout, at
+/// most every 30 s.
+pub fn beat_every(timeout: f64) -> f64 {
+    (timeout / 10.0).min(30.0)
+}
 
 /// The content of `claim.json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -41,6 +51,12 @@ pub fn now() -> f64 {
         .unwrap_or(0.0)
 }
 
+/// `HH:MM:SS UTC` of a Unix time (for messages that say until when a sweep waits).
+pub fn utc_clock(unix: f64) -> String {
+    let s = unix.max(0.0) as u64 % 86_400;
+    format!("{:02}:{:02}:{:02} UTC", s / 3600, (s / 60) % 60, s % 60)
+}
+
 /// This machine's host name.
 pub fn hostname() -> String {
     std::fs::read_to_string("/proc/sys/kernel/hostname")
@@ -50,14 +66,27 @@ pub fn hostname() -> String {
 }
 
 impl Claim {
-    /// Whether the claiming process is gone: its heartbeat is older than [`STALE_AFTER`], or, on
-    /// this host, its pid no longer exists.
-    pub fn is_stale(&self) -> bool {
-        let silent = now() - self.heartbeat > STALE_AFTER;
-        if self.host == hostname() {
-            return silent || !Path::new(&format!("/proc/{}", self.pid)).exists();
+    /// Why the claiming process is judged gone, if it is: on this host, its pid no longer
+    /// exists; anywhere, its heartbeat is older than `timeout` seconds.
+    pub fn stale_reason(&self, timeout: f64, now: f64) -> Option<String> {
+        if self.host == hostname() && !Path::new(&format!("/proc/{}", self.pid)).exists() {
+            return Some(format!("process {} no longer runs on this host", self.pid));
         }
-        silent
+        let silent = now - self.heartbeat;
+        (silent > timeout)
+            .then(|| format!("no heartbeat for {silent:.0} s (timeout {timeout:.0} s)"))
+    }
+
+    /// Whether the claim is stale (see [`Claim::stale_reason`]).
+    pub fn is_stale(&self, timeout: f64) -> bool {
+        self.stale_reason(timeout, now()).is_some()
+    }
+
+    /// Seconds by which the heartbeat lies in the future beyond `timeout`: such a heartbeat
+    /// cannot be judged by its age (see the module docs).
+    pub fn future_by(&self, timeout: f64, now: f64) -> Option<f64> {
+        let ahead = self.heartbeat - now;
+        (ahead > timeout).then_some(ahead)
     }
 }
 
@@ -66,14 +95,15 @@ pub struct Held {
     path: PathBuf,
     claim: Claim,
     last_beat: f64,
+    beat_every: f64,
 }
 
 /// Outcome of trying to claim a point.
 pub enum Attempt {
     /// Ours now.
     Won(Held),
-    /// Another live process runs it.
-    Busy(Claim),
+    /// Another live process runs it: its claim, and the claim file's bytes as read.
+    Busy(Claim, Vec<u8>),
 }
 
 fn claim_path(dir: &Path) -> PathBuf {
@@ -85,8 +115,19 @@ pub fn read(dir: &Path) -> Option<Claim> {
     serde_json::from_str(&std::fs::read_to_string(claim_path(dir)).ok()?).ok()
 }
 
-/// Tries to claim the point in `dir`, taking over a stale claim.
-pub fn try_claim(dir: &Path) -> std::io::Result<Attempt> {
+/// Tries to claim the point in `dir`, taking over a stale claim (`timeout`: seconds of silence
+/// after which another host's claim is abandoned).
+pub fn try_claim(dir: &Path, timeout: f64) -> std::io::Result<Attempt> {
+    try_claim_judged(dir, timeout, &|_: &[u8]| false)
+}
+
+/// [`try_claim`], also taking over a claim whose bytes `abandoned` says are abandoned (the
+/// waiter saw them unchanged for the timeout).
+pub fn try_claim_judged(
+    dir: &Path,
+    timeout: f64,
+    abandoned: &dyn Fn(&[u8]) -> bool,
+) -> std::io::Result<Attempt> {
     let path = claim_path(dir);
     for _ in 0..3 {
         let claim = Claim {
@@ -104,6 +145,7 @@ pub fn try_claim(dir: &Path) -> std::io::Result<Attempt> {
                     path,
                     claim,
                     last_beat,
+                    beat_every: beat_every(timeout),
                 }));
             }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
@@ -111,14 +153,15 @@ pub fn try_claim(dir: &Path) -> std::io::Result<Attempt> {
                     continue;
                 };
                 let parsed: Option<Claim> = serde_json::from_slice(&seen).ok();
-                let stale = match &parsed {
-                    Some(other) => other.is_stale(),
-                    // Empty or torn: a claim being written this instant, or one whose writer died
-                    // between creating and writing it. Give it a few seconds.
-                    None => file_age(&path).is_some_and(|age| age > UNREADABLE_AFTER),
-                };
+                let stale = abandoned(&seen)
+                    || match &parsed {
+                        Some(other) => other.is_stale(timeout),
+                        // Empty or torn: a claim being written this instant, or one whose writer
+                        // died between creating and writing it. Give it a few seconds.
+                        None => file_age(&path).is_some_and(|age| age > UNREADABLE_AFTER),
+                    };
                 if !stale {
-                    return Ok(Attempt::Busy(parsed.unwrap_or_else(unknown_claim)));
+                    return Ok(Attempt::Busy(parsed.unwrap_or_else(unknown_claim), seen));
                 }
                 let away = dir.join(format!(
                     "claim.stale.{}.{}",
@@ -131,7 +174,11 @@ pub fn try_claim(dir: &Path) -> std::io::Result<Attempt> {
                     if std::fs::read(&away).ok().as_deref() != Some(&seen[..]) {
                         let _ = std::fs::hard_link(&away, &path);
                         let _ = std::fs::remove_file(&away);
-                        return Ok(Attempt::Busy(read(dir).unwrap_or_else(unknown_claim)));
+                        let now_there = std::fs::read(&path).unwrap_or_default();
+                        return Ok(Attempt::Busy(
+                            read(dir).unwrap_or_else(unknown_claim),
+                            now_there,
+                        ));
                     }
                     let _ = std::fs::remove_file(&away);
                 }
@@ -139,7 +186,43 @@ pub fn try_claim(dir: &Path) -> std::io::Result<Attempt> {
             Err(e) => return Err(e),
         }
     }
-    Ok(Attempt::Busy(read(dir).unwrap_or_else(unknown_claim)))
+    let now_there = std::fs::read(&path).unwrap_or_default();
+    Ok(Attempt::Busy(
+        read(dir).unwrap_or_else(unknown_claim),
+        now_there,
+    ))
+}
+
+/// A waiter's watch on claims held elsewhere: when each was first seen with its current bytes,
+/// on this process's clock. A claim unchanged for the timeout is abandoned whatever its
+/// heartbeat says (a live holder rewrites it every [`beat_every`] seconds).
+#[derive(Default)]
+pub struct Waiting {
+    seen: std::collections::HashMap<PathBuf, (Vec<u8>, std::time::Instant)>,
+}
+
+impl Waiting {
+    /// Records the claim bytes of `dir` as seen now; returns whether this is news (first sight,
+    /// or changed since), so the waiter says once what it waits for.
+    pub fn observe(&mut self, dir: &Path, bytes: &[u8]) -> bool {
+        match self.seen.get(dir) {
+            Some((b, _)) if b == bytes => false,
+            _ => {
+                self.seen.insert(
+                    dir.to_path_buf(),
+                    (bytes.to_vec(), std::time::Instant::now()),
+                );
+                true
+            }
+        }
+    }
+
+    /// Whether `bytes` are what `dir`'s claim has held, unchanged, for `timeout` seconds.
+    pub fn unchanged_for(&self, dir: &Path, bytes: &[u8], timeout: f64) -> bool {
+        self.seen
+            .get(dir)
+            .is_some_and(|(b, t)| b == bytes && t.elapsed().as_secs_f64() > timeout)
+    }
 }
 
 /// Seconds after which an unreadable (empty or torn) claim file counts as abandoned.
@@ -180,7 +263,7 @@ impl Held {
     /// the claim has been taken over.
     pub fn beat(&mut self) {
         let t = now();
-        if t - self.last_beat < BEAT_EVERY || !self.still_ours() {
+        if t - self.last_beat < self.beat_every || !self.still_ours() {
             return;
         }
         self.last_beat = t;
@@ -208,12 +291,12 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("vesphase-claims-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
-        let held = match try_claim(&dir).unwrap() {
+        let held = match try_claim(&dir, STALE_AFTER).unwrap() {
             Attempt::Won(h) => h,
-            Attempt::Busy(_) => panic!("fresh point must be claimable"),
+            Attempt::Busy(..) => panic!("fresh point must be claimable"),
         };
         assert!(
-            matches!(try_claim(&dir).unwrap(), Attempt::Busy(_)),
+            matches!(try_claim(&dir, STALE_AFTER).unwrap(), Attempt::Busy(..)),
             "a live claim must block"
         );
         drop(held);
@@ -226,9 +309,9 @@ mod tests {
             heartbeat: 0.0,
         };
         std::fs::write(claim_path(&dir), serde_json::to_string(&dead).unwrap()).unwrap();
-        assert!(dead.is_stale());
+        assert!(dead.is_stale(STALE_AFTER));
         assert!(
-            matches!(try_claim(&dir).unwrap(), Attempt::Won(_)),
+            matches!(try_claim(&dir, STALE_AFTER).unwrap(), Attempt::Won(_)),
             "a stale claim must be taken over"
         );
         // Another host's claim is live while its heartbeat is fresh.
@@ -238,14 +321,41 @@ mod tests {
             since: now(),
             heartbeat: now(),
         };
-        assert!(!remote.is_stale());
+        assert!(!remote.is_stale(STALE_AFTER));
         assert!(
             Claim {
                 heartbeat: now() - 2.0 * STALE_AFTER,
-                ..remote
+                ..remote.clone()
             }
-            .is_stale()
+            .is_stale(STALE_AFTER)
         );
+        // A heartbeat far in the future is not stale by age, but flagged; a waiter that sees
+        // its bytes unchanged for the timeout takes it over.
+        let future = Claim {
+            heartbeat: now() + 3600.0,
+            ..remote
+        };
+        assert!(!future.is_stale(STALE_AFTER));
+        let ahead = future.future_by(STALE_AFTER, now()).unwrap();
+        assert!((ahead - 3600.0).abs() < 5.0, "{ahead}");
+        let bytes = serde_json::to_vec(&future).unwrap();
+        std::fs::write(claim_path(&dir), &bytes).unwrap();
+        let mut w = Waiting::default();
+        assert!(w.observe(&dir, &bytes), "first sight is news");
+        assert!(!w.observe(&dir, &bytes), "the same bytes are not");
+        assert!(!w.unchanged_for(&dir, &bytes, 0.05));
+        std::thread::sleep(std::time::Duration::from_millis(80));
+        assert!(w.unchanged_for(&dir, &bytes, 0.05));
+        assert!(matches!(
+            try_claim(&dir, STALE_AFTER).unwrap(),
+            Attempt::Busy(..)
+        ));
+        assert!(matches!(
+            try_claim_judged(&dir, STALE_AFTER, &|b: &[u8]| w
+                .unchanged_for(&dir, b, 0.05))
+            .unwrap(),
+            Attempt::Won(_)
+        ));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

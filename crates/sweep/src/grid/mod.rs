@@ -19,7 +19,7 @@ pub use spec::{Point, SweepSpec};
 use crate::atomic::{write_bytes_atomic, write_json_atomic};
 use crate::error::CliError;
 use crate::plot::{self, points_from_summary};
-use crate::run::{PointSummary, RunOptions, execute, interrupted};
+use crate::run::{PointSummary, RunOptions, execute, interrupted, stored};
 use claims::Attempt;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
@@ -40,6 +40,8 @@ pub struct SweepArgs {
 /// Counts at the end of a sweep invocation.
 #[derive(Debug, Default)]
 pub struct SweepReport {
+    /// The sweep's results folder.
+    pub root: PathBuf,
     /// Points in the grid.
     pub total: usize,
     /// Points finished before this invocation.
@@ -48,8 +50,12 @@ pub struct SweepReport {
     pub ran: usize,
     /// Points that failed (diverged), this invocation or before.
     pub failed: usize,
+    /// Points whose stored files were found damaged and were rerun from their start.
+    pub damaged: usize,
     /// Whether Ctrl-C stopped it.
     pub interrupted: bool,
+    /// The phase diagram written at the end (not when interrupted).
+    pub figure: Option<PathBuf>,
 }
 
 /// Estimated relative cost of a point: steps × N³ (the dense solve), ×1.2 with a double layer.
@@ -60,14 +66,50 @@ fn cost(p: &Point) -> f64 {
     steps * n.powi(3) * if s.viscosity_ratio != 1.0 { 1.2 } else { 1.0 }
 }
 
+/// Reads and checks a sweep file: every error names the file and the field.
+pub fn load_spec(path: &Path) -> Result<(SweepSpec, Vec<Point>), CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", path.display())))?;
+    SweepSpec::from_json(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+}
+
+/// Refuses to mix two different sweeps of one name in one results folder: the stored
+/// `spec.json` must describe the same sweep (the axes may grow; see
+/// [`SweepSpec::identity_differences`]).
+fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), CliError> {
+    let stored_path = root.join("spec.json");
+    let Ok(text) = std::fs::read_to_string(&stored_path) else {
+        return Ok(());
+    };
+    let stored: SweepSpec = crate::json::parse(&text, "spec.json").map_err(|e| {
+        CliError::input(format!(
+            "{}: the stored spec cannot be read ({e}); move it away if this folder's results are to be redone",
+            stored_path.display()
+        ))
+    })?;
+    let d = spec.identity_differences(&stored);
+    if d.is_empty() {
+        return Ok(());
+    }
+    Err(CliError::input(format!(
+        "{}: holds the results of a different sweep named {:?}: {}. Its points would be mixed with this one's. \
+         Give this sweep another \"name\", or another --results folder; or, to redo the stored sweep with this spec, remove {} first",
+        stored_path.display(),
+        spec.name,
+        d.join("; "),
+        root.display()
+    )))
+}
+
 /// Runs (or resumes) the sweep; returns once every point is done or Ctrl-C was pressed.
+/// Every stored file is checked before it is trusted ([`crate::run::stored::inspect`]): a point
+/// whose files are damaged is said so by name and path, its files are set aside, and it is
+/// run again from its start.
 pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, CliError> {
-    let text = std::fs::read_to_string(&args.spec_path)
-        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", args.spec_path.display())))?;
-    let (spec, points) = SweepSpec::from_json(&text)
-        .map_err(|e| CliError::input(format!("{}: {e}", args.spec_path.display())))?;
+    let (spec, points) = load_spec(&args.spec_path)?;
     let root = args.results.join(&spec.name);
     let io = |p: &Path, e: std::io::Error| CliError::failed(format!("{}: {e}", p.display()));
+    check_identity(&root, &spec)?;
     std::fs::create_dir_all(root.join("points")).map_err(|e| io(&root, e))?;
     write_json_atomic(&root.join("spec.json"), &spec).map_err(|e| io(&root, e))?;
     for p in &points {
@@ -78,12 +120,13 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         }
     }
     let mut report = SweepReport {
+        root: root.clone(),
         total: points.len(),
         ..Default::default()
     };
     let mut pending: Vec<&Point> = points
         .iter()
-        .filter(|p| !is_done(&point_dir(&root, p)))
+        .filter(|p| !stored::inspect(&point_dir(&root, p), &p.scene).is_finished())
         .collect();
     report.already_done = points.len() - pending.len();
     // Longest first, ties by key: the last core is not left alone with the slowest point.
@@ -95,9 +138,12 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     });
     let queue = Mutex::new(pending.into_iter().collect::<VecDeque<_>>());
     let elsewhere: Mutex<Vec<&Point>> = Mutex::new(Vec::new());
+    let waiting = Mutex::new(claims::Waiting::default());
     let table_lock = Mutex::new(());
     progress.begin(points.len(), report.already_done);
     let ran = std::sync::atomic::AtomicUsize::new(0);
+    let damaged = std::sync::atomic::AtomicUsize::new(0);
+    let timeout = spec.claim_timeout;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.max(1))
         .build()
@@ -110,25 +156,33 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
             let next = queue.lock().unwrap().pop_front();
             let Some(point) = next else {
                 // Drained: wait for points other processes hold; take them over if they die.
-                let waiting: Vec<&Point> = std::mem::take(&mut *elsewhere.lock().unwrap());
-                let waiting: Vec<&Point> = waiting
+                // (A summary's presence is enough here: it is written last, and the point is
+                // checked in full when the table is built.)
+                let waiting_on: Vec<&Point> = std::mem::take(&mut *elsewhere.lock().unwrap());
+                let waiting_on: Vec<&Point> = waiting_on
                     .into_iter()
-                    .filter(|p| !is_done(&point_dir(&root, p)))
+                    .filter(|p| !point_dir(&root, p).join("summary.json").exists())
                     .collect();
-                if waiting.is_empty() {
+                if waiting_on.is_empty() {
                     return;
                 }
                 std::thread::sleep(Duration::from_millis(500));
-                queue.lock().unwrap().extend(waiting);
+                queue.lock().unwrap().extend(waiting_on);
                 continue;
             };
             let dir = point_dir(&root, point);
-            if is_done(&dir) {
+            if dir.join("summary.json").exists()
+                && stored::inspect(&dir, &point.scene).is_finished()
+            {
                 continue;
             }
-            let mut held = match claims::try_claim(&dir) {
+            let abandoned = |b: &[u8]| waiting.lock().unwrap().unchanged_for(&dir, b, timeout);
+            let mut held = match claims::try_claim_judged(&dir, timeout, &abandoned) {
                 Ok(Attempt::Won(h)) => h,
-                Ok(Attempt::Busy(_)) => {
+                Ok(Attempt::Busy(claim, bytes)) => {
+                    if waiting.lock().unwrap().observe(&dir, &bytes) {
+                        progress.log(&wait_message(point, &claim, timeout));
+                    }
                     elsewhere.lock().unwrap().push(point);
                     continue;
                 }
@@ -137,10 +191,34 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
                     continue;
                 }
             };
-            // Another process may have finished the point between the check above and our claim.
-            if is_done(&dir) {
-                drop(held);
-                continue;
+            // Ours now: judge what is stored (another process may have finished the point
+            // between the check above and our claim).
+            match stored::inspect(&dir, &point.scene) {
+                stored::Stored::Finished(_) => {
+                    drop(held);
+                    continue;
+                }
+                stored::Stored::Damaged(d) => {
+                    damaged.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    match stored::set_aside(&dir) {
+                        Ok(to) => progress.log(&format!(
+                            "point {} (Ca = {}, λ = {}): {d}; its files are moved to {} and it is run again from its start",
+                            point.key,
+                            point.scene.capillary_or_zero(),
+                            point.scene.viscosity_ratio,
+                            to.display()
+                        )),
+                        Err(e) => {
+                            progress.log(&format!(
+                                "point {}: {d}; cannot set its files aside ({e}): skipped, fix or remove {} by hand",
+                                point.key,
+                                dir.display()
+                            ));
+                            continue;
+                        }
+                    }
+                }
+                stored::Stored::Resumable(_) | stored::Stored::Empty => {}
             }
             progress.started(point);
             let mut beat = Heartbeat {
@@ -173,7 +251,7 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
                         point.scene.viscosity_ratio,
                         e.message
                     ));
-                    if is_done(&dir) {
+                    if dir.join("summary.json").exists() {
                         progress.point_done();
                     }
                 }
@@ -191,17 +269,38 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         }
     });
     progress.end();
-    write_table(&root, &points).map_err(|e| io(&root, e))?;
+    let finished = write_table(&root, &points).map_err(|e| io(&root, e))?;
     report.ran = ran.into_inner();
+    report.damaged = damaged.into_inner();
     report.interrupted = interrupted();
-    report.failed = points
-        .iter()
-        .filter(|p| read_summary(&point_dir(&root, p)).is_some_and(|s| s.status == "failed"))
-        .count();
+    report.failed = finished.iter().filter(|s| s.status == "failed").count();
     if !report.interrupted {
-        render_figure(&root).map_err(|e| io(&root, e))?;
+        report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
     }
     Ok(report)
+}
+
+/// What a waiting sweep says, once per claim it waits on.
+fn wait_message(point: &Point, claim: &claims::Claim, timeout: f64) -> String {
+    let now = claims::now();
+    let who = format!("{} pid {}", claim.host, claim.pid);
+    let until = match claim.future_by(timeout, now) {
+        Some(ahead) => format!(
+            "its heartbeat is {ahead:.0} s in the future (a clock ahead, or a hand-written claim), so it is judged by whether it changes: taken over at {} unless it does",
+            claims::utc_clock(now + timeout)
+        ),
+        None => format!(
+            "taken over at {} if it gives no sign of life by then (last heartbeat {:.0} s ago, timeout {timeout:.0} s)",
+            claims::utc_clock(claim.heartbeat.max(now - timeout) + timeout),
+            (now - claim.heartbeat).max(0.0)
+        ),
+    };
+    format!(
+        "point {} (Ca = {}, λ = {}) is held by {who}; waiting for it to finish; {until}",
+        point.key,
+        point.scene.capillary_or_zero(),
+        point.scene.viscosity_ratio
+    )
 }
 
 /// `points/<key>/` of a point.
@@ -209,22 +308,21 @@ pub fn point_dir(root: &Path, p: &Point) -> PathBuf {
     root.join("points").join(&p.key)
 }
 
-/// A point is done when its final summary exists (completed, stopped early, or failed).
-pub fn is_done(dir: &Path) -> bool {
-    dir.join("summary.json").exists()
-}
-
-/// The point's summary, if finished.
-pub fn read_summary(dir: &Path) -> Option<PointSummary> {
-    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).ok()?).ok()
-}
-
-/// Rebuilds `summary.csv` from every finished point's summary, in grid order.
-pub fn write_table(root: &Path, points: &[Point]) -> std::io::Result<()> {
-    let rows: Vec<(usize, PointSummary)> = points
+/// The verified summaries of the finished points, in grid order, with their start indices.
+pub fn finished_points(root: &Path, points: &[Point]) -> Vec<(usize, PointSummary)> {
+    points
         .iter()
-        .filter_map(|p| read_summary(&point_dir(root, p)).map(|s| (p.start_index, s)))
-        .collect();
+        .filter_map(|p| match stored::inspect(&point_dir(root, p), &p.scene) {
+            stored::Stored::Finished(s) => Some((p.start_index, *s)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Rebuilds `summary.csv` from every finished, verified point, in grid order; returns their
+/// summaries.
+pub fn write_table(root: &Path, points: &[Point]) -> std::io::Result<Vec<PointSummary>> {
+    let rows = finished_points(root, points);
     write_bytes_atomic(
         &root.join("summary.csv"),
         table::summary_csv(&rows)?.as_bytes(),
@@ -232,7 +330,8 @@ pub fn write_table(root: &Path, points: &[Point]) -> std::io::Result<()> {
     write_bytes_atomic(
         &root.join("timing.csv"),
         table::timing_csv(points, &rows)?.as_bytes(),
-    )
+    )?;
+    Ok(rows.into_iter().map(|(_, s)| s).collect())
 }
 
 /// `vesphase plot results/<name>`: writes `<root>/phase-diagram.svg` from the stored results

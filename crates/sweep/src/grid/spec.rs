@@ -27,6 +27,14 @@ pub struct SweepSpec {
     /// Stop each point as soon as its labels are settled.
     #[serde(default = "default_true")]
     pub early_stop: bool,
+    /// Seconds without a sign of life after which another process's claim on a point is
+    /// abandoned and taken over (see `grid::claims`); in [1, 86400].
+    #[serde(default = "default_claim_timeout")]
+    pub claim_timeout: f64,
+}
+
+fn default_claim_timeout() -> f64 {
+    super::claims::STALE_AFTER
 }
 
 fn default_checkpoint_every() -> u64 {
@@ -37,7 +45,7 @@ fn default_true() -> bool {
 }
 
 /// Values of one axis: a list, or `{"min", "max", "count"}` spaced logarithmically.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Axis {
     /// Explicit values.
@@ -51,6 +59,49 @@ pub enum Axis {
         /// Number of values (≥ 1; 1 gives `min`).
         count: usize,
     },
+}
+
+/// Most values one axis may hold, and most points a grid may hold: a grid is run point by point
+/// for minutes each, so anything larger is a mistake (a count of 10¹² would otherwise exhaust
+/// memory before a message could say so).
+pub const MAX_AXIS_VALUES: usize = 10_000;
+/// See [`MAX_AXIS_VALUES`].
+pub const MAX_GRID_POINTS: usize = 100_000;
+
+/// The `{"min", "max", "count"}` form, with its own unknown-field check (an untagged enum would
+/// drop an unknown field silently).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LogRangeFields {
+    min: f64,
+    max: f64,
+    count: usize,
+}
+
+impl<'de> Deserialize<'de> for Axis {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Axis;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(r#"a list of numbers, or {"min": …, "max": …, "count": …}"#)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, seq: A) -> Result<Axis, A::Error> {
+                Vec::<f64>::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))
+                    .map(Axis::List)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<Axis, A::Error> {
+                let r =
+                    LogRangeFields::deserialize(serde::de::value::MapAccessDeserializer::new(map))?;
+                Ok(Axis::LogRange {
+                    min: r.min,
+                    max: r.max,
+                    count: r.count,
+                })
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// A start position and angle.
@@ -90,8 +141,10 @@ impl Axis {
                 v.clone()
             }
             Axis::LogRange { min, max, count } => {
-                if *count == 0 {
-                    return Err(err("count must be >= 1, got 0".into()));
+                if *count == 0 || *count > MAX_AXIS_VALUES {
+                    return Err(err(format!(
+                        "count must be in [1, {MAX_AXIS_VALUES}], got {count}"
+                    )));
                 }
                 if !(*min > 0.0 && min.is_finite() && max.is_finite() && max >= min) {
                     return Err(err(format!(
@@ -108,8 +161,22 @@ impl Axis {
                 }
             }
         };
+        if v.len() > MAX_AXIS_VALUES {
+            return Err(err(format!(
+                "holds {} values; at most {MAX_AXIS_VALUES} are allowed",
+                v.len()
+            )));
+        }
         if let Some(bad) = v.iter().find(|x| !(**x > 0.0 && x.is_finite())) {
             return Err(err(format!("values must be > 0 and finite, got {bad}")));
+        }
+        // Equal values would be one point listed twice (1, 1.0 and 1e0 are one number).
+        for (i, a) in v.iter().enumerate() {
+            if let Some(j) = v[..i].iter().position(|b| b == a) {
+                return Err(err(format!(
+                    "values must be distinct: {a} is given at positions {j} and {i}"
+                )));
+            }
         }
         Ok(v)
     }
@@ -118,10 +185,7 @@ impl Axis {
 impl SweepSpec {
     /// Parses a sweep file and checks every point's scene, before anything runs.
     pub fn from_json(text: &str) -> Result<(Self, Vec<Point>), SceneError> {
-        let spec: SweepSpec = serde_json::from_str(text).map_err(|e| SceneError {
-            field: "sweep".into(),
-            message: e.to_string(),
-        })?;
+        let spec: SweepSpec = crate::json::parse(text, "sweep")?;
         let points = spec.points()?;
         Ok((spec, points))
     }
@@ -142,6 +206,12 @@ impl SweepSpec {
                 ),
             });
         }
+        if !(1.0..=86_400.0).contains(&self.claim_timeout) {
+            return Err(SceneError {
+                field: "claim_timeout".into(),
+                message: format!("must be in [1, 86400] seconds, got {}", self.claim_timeout),
+            });
+        }
         if self.checkpoint_every == 0 {
             return Err(SceneError {
                 field: "checkpoint_every".into(),
@@ -150,6 +220,21 @@ impl SweepSpec {
         }
         let cas = self.capillary.values("capillary")?;
         let lambdas = self.viscosity_ratio.values("viscosity_ratio")?;
+        let n_starts = self.starts.as_ref().map_or(1, |s| s.len().max(1));
+        let total = cas
+            .len()
+            .saturating_mul(lambdas.len())
+            .saturating_mul(n_starts);
+        if total > MAX_GRID_POINTS {
+            return Err(SceneError {
+                field: "sweep".into(),
+                message: format!(
+                    "{} Ca × {} λ × {n_starts} starts = {total} points; at most {MAX_GRID_POINTS} are allowed",
+                    cas.len(),
+                    lambdas.len()
+                ),
+            });
+        }
         let starts = match &self.starts {
             None => vec![Start {
                 center: self.base.vesicle.center,
@@ -201,6 +286,65 @@ impl SweepSpec {
             }
         }
         Ok(points)
+    }
+}
+
+impl SweepSpec {
+    /// How this spec differs from `stored` in what decides its points' results (everything but
+    /// the axes, which may grow, and `checkpoint_every`, which changes no result); empty when
+    /// they are the same sweep. Each entry names the field.
+    pub fn identity_differences(&self, stored: &SweepSpec) -> Vec<String> {
+        let mut d = Vec::new();
+        if self.name != stored.name {
+            d.push(format!(
+                "name: {:?} here, {:?} stored",
+                self.name, stored.name
+            ));
+        }
+        if self.base != stored.base {
+            let a = serde_json::to_value(&self.base).unwrap_or_default();
+            let b = serde_json::to_value(&stored.base).unwrap_or_default();
+            let mut fields = Vec::new();
+            differing_fields("base", &a, &b, &mut fields);
+            d.push(format!("{} differ", fields.join(", ")));
+        }
+        if self.starts != stored.starts {
+            d.push("starts differ".into());
+        }
+        if self.early_stop != stored.early_stop {
+            d.push(format!(
+                "early_stop: {} here, {} stored",
+                self.early_stop, stored.early_stop
+            ));
+        }
+        d
+    }
+}
+
+/// Dotted paths at which two JSON values differ (objects compared key by key).
+fn differing_fields(
+    path: &str,
+    a: &serde_json::Value,
+    b: &serde_json::Value,
+    out: &mut Vec<String>,
+) {
+    match (a, b) {
+        (serde_json::Value::Object(x), serde_json::Value::Object(y)) => {
+            let mut keys: Vec<&String> = x.keys().chain(y.keys()).collect();
+            keys.sort();
+            keys.dedup();
+            for k in keys {
+                let null = serde_json::Value::Null;
+                differing_fields(
+                    &format!("{path}.{k}"),
+                    x.get(k).unwrap_or(&null),
+                    y.get(k).unwrap_or(&null),
+                    out,
+                );
+            }
+        }
+        _ if a != b => out.push(format!("{path} ({a} here, {b} stored)")),
+        _ => {}
     }
 }
 
@@ -256,8 +400,14 @@ mod tests {
             (SPEC.replace("\"min\": 0.01", "\"min\": -0.01"), "capillary"),
             (
                 SPEC.replace("\"name\": \"t\"", "\"name\": \"t\", \"colour\": 1"),
-                "sweep",
+                "colour",
             ),
+            (SPEC.replace("[1, 10]", "[1, 10, 1.0]"), "viscosity_ratio"),
+            (
+                SPEC.replace("\"count\": 5", "\"count\": 5, \"step\": 2"),
+                "capillary.step",
+            ),
+            (SPEC.replace("[1, 10]", "[1, \"10\"]"), "viscosity_ratio[1]"),
             (
                 SPEC.replace("\"points\": 16", "\"points\": 15"),
                 "base.resolution.points",

@@ -2,16 +2,19 @@
 //! watch a sweep that processes on other machines (a Slurm job array) are running from a login
 //! node. Every point of the grid in `spec.json` is one of: done (`summary.json`, completed or
 //! stopped early), failed (`summary.json` with status `failed`), running (`claim.json`: host,
-//! pid, claim age, heartbeat, how far its trajectory got; a stale claim is flagged) or pending
-//! (nothing yet, or a checkpoint a later sweep resumes from). Nothing is written.
+//! pid, claim age, heartbeat, how far its trajectory got; a stale claim is flagged), damaged
+//! (stored files that do not check out: the next sweep sets them aside and reruns the point) or
+//! pending (nothing yet, or a checkpoint a later sweep resumes from). Points are judged by the
+//! same function as `vesphase sweep` ([`crate::run::stored::inspect`]). Nothing is written.
 //!
 //! DIR is a sweep's results folder (`results/<name>`, holding `spec.json`) or the folder given
 //! to `vesphase sweep --results`, in which case every sweep in it is reported.
 
-use super::claims::{self, Claim, STALE_AFTER, UNREADABLE_AFTER};
+use super::claims::{self, Claim, UNREADABLE_AFTER};
+use super::point_dir;
+use super::spec::Point;
 use crate::error::CliError;
-use super::spec::{Point, SweepSpec};
-use super::{point_dir, read_summary};
+use crate::run::stored::{self, Stored};
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -33,12 +36,16 @@ pub struct SweepStatus {
     pub running: Vec<Running>,
     /// Failed points and why, in grid order.
     pub failed: Vec<(Point, String)>,
+    /// Points whose stored files do not check out, and what is wrong, in grid order.
+    pub damaged: Vec<(Point, String)>,
     /// Points nobody holds and nobody has finished.
     pub pending: usize,
     /// Of those, points with a checkpoint to resume from.
     pub pending_checkpointed: usize,
     /// Folders under `points/` that are not in the grid (left by an earlier, edited grid).
     pub outside_grid: usize,
+    /// The sweep's claim timeout (seconds; `claim_timeout` in its spec).
+    pub claim_timeout: f64,
 }
 
 /// A claimed, unfinished point.
@@ -63,12 +70,17 @@ impl SweepStatus {
     /// The one-line total.
     pub fn total_line(&self) -> String {
         format!(
-            "total: {} points: {} done, {} running ({} stale), {} failed, {} pending",
+            "total: {} points: {} done, {} running ({} stale), {} failed, {}{} pending",
             self.total,
             self.done,
             self.running.len(),
             self.stale(),
             self.failed.len(),
+            if self.damaged.is_empty() {
+                String::new()
+            } else {
+                format!("{} damaged, ", self.damaged.len())
+            },
             self.pending
         )
     }
@@ -86,11 +98,26 @@ impl SweepStatus {
         let _ = writeln!(s, "  done     {}{early}", self.done);
         let _ = writeln!(s, "  running  {}", self.running.len());
         for r in &self.running {
-            let _ = writeln!(s, "    {}: {}", label(&r.point), running_detail(r, now));
+            let _ = writeln!(
+                s,
+                "    {}: {}",
+                label(&r.point),
+                running_detail(r, now, self.claim_timeout)
+            );
         }
         let _ = writeln!(s, "  failed   {}", self.failed.len());
         for (p, reason) in &self.failed {
             let _ = writeln!(s, "    {}: {reason}", label(p));
+        }
+        if !self.damaged.is_empty() {
+            let _ = writeln!(
+                s,
+                "  damaged  {} (the next sweep sets their files aside and reruns them)",
+                self.damaged.len()
+            );
+            for (p, what) in &self.damaged {
+                let _ = writeln!(s, "    {}: {what}", label(p));
+            }
         }
         let resumable = if self.pending_checkpointed > 0 {
             format!(" ({} with a checkpoint)", self.pending_checkpointed)
@@ -142,7 +169,7 @@ pub fn age(seconds: f64) -> String {
     }
 }
 
-fn running_detail(r: &Running, now: f64) -> String {
+fn running_detail(r: &Running, now: f64, timeout: f64) -> String {
     let mut s = match &r.claim {
         Some(c) => format!(
             "host {}, pid {}, claimed {} ago, last heartbeat {} ago",
@@ -163,22 +190,28 @@ fn running_detail(r: &Running, now: f64) -> String {
     }
     if let Some(why) = &r.stale {
         let _ = write!(s, " — STALE ({why}): the next sweep takes it over");
+    } else if let Some(ahead) = r.claim.as_ref().and_then(|c| c.future_by(timeout, now)) {
+        let _ = write!(
+            s,
+            " — SUSPECT (heartbeat {} in the future: a clock ahead, or a hand-written claim): a waiting sweep takes it over once it has seen it unchanged for {}",
+            age(ahead),
+            age(timeout)
+        );
     }
     s
 }
 
-/// Why `claim` is stale, or `None` while its holder may be alive. Mirrors
-/// [`Claim::is_stale`], which decides; this only words it.
-fn stale_reason(claim: &Claim, now: f64) -> Option<String> {
-    if !claim.is_stale() {
-        return None;
-    }
+/// Why `claim` is stale, or `None` while its holder may be alive. [`Claim::stale_reason`]
+/// decides; this words it for the report. A heartbeat far in the future is flagged suspect:
+/// a sweep takes such a claim over once it has seen it unchanged for the timeout.
+fn stale_reason(claim: &Claim, now: f64, timeout: f64) -> Option<String> {
+    claim.stale_reason(timeout, now)?;
     let silent = now - claim.heartbeat;
-    if silent > STALE_AFTER {
+    if silent > timeout {
         Some(format!(
             "no heartbeat for {}, more than {}",
             age(silent),
-            age(STALE_AFTER)
+            age(timeout)
         ))
     } else {
         Some(format!("pid {} is gone on this host", claim.pid))
@@ -201,18 +234,14 @@ fn last_time(path: &Path) -> Option<f64> {
     row.split(',').next()?.parse().ok()
 }
 
-/// Whether a pending point has a checkpoint: the next sweep resumes it rather than starts it.
-fn has_checkpoint(dir: &Path) -> bool {
-    crate::run::checkpoint::path(dir).exists()
-}
-
 /// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
 pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
     let spec_path = root.join("spec.json");
     let text = std::fs::read_to_string(&spec_path)
         .map_err(|e| CliError::input(format!("{}: cannot read: {e}", spec_path.display())))?;
-    let (spec, points) = SweepSpec::from_json(&text)
+    let (spec, points) = super::SweepSpec::from_json(&text)
         .map_err(|e| CliError::input(format!("{}: {e}", spec_path.display())))?;
+    let timeout = spec.claim_timeout;
     let now = claims::now();
     let mut st = SweepStatus {
         name: spec.name.clone(),
@@ -222,41 +251,34 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
         stopped_early: 0,
         running: Vec::new(),
         failed: Vec::new(),
+        damaged: Vec::new(),
         pending: 0,
         pending_checkpointed: 0,
         outside_grid: 0,
+        claim_timeout: timeout,
     };
     for p in &points {
         let dir = point_dir(root, p);
         // A summary wins over a claim: a finishing holder writes its summary before it drops
-        // the claim.
-        if dir.join("summary.json").exists() {
-            match read_summary(&dir) {
-                Some(s) if s.status == "failed" => st.failed.push((
-                    p.clone(),
-                    s.reason.unwrap_or_else(|| "no reason given".into()),
-                )),
-                Some(s) => {
-                    st.done += 1;
-                    if s.stopped_early {
-                        st.stopped_early += 1;
-                    }
-                }
-                None => st
-                    .failed
-                    .push((p.clone(), "summary.json exists but cannot be read".into())),
-            }
-            continue;
-        }
+        // the claim. A claimed point's checkpoint is not judged: its holder is writing it.
+        let has_summary = dir.join("summary.json").exists();
         let claim_path = dir.join("claim.json");
-        if claim_path.exists() {
+        if !has_summary && claim_path.exists() {
             let claim = claims::read(&dir);
             let stale = match &claim {
-                Some(c) => stale_reason(c, now),
+                Some(c) => stale_reason(c, now, timeout),
                 None => claims::file_age(&claim_path)
                     .filter(|a| *a > UNREADABLE_AFTER)
                     .map(|a| format!("unreadable for {}", age(a))),
             };
+            // Its holder is gone, so its files are at rest and can be judged.
+            if let Some(why) = &stale {
+                if let Stored::Damaged(d) = stored::inspect(&dir, &p.scene) {
+                    st.damaged
+                        .push((p.clone(), format!("{d} (its claim is stale: {why})")));
+                    continue;
+                }
+            }
             st.running.push(Running {
                 point: p.clone(),
                 claim,
@@ -265,9 +287,23 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
             });
             continue;
         }
-        st.pending += 1;
-        if has_checkpoint(&dir) {
-            st.pending_checkpointed += 1;
+        match stored::inspect(&dir, &p.scene) {
+            Stored::Finished(s) if s.status == "failed" => st.failed.push((
+                p.clone(),
+                s.reason.unwrap_or_else(|| "no reason given".into()),
+            )),
+            Stored::Finished(s) => {
+                st.done += 1;
+                if s.stopped_early {
+                    st.stopped_early += 1;
+                }
+            }
+            Stored::Damaged(d) => st.damaged.push((p.clone(), d.to_string())),
+            Stored::Resumable(_) => {
+                st.pending += 1;
+                st.pending_checkpointed += 1;
+            }
+            Stored::Empty => st.pending += 1,
         }
     }
     if let Ok(entries) = std::fs::read_dir(root.join("points")) {
@@ -318,17 +354,18 @@ pub fn sweep_roots(dir: &Path) -> Result<Vec<PathBuf>, CliError> {
     Ok(roots)
 }
 
-/// `vesphase status DIR`: prints every sweep `DIR` stands for.
-pub fn print_status(dir: &Path) -> Result<(), CliError> {
+/// `vesphase status DIR`: the report of every sweep `DIR` stands for, a blank line between.
+pub fn status_report(dir: &Path) -> Result<String, CliError> {
     let roots = sweep_roots(dir)?;
     let now = claims::now();
+    let mut out = String::new();
     for (i, root) in roots.iter().enumerate() {
         if i > 0 {
-            println!();
+            out.push('\n');
         }
-        print!("{}", sweep_status(root)?.render(now));
+        out.push_str(&sweep_status(root)?.render(now));
     }
-    Ok(())
+    Ok(out)
 }
 
 #[cfg(test)]

@@ -1,8 +1,8 @@
 //! `summary.csv` (one row per point, physics only, so that it is byte-identical however the
 //! sweep was scheduled or interrupted) and `timing.csv` (wall seconds, which are not).
 
-use crate::run::PointSummary;
 use super::spec::{Point, scene_key};
+use crate::run::PointSummary;
 
 fn opt(v: Option<f64>) -> String {
     v.map(|x| x.to_string()).unwrap_or_default()

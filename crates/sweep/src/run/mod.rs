@@ -4,9 +4,11 @@
 
 pub mod checkpoint;
 pub mod classify;
+pub mod digest;
 pub mod interrupt;
 pub mod output;
 pub mod progress;
+pub mod stored;
 pub mod summary;
 
 pub use classify::{ClassifyObserver, classifier_context, classifier_sample};
@@ -14,21 +16,25 @@ pub use interrupt::{install_interrupt_handler, interrupted};
 pub use progress::{NoProgress, ProgressFactory, RunProgress, no_progress};
 pub use summary::PointSummary;
 
+use crate::atomic::write_json_atomic;
 use crate::error::CliError;
 use checkpoint::Checkpointer;
 use interrupt::InterruptObserver;
-use crate::atomic::write_json_atomic;
 use output::{RUN_FILES, RunWriter};
 use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
 use vesphase_solver::{Fanout, Observer, Scene, Simulation, Status};
 
-/// Reads and validates a scene file.
+/// Reads and validates a scene file; every error names its field (JSON path) and, for values,
+/// the allowed range.
 pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::input(format!("{}: cannot read: {e}", path.display())))?;
-    Scene::from_json(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+    let at = |e: vesphase_solver::SceneError| CliError::input(format!("{}: {e}", path.display()));
+    let scene: Scene = crate::json::parse(&text, "scene").map_err(at)?;
+    scene.validate().map_err(at)?;
+    Ok(scene)
 }
 
 /// Makes `dir` ready for a run's files: refuses to overwrite an earlier result unless `force`.
@@ -75,13 +81,19 @@ pub struct RunOptions<'a> {
 pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointSummary, CliError> {
     let io = |e: std::io::Error| CliError::failed(format!("{}: {e}", dir.display()));
     let restored = if opts.resume {
-        checkpoint::restore(dir).map_err(io)?
+        checkpoint::restore(dir, scene).map_err(|d| {
+            CliError::failed(format!(
+                "{d}; cannot resume: move the folder's run files away to start afresh"
+            ))
+        })?
     } else {
         None
     };
     let mut classify = ClassifyObserver::new(scene, opts.early_stop);
-    let (mut sim, mut writer, wall_before) = match restored {
+    let (mut sim, mut writer, wall_before, resumed_from) = match restored {
         Some(cp) => {
+            let mut resumed_from = cp.resumed_from.clone();
+            resumed_from.push(cp.state.step);
             let text = std::fs::read_to_string(dir.join("trajectory.csv")).map_err(io)?;
             let rows = vesphase_classify::parse_trajectory(&text)
                 .map_err(|e| CliError::failed(format!("{}: {e}", dir.display())))?;
@@ -93,19 +105,28 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
                 Simulation::resume(scene, cp.state).map_err(|e| CliError::input(e.to_string()))?;
             (
                 sim,
-                RunWriter::create(dir, true).map_err(io)?,
+                RunWriter::create(dir, cp.outputs).map_err(io)?,
                 cp.wall_seconds,
+                resumed_from,
             )
         }
         None => (
             Simulation::new(scene).map_err(|e| CliError::input(e.to_string()))?,
-            RunWriter::create(dir, false).map_err(io)?,
+            RunWriter::create(dir, None).map_err(io)?,
             0.0,
+            Vec::new(),
         ),
     };
-    let mut checkpointer = opts
-        .checkpoint_every
-        .map(|k| Checkpointer::new(dir, k, sim.state().step, wall_before));
+    let mut checkpointer = opts.checkpoint_every.map(|k| {
+        Checkpointer::new(
+            dir,
+            k,
+            sim.state().step,
+            wall_before,
+            writer.digest_handles(),
+            resumed_from.clone(),
+        )
+    });
     let mut interrupt = InterruptObserver;
     let mut extra = opts.extra;
     let start = Instant::now();
@@ -125,9 +146,11 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
     writer.flush().map_err(io)?;
     // Ctrl-C, unless the classifier settled at the same sample (then the run is finished).
     let settled = classify.stop_reason().is_some();
-    if interrupted() && !settled && matches!(outcome.status, Status::Stopped(_)) {
+    let was_interrupted = interrupted() && !settled && matches!(outcome.status, Status::Stopped(_));
+    if was_interrupted && opts.checkpoint_every.is_some() {
         if sim.state().step > 0 {
-            checkpoint::save(dir, sim.state(), wall).map_err(io)?;
+            checkpoint::save(dir, sim.state(), writer.digests(), wall, &resumed_from)
+                .map_err(io)?;
         } else {
             // Nothing simulated yet: the next launch starts afresh (and rewrites the t = 0 row).
             let _ = std::fs::remove_file(checkpoint::path(dir));
@@ -143,6 +166,13 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
     let verdict = classify.classifier.verdict();
     let state = sim.state();
     let (status, reason, stopped_early) = match &outcome.status {
+        // Without checkpoints (`vesphase run`) an interrupted run ends like a failed one: its
+        // summary says so, its outputs are kept and `vesphase classify` reads them.
+        _ if was_interrupted => (
+            "interrupted",
+            Some(format!("interrupted (Ctrl-C) at t = {:.3}", outcome.t)),
+            false,
+        ),
         Status::Completed => ("completed", None, false),
         Status::Stopped(r) => ("stopped", Some(r.clone()), true),
         Status::Failed(r) => ("failed", Some(r.clone()), false),
@@ -174,10 +204,22 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
         drift_rate: verdict.migration_report.drift_rate,
         drift_rate_stderr: verdict.migration_report.drift_rate_stderr,
         stopped_early,
+        outputs: Some(writer.digests()),
+        resumed_from,
         classification: serde_json::to_value(&verdict).unwrap_or(serde_json::Value::Null),
     };
     write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
     let _ = std::fs::remove_file(checkpoint::path(dir));
+    if status == "interrupted" {
+        return Err(CliError {
+            message: format!(
+                "interrupted at t = {:.3}; outputs and summary.json kept in {}",
+                outcome.t,
+                dir.display()
+            ),
+            code: 130,
+        });
+    }
     if status == "failed" {
         return Err(CliError::failed(format!(
             "run failed: {}; outputs so far kept in {}",

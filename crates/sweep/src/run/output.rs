@@ -2,10 +2,13 @@
 //! coordinates per sample, long format) and `summary.json`. Files are written as the run goes
 //! (a crash keeps every row so far) and the summary is written to a temporary name and renamed.
 
+use super::digest::{Digest, Digesting};
 use serde::Serialize;
+use std::cell::Cell;
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
+use std::rc::Rc;
 use vesphase_solver::{Observer, ObserverError, Sample, State};
 
 /// The files a run directory holds; an existing directory with any of them is a result.
@@ -52,38 +55,52 @@ impl From<&Sample> for TrajectoryRow {
     }
 }
 
-/// Observer that streams `trajectory.csv` and `shapes.csv`.
+/// Observer that streams `trajectory.csv` and `shapes.csv`, keeping the digest of each.
 pub struct RunWriter {
-    trajectory: csv::Writer<BufWriter<File>>,
-    shapes: BufWriter<File>,
+    trajectory: csv::Writer<BufWriter<Digesting<File>>>,
+    shapes: BufWriter<Digesting<File>>,
+    digests: Outputs<Rc<Cell<Digest>>>,
     /// Rows written.
     pub rows: usize,
 }
 
+/// The two output files' digests (or anything else kept per file).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
+pub struct Outputs<T> {
+    /// `trajectory.csv`.
+    pub trajectory: T,
+    /// `shapes.csv`.
+    pub shapes: T,
+}
+
 impl RunWriter {
-    /// Creates (truncates) both files in `dir`. With `append`, continues existing files instead
-    /// (a resumed run) and writes no header.
-    pub fn create(dir: &Path, append: bool) -> io::Result<Self> {
-        let open = |name: &str| -> io::Result<File> {
-            if append {
-                File::options()
-                    .append(true)
-                    .create(true)
-                    .open(dir.join(name))
-            } else {
-                File::create(dir.join(name))
-            }
+    /// Creates (truncates) both files in `dir`. With `resume`, continues the existing files,
+    /// whose content must be exactly the given digests (checked by the caller; the files were
+    /// cut back to them), and writes no header.
+    pub fn create(dir: &Path, resume: Option<Outputs<Digest>>) -> io::Result<Self> {
+        let open = |name: &str, from: Option<Digest>| -> io::Result<Digesting<File>> {
+            Ok(match from {
+                Some(d) => Digesting::new(File::options().append(true).open(dir.join(name))?, d),
+                None => Digesting::new(File::create(dir.join(name))?, Digest::default()),
+            })
+        };
+        let traj = open("trajectory.csv", resume.map(|r| r.trajectory))?;
+        let shp = open("shapes.csv", resume.map(|r| r.shapes))?;
+        let digests = Outputs {
+            trajectory: traj.digest(),
+            shapes: shp.digest(),
         };
         let trajectory = csv::WriterBuilder::new()
-            .has_headers(!append)
-            .from_writer(BufWriter::new(open("trajectory.csv")?));
-        let mut shapes = BufWriter::new(open("shapes.csv")?);
-        if !append {
+            .has_headers(resume.is_none())
+            .from_writer(BufWriter::new(traj));
+        let mut shapes = BufWriter::new(shp);
+        if resume.is_none() {
             writeln!(shapes, "t,node,x,y")?;
         }
         Ok(Self {
             trajectory,
             shapes,
+            digests,
             rows: 0,
         })
     }
@@ -92,6 +109,22 @@ impl RunWriter {
     pub fn flush(&mut self) -> io::Result<()> {
         self.trajectory.flush()?;
         self.shapes.flush()
+    }
+
+    /// The digests of what has reached the files so far (after [`RunWriter::flush`]: all).
+    pub fn digests(&self) -> Outputs<Digest> {
+        Outputs {
+            trajectory: self.digests.trajectory.get(),
+            shapes: self.digests.shapes.get(),
+        }
+    }
+
+    /// Shared handles on the digests, for an observer that records them (the checkpointer).
+    pub fn digest_handles(&self) -> Outputs<Rc<Cell<Digest>>> {
+        Outputs {
+            trajectory: Rc::clone(&self.digests.trajectory),
+            shapes: Rc::clone(&self.digests.shapes),
+        }
     }
 }
 

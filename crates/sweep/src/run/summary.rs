@@ -1,5 +1,7 @@
 //! `summary.json`: what one run (a sweep point's too) did and what it was labelled.
 
+use super::digest::Digest;
+use super::output::Outputs;
 use serde::{Deserialize, Serialize};
 use vesphase_solver::Scene;
 
@@ -8,7 +10,8 @@ use vesphase_solver::Scene;
 pub struct PointSummary {
     /// The scene exactly as run.
     pub scene: Scene,
-    /// `completed`, `stopped` (early, labels settled) or `failed`.
+    /// `completed`, `stopped` (early, labels settled), `failed`, or `interrupted` (Ctrl-C
+    /// during a `vesphase run`, which keeps no checkpoint).
     pub status: String,
     /// Why it stopped or failed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -62,6 +65,13 @@ pub struct PointSummary {
     pub drift_rate_stderr: Option<f64>,
     /// Whether the classifier stopped the run before its duration.
     pub stopped_early: bool,
+    /// Length and checksum of `trajectory.csv` and `shapes.csv` as the run left them: a
+    /// re-launch trusts the point as done only if both files still hold exactly these bytes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outputs: Option<Outputs<Digest>>,
+    /// Steps at which the run resumed from a checkpoint (empty for a run in one go).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub resumed_from: Vec<u64>,
     /// The classifier's full verdict.
     pub classification: serde_json::Value,
 }

@@ -2,7 +2,9 @@
 //! yellow-green-blue, as the paper's "yellow is zero curvature and blue is the maximum"), drawn
 //! as embedded rasters under the streamlines, with their colour bars.
 
-use crate::paper::flow_field::{KAPPA_HI, KAPPA_LO, curvature_scaled, flow_line_curvature, speed_ratio, streamline};
+use crate::paper::flow_field::{
+    KAPPA_HI, KAPPA_LO, curvature_scaled, flow_line_curvature, speed_ratio, streamline,
+};
 use plotters::prelude::*;
 use std::f64::consts::PI;
 use vesphase_sweep::plot::svg::colour::{BarScale, ColourMap, VIRIDIS, YLGNBU, draw_colour_bar};

@@ -8,7 +8,9 @@ use super::*;
 use crate::paper::data::{RunData, critical_bracket, fig5_window};
 use crate::paper::flow_field::{KAPPA_HI, KAPPA_LO, curvature_scaled};
 use fields::curvature_label;
-use vesphase_sweep::plot::svg::colour::{BarScale, YLGNBU, draw_colour_bar, level_colour, level_of};
+use vesphase_sweep::plot::svg::colour::{
+    BarScale, YLGNBU, draw_colour_bar, level_colour, level_of,
+};
 use vesphase_sweep::plot::svg::num;
 
 /// Fig. 2: Taylor–Couette, one row per run: the centre's trajectory (x, y) about the singular
@@ -234,10 +236,7 @@ pub fn fig3(title_text: &str, runs: &[&RunData]) -> String {
 /// neighbours merged.
 fn bands(ch: &mut Chart, run: &RunData, yr: (f64, f64)) -> DResult {
     let mut rects = Vec::new();
-    let level = |r: &TrajRow| {
-        r.flow_curvature
-            .map(|k| level_of(curvature_scaled(k)))
-    };
+    let level = |r: &TrajRow| r.flow_curvature.map(|k| level_of(curvature_scaled(k)));
     let mut i = 0;
     while i + 1 < run.rows.len() {
         let lv = level(&run.rows[i]);

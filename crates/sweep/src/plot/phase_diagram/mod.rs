@@ -43,11 +43,11 @@
 use std::io;
 use std::path::Path;
 
+use super::svg::FONT;
+use super::svg::ticks::{format_tick, log_ticks};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use super::svg::FONT;
-use super::svg::ticks::{format_tick, log_ticks};
 
 /// Migration direction of a vesicle relative to the vortex centre (shown as the region colour).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,7 +103,6 @@ pub const GRID_CELLS: usize = 120;
 const PAD_FACTOR: f64 = 1.3;
 /// Width of the legend strip on the right.
 const LEGEND_WIDTH: u32 = 185;
-
 
 const INWARD: RGBColor = RGBColor(0x7B, 0x32, 0x94);
 const OUTWARD: RGBColor = RGBColor(0x00, 0x88, 0x37);
@@ -266,10 +265,6 @@ fn axis_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     }
     (10f64.powf(a), 10f64.powf(b))
 }
-
-
-
-
 
 /// Region label of every grid cell, `cells[row][col]`, row 0 at the bottom (smallest λ),
 /// column 0 at the left (smallest Ca). Empty when there are no points.

@@ -93,11 +93,7 @@ pub fn embed_rasters(svg: String, rasters: &[Raster]) -> String {
     let mut out = String::with_capacity(svg.len());
     for line in svg.split_inclusive('\n') {
         let hit = rasters.iter().find(|r| {
-            line.starts_with("<rect ")
-                && line.contains(&format!(
-                    "fill=\"{}\"",
-                    hex(r.placeholder)
-                ))
+            line.starts_with("<rect ") && line.contains(&format!("fill=\"{}\"", hex(r.placeholder)))
         });
         match hit {
             Some(r) => {

@@ -1,0 +1,189 @@
+//! End-to-end: the command line as a user meets it — a sweep with failed points finishes the
+//! others and exits 3, its last line says where the results and the figure are; Ctrl-C on
+//! `vesphase run` ends it like a failure (summary `interrupted`, outputs kept, classifiable);
+//! printing into a closed pipe ends quietly.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+mod common;
+use common::{scratch, vesphase};
+
+fn stderr(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// At N = 16 and Δt = 0.05 (SBDF2 with area/length correction), Ca = 80 with λ = 1 completes
+/// its 3 time units and λ = 100 fails (area error above 5 % at t ≈ 1.35).
+const FAILING: &str = r#"{ "name": "mixed",
+  "base": {"flow": {"kind": "taylor_green"}, "vesicle": {"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90},
+    "duration": 3, "resolution": {"points": 16, "dt": 0.05, "order": 2, "area_length_correction": true}, "output": {"every": 1}},
+  "capillary": [80], "viscosity_ratio": [1, 100], "early_stop": false }"#;
+
+#[test]
+fn a_sweep_with_failed_points_finishes_the_rest_and_exits_3() {
+    let dir = scratch("failing-sweep");
+    let spec = dir.join("spec.json");
+    std::fs::write(&spec, FAILING).unwrap();
+    let results = dir.join("results");
+    let o = vesphase(&[
+        "sweep",
+        spec.to_str().unwrap(),
+        "--results",
+        results.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(
+        err.contains("sweep: 2 points, 0 already done, 1 run now, 1 failed"),
+        "{err}"
+    );
+    assert!(err.contains("1 of 2 points failed"), "{err}");
+    let root = results.join("mixed");
+    let last = err
+        .lines()
+        .rfind(|l| l.starts_with("results: "))
+        .unwrap_or_default();
+    assert_eq!(
+        last,
+        format!(
+            "results: {} (summary.csv, phase diagram {})",
+            root.display(),
+            root.join("phase-diagram.svg").display()
+        )
+    );
+    let csv = std::fs::read_to_string(root.join("summary.csv")).unwrap();
+    assert_eq!(
+        csv.lines().count(),
+        3,
+        "both points are in the table: {csv}"
+    );
+    assert!(
+        csv.contains(",failed,") && csv.contains(",completed,"),
+        "{csv}"
+    );
+    // Nothing is left to do: the same command again runs nothing and still says 3.
+    let again = vesphase(&[
+        "sweep",
+        spec.to_str().unwrap(),
+        "--results",
+        results.to_str().unwrap(),
+    ]);
+    assert_eq!(again.status.code(), Some(3), "{}", stderr(&again));
+    assert!(
+        stderr(&again).contains("2 already done, 0 run now, 1 failed"),
+        "{}",
+        stderr(&again)
+    );
+}
+
+const LONG_RUN: &str = r#"{
+  "flow": {"kind": "shear"}, "capillary": 2, "viscosity_ratio": 1,
+  "vesicle": {"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45},
+  "duration": 1000, "resolution": {"points": 16, "dt": 0.002, "order": 2}, "output": {"every": 20}
+}"#;
+
+fn rows(path: &Path) -> usize {
+    std::fs::read_to_string(path)
+        .map(|t| t.lines().count())
+        .unwrap_or(0)
+}
+
+#[test]
+fn ctrl_c_ends_a_run_like_a_failure_with_its_summary() {
+    let dir = scratch("interrupted-run");
+    let scene = dir.join("scene.json");
+    std::fs::write(&scene, LONG_RUN).unwrap();
+    let out = dir.join("out");
+    let child = Command::new(env!("CARGO_BIN_EXE_vesphase"))
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while rows(&out.join("trajectory.csv")) < 50 {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the run wrote no rows"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let int = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(int.success());
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(
+        err.contains("interrupted at t = ") && err.contains("summary.json kept"),
+        "{err}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["status"], "interrupted");
+    let t = summary["final_time"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 1000.0, "{t}");
+    // Every step up to the interruption has its row, and the run is classifiable.
+    let steps = summary["steps"].as_u64().unwrap();
+    assert_eq!(
+        rows(&out.join("trajectory.csv")) as u64 - 1,
+        steps / 20 + 1,
+        "{steps} steps"
+    );
+    let c = vesphase(&["classify", out.to_str().unwrap()]);
+    assert!(c.status.success(), "{}", stderr(&c));
+    let verdict: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
+    assert!(verdict["migration"].is_string(), "{verdict}");
+    // Like a failed run, it is a result: kept unless --force.
+    let again = vesphase(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(again.status.code(), Some(2), "{}", stderr(&again));
+    assert!(stderr(&again).contains("--force"), "{}", stderr(&again));
+}
+
+#[test]
+fn printing_into_a_closed_pipe_ends_quietly() {
+    let dir = scratch("closed-pipe");
+    let scene = dir.join("scene.json");
+    std::fs::write(
+        &scene,
+        LONG_RUN.replace("\"duration\": 1000", "\"duration\": 2"),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = vesphase(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for args in [vec!["classify", out.to_str().unwrap()]] {
+        // `vesphase classify DIR | head -c 0`: the reader is gone before anything is written.
+        let mut child = Command::new(env!("CARGO_BIN_EXE_vesphase"))
+            .args(&args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert!(err.is_empty(), "{args:?}: nothing is said: {err}");
+    }
+}
