@@ -1,12 +1,18 @@
 //! The phase diagram from a sweep's stored labels (`summary.csv`), no simulation: the points
-//! read back here, the drawing in [`phase_diagram`]; [`svg`] holds what every figure of the
-//! project shares. `vesphase plot` is `crate::grid::render_figure`, which adds the spec's
-//! name and reduced area.
+//! read back here, the drawing in [`phase_diagram`], the interactive page `phase-diagram.html`
+//! in [`html`] with each point's trajectory figure from [`point_figure`]; [`svg`] holds what
+//! every figure of the project shares. `vesphase plot` is `crate::grid::render_figure`, which
+//! adds the spec's name and reduced area.
 
+pub mod html;
 pub mod phase_diagram;
+pub mod point_figure;
 pub mod svg;
 
-pub use phase_diagram::{PhaseDiagram, PhasePoint, PlotDynamics, PlotMigration, render_svg};
+pub use phase_diagram::{
+    Frame, PhaseDiagram, PhasePoint, PlotDynamics, PlotMigration, render_svg,
+    render_svg_with_frame,
+};
 
 use std::io;
 use std::path::Path;

@@ -116,6 +116,14 @@ const INK_TUMBLING: RGBColor = RGBColor(0x10, 0x10, 0x11);
 const INK_TANK_TREADING: RGBColor = RGBColor(0x10, 0x10, 0x12);
 const INK_UNDETERMINED: RGBColor = RGBColor(0x10, 0x10, 0x13);
 const INK_FAILED: RGBColor = RGBColor(0xD7, 0x19, 0x1C);
+/// The four data-marker inks (tumbling, tank-treading, undetermined, failed): an overlay that
+/// redraws the markers (the HTML page) drops the SVG elements drawn in these.
+pub const MARKER_INKS: [RGBColor; 4] = [
+    INK_TUMBLING,
+    INK_TANK_TREADING,
+    INK_UNDETERMINED,
+    INK_FAILED,
+];
 // Legend glyph inks.
 const LEGEND_INK: RGBColor = RGBColor(0x00, 0x00, 0x00);
 const LEGEND_RED: RGBColor = RGBColor(0xD7, 0x19, 0x1D);
@@ -167,16 +175,54 @@ pub fn render_svg(diagram: &PhaseDiagram, path: &Path) -> io::Result<()> {
 
 /// The figure as an SVG document (exactly what [`render_svg`] writes).
 pub fn render_svg_string(diagram: &PhaseDiagram) -> String {
+    render_svg_with_frame(diagram).0
+}
+
+/// Where the data sit in the figure's pixels: what an overlay on the SVG (the HTML page's
+/// interactive markers, the regime boundary) needs to line up with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Pixel x of the left and right edge of the plotting rectangle (the ends of the Ca range).
+    pub x_px: (i32, i32),
+    /// Pixel y of the bottom and top edge (the ends of the λ range; y grows downwards).
+    pub y_px: (i32, i32),
+    /// Plotted Ca range (log axis).
+    pub capillary: (f64, f64),
+    /// Plotted λ range (log axis).
+    pub viscosity_ratio: (f64, f64),
+    /// The marker centre of each of [`PhaseDiagram::points`], in order, as drawn; `None` for
+    /// a point left out (Ca or λ not finite and positive).
+    pub markers: Vec<Option<(i32, i32)>>,
+}
+
+impl Frame {
+    /// Pixel position of (Ca, λ) on the log axes (not rounded; off the plot for values outside
+    /// the ranges).
+    pub fn pixel(&self, ca: f64, lambda: f64) -> (f64, f64) {
+        let f = |v: f64, (lo, hi): (f64, f64), (p0, p1): (i32, i32)| {
+            let u = (v.ln() - lo.ln()) / (hi.ln() - lo.ln());
+            p0 as f64 + u * (p1 - p0) as f64
+        };
+        (
+            f(ca, self.capillary, self.x_px),
+            f(lambda, self.viscosity_ratio, self.y_px),
+        )
+    }
+}
+
+/// The figure as [`render_svg_string`] draws it, with its [`Frame`].
+pub fn render_svg_with_frame(diagram: &PhaseDiagram) -> (String, Frame) {
     let mut buf = String::new();
+    let frame;
     {
         let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
         // The in-memory SVG backend has no I/O and the built-in (font-less) text layout never
         // fails, so drawing errors cannot occur here.
-        draw(diagram, &root).expect("drawing into an in-memory SVG buffer does not fail");
+        frame = draw(diagram, &root).expect("drawing into an in-memory SVG buffer does not fail");
         root.present()
             .expect("finishing an in-memory SVG buffer does not fail");
     }
-    buf
+    (buf, frame)
 }
 
 /// The title text: custom title or "Phase diagram", then the reduced area.
@@ -360,7 +406,7 @@ fn cross_marker<C: Color>(ink: &C) -> PathElement<(i32, i32)> {
 fn draw<DB: DrawingBackend>(
     diagram: &PhaseDiagram,
     root: &DrawingArea<DB, Shift>,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Result<Frame, DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let body = root.titled(&title_text(diagram), (FONT, 24).into_font())?;
     let (plot_area, legend_area) = body.split_horizontally(SIZE.0 - LEGEND_WIDTH);
@@ -438,7 +484,26 @@ fn draw<DB: DrawingBackend>(
     chart.draw_series(at(Marker::Undetermined).map(|e| e + square_marker(&INK_UNDETERMINED)))?;
     chart.draw_series(at(Marker::Failed).map(|e| e + cross_marker(&INK_FAILED)))?;
 
-    draw_legend(&legend_area)
+    let (bottom_left, top_right) = (
+        chart.backend_coord(&(xr.0, yr.0)),
+        chart.backend_coord(&(xr.1, yr.1)),
+    );
+    let frame = Frame {
+        x_px: (bottom_left.0, top_right.0),
+        y_px: (bottom_left.1, top_right.1),
+        capillary: xr,
+        viscosity_ratio: yr,
+        markers: diagram
+            .points
+            .iter()
+            .map(|p| {
+                (plottable(p.capillary) && plottable(p.viscosity_ratio))
+                    .then(|| chart.backend_coord(&(p.capillary, p.viscosity_ratio)))
+            })
+            .collect(),
+    };
+    draw_legend(&legend_area)?;
+    Ok(frame)
 }
 
 /// The fixed six-entry legend, in pixel coordinates of the legend strip.

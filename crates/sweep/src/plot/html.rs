@@ -1,0 +1,735 @@
+//! `phase-diagram.html`: the phase diagram as one self-contained page (inline SVG, CSS and
+//! script; nothing fetched, opens from the file system), written by `vesphase plot` beside
+//! `phase-diagram.svg`, with every point's trajectory figure (`points/<key>/trajectory.svg`,
+//! [`super::point_figure`]).
+//!
+//! The map is [`render_svg_with_frame`]'s SVG with its data markers taken out (they are the
+//! only elements in [`MARKER_INKS`]) and drawn again, same shapes and places, as focusable
+//! groups `<g class="pt" tabindex="0" data-key=…>`; `phase-diagram.svg` itself is untouched.
+//! On the page:
+//!
+//! * hovering or focusing a point shows its Ca, λ, labels, drift ± its standard error,
+//!   inclination / tumbling period / tank-treading frequency, status and why it stopped, the
+//!   resolution N it finished at (summary.csv's `points` column when there is one, else
+//!   `scene.resolution.points` of its `summary.json`), key and folder;
+//! * clicking it (or Enter / Space on a focused point, or a row of the list below the map)
+//!   shows the same beside the map with its trajectory figure (`<img>` by relative path);
+//! * filters show one migration or dynamics label only and hide failed points;
+//! * the regime boundary from `boundary.csv`, when there is one, is drawn on the map: each
+//!   bracket as a segment from `low` to `high` along its `axis` at `fixed_value`, the brackets
+//!   of one label joined through their geometric midpoints.
+//!
+//! Every value from the results goes through [`escape`] (or, for the embedded point data,
+//! JSON with `<`, `>` and `&` escaped, read by the script as text only).
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::io;
+use std::path::{Path, PathBuf};
+
+use super::phase_diagram::MARKER_INKS;
+use super::point_figure;
+use super::svg::{hex, num};
+use super::{PhaseDiagram, PhasePoint, PlotDynamics, points_from_summary, render_svg_with_frame};
+use crate::atomic::write_bytes_atomic;
+
+/// The page's file name in a sweep's results folder.
+pub const PAGE: &str = "phase-diagram.html";
+/// A point's trajectory figure, in its folder.
+pub const POINT_FIGURE: &str = "trajectory.svg";
+
+/// HTML-escapes text for element content and quoted attribute values.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// A number to four significant digits, trailing zeros dropped (exponent form below 10⁻³ and
+/// from 10⁶ up): 0.03722, −3.564e-4, 23.68, 250.
+pub fn sig(v: f64) -> String {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e6).contains(&a) {
+        let s = format!("{v:.3e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            m
+        };
+        return format!("{m}e{e}");
+    }
+    let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// A key safe as a folder name and in a relative URL: hex hashes, or at most letters, digits,
+/// `-` and `_`.
+fn safe_key(key: &str) -> bool {
+    !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+}
+
+/// One point of the page: its row of `summary.csv` (by column name) and what its folder adds.
+#[derive(Debug, Clone)]
+pub struct PagePoint {
+    /// summary.csv's row, column → text.
+    pub row: BTreeMap<String, String>,
+    /// The point as the map draws it.
+    pub phase: PhasePoint,
+    /// `reason` of its summary.json (why it stopped or failed).
+    pub reason: Option<String>,
+    /// The node count N it finished at.
+    pub resolution: Option<u64>,
+    /// The scene's duration (for "t = … of …").
+    pub duration: Option<f64>,
+    /// Whether `points/<key>/trajectory.svg` exists.
+    pub figure: bool,
+}
+
+impl PagePoint {
+    fn get(&self, col: &str) -> &str {
+        self.row.get(col).map(|s| s.trim()).unwrap_or("")
+    }
+    fn num(&self, col: &str) -> Option<f64> {
+        self.get(col).parse::<f64>().ok().filter(|v| v.is_finite())
+    }
+    /// The point's key (its folder's name).
+    pub fn key(&self) -> &str {
+        self.get("key")
+    }
+    /// The folder relative to the results root, `points/<key>/`.
+    pub fn folder(&self) -> String {
+        format!("points/{}/", self.key())
+    }
+    fn figure_path(&self) -> Option<String> {
+        (self.figure && safe_key(self.key())).then(|| format!("points/{}/{POINT_FIGURE}", self.key()))
+    }
+    fn title(&self) -> String {
+        format!(
+            "Ca = {}, λ = {}",
+            self.num("capillary").map(num).unwrap_or_else(|| self.get("capillary").into()),
+            self.num("viscosity_ratio")
+                .map(num)
+                .unwrap_or_else(|| self.get("viscosity_ratio").into())
+        )
+    }
+
+    /// The (field, label, value) rows the tooltip and the detail panel show.
+    pub fn details(&self) -> Vec<(&'static str, &'static str, String)> {
+        let dash = || "—".to_string();
+        let opt = |col: &str| self.num(col).map(sig);
+        let label = |col: &str| {
+            let v = self.get(col);
+            if v.is_empty() { dash() } else { v.replace('_', "-") }
+        };
+        let mut rows = vec![
+            ("capillary", "Ca", opt("capillary").unwrap_or_else(dash)),
+            ("viscosity_ratio", "λ", opt("viscosity_ratio").unwrap_or_else(dash)),
+            ("migration", "migration", label("migration")),
+            ("dynamics", "dynamics", label("dynamics")),
+        ];
+        let drift = match (opt("drift_rate"), opt("drift_rate_stderr")) {
+            (Some(d), Some(e)) => format!("{d} ± {e} R per time unit"),
+            (Some(d), None) => format!("{d} R per time unit"),
+            _ => dash(),
+        };
+        rows.push(("drift", "drift", drift));
+        let dynamics = self.get("dynamics");
+        let incl = opt("mean_inclination_deg").map(|v| format!("{v}°"));
+        let period = opt("tumbling_period");
+        let freq = opt("tank_treading_frequency");
+        if incl.is_some() || dynamics == "tank_treading" {
+            rows.push(("inclination", "mean inclination", incl.unwrap_or_else(dash)));
+        }
+        if freq.is_some() {
+            rows.push((
+                "tank_treading_frequency",
+                "tank-treading",
+                format!("{} turns per time unit", freq.unwrap_or_default()),
+            ));
+        }
+        if period.is_some() || dynamics == "tumbling" {
+            rows.push((
+                "tumbling_period",
+                "tumbling period",
+                period
+                    .map(|p| format!("{p} per half-turn"))
+                    .unwrap_or_else(dash),
+            ));
+        }
+        let mut status = label("status");
+        if self.get("stopped_early") == "true" {
+            status.push_str(" (early)");
+        }
+        rows.push(("status", "status", status));
+        rows.push((
+            "reason",
+            "why it stopped",
+            self.reason.clone().unwrap_or_else(|| match self.get("status") {
+                "completed" => "ran its whole duration".into(),
+                _ => dash(),
+            }),
+        ));
+        let time = match (self.num("final_time"), self.duration) {
+            (Some(t), Some(d)) => format!("t = {} of {}", sig(t), sig(d)),
+            (Some(t), None) => format!("t = {}", sig(t)),
+            _ => dash(),
+        };
+        rows.push(("time", "time reached", time));
+        rows.push((
+            "resolution",
+            "resolution",
+            self.resolution
+                .map(|n| format!("N = {n} nodes"))
+                .unwrap_or_else(dash),
+        ));
+        if let (Some(x), Some(y)) = (self.num("center_x"), self.num("center_y")) {
+            let angle = self.num("angle_deg").map(|a| format!(", {}°", num(a))).unwrap_or_default();
+            rows.push(("start", "start", format!("({}, {}){angle}", num(x), num(y))));
+        }
+        rows.push(("key", "key", self.key().to_string()));
+        rows.push(("folder", "folder", self.folder()));
+        rows
+    }
+}
+
+/// One row of `boundary.csv`: along `axis` at `fixed_axis` = `fixed_value`, `label` changes
+/// from `label_low` (at `low`) to `label_high` (at `high`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bracket {
+    pub axis: String,
+    pub fixed_axis: String,
+    pub fixed_value: f64,
+    pub label: String,
+    pub low: f64,
+    pub high: f64,
+    pub label_low: String,
+    pub label_high: String,
+}
+
+impl Bracket {
+    /// (Ca, λ) of the two ends, or `None` when the axes are not capillary and viscosity_ratio.
+    fn ends(&self) -> Option<((f64, f64), (f64, f64))> {
+        match (self.axis.as_str(), self.fixed_axis.as_str()) {
+            ("viscosity_ratio", "capillary") => {
+                Some(((self.fixed_value, self.low), (self.fixed_value, self.high)))
+            }
+            ("capillary", "viscosity_ratio") => {
+                Some(((self.low, self.fixed_value), (self.high, self.fixed_value)))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// `boundary.csv` by column name; no file, no brackets. Rows with a bad number are skipped.
+pub fn read_boundary(path: &Path) -> io::Result<Vec<Bracket>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let mut r = csv::Reader::from_path(path).map_err(io::Error::other)?;
+    let h = r.headers().map_err(io::Error::other)?.clone();
+    let col = |n: &str| {
+        h.iter()
+            .position(|c| c == n)
+            .ok_or_else(|| io::Error::other(format!("{}: no column {n}", path.display())))
+    };
+    let c: Vec<usize> = [
+        "axis",
+        "fixed_axis",
+        "fixed_value",
+        "label",
+        "low",
+        "high",
+        "label_low",
+        "label_high",
+    ]
+    .iter()
+    .map(|n| col(n))
+    .collect::<io::Result<_>>()?;
+    let mut out = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(io::Error::other)?;
+        let s = |i: usize| rec.get(c[i]).unwrap_or("").trim().to_string();
+        let f = |i: usize| s(i).parse::<f64>().ok().filter(|v| v.is_finite() && *v > 0.0);
+        let (Some(fixed_value), Some(low), Some(high)) = (f(2), f(4), f(5)) else {
+            continue;
+        };
+        out.push(Bracket {
+            axis: s(0),
+            fixed_axis: s(1),
+            fixed_value,
+            label: s(3),
+            low,
+            high,
+            label_low: s(6),
+            label_high: s(7),
+        });
+    }
+    Ok(out)
+}
+
+/// Everything the page shows.
+#[derive(Debug, Clone)]
+pub struct Page<'a> {
+    /// Title as the SVG's (without the reduced area).
+    pub title: Option<String>,
+    pub reduced_area: f64,
+    pub points: &'a [PagePoint],
+    pub boundary: &'a [Bracket],
+}
+
+/// Known labels of each filter (others found in the data are added after them).
+const MIGRATIONS: [&str; 4] = ["inward", "outward", "none", "undetermined"];
+const DYNAMICS: [&str; 3] = ["tumbling", "tank_treading", "undetermined"];
+
+/// Pixel offset of each point's marker: points sharing (Ca, λ) (several starts) are spread
+/// 12 px apart horizontally about the true place, in order.
+fn spread(points: &[PagePoint], markers: &[Option<(i32, i32)>]) -> Vec<Option<(f64, f64)>> {
+    let mut groups: BTreeMap<(i32, i32), Vec<usize>> = BTreeMap::new();
+    for (i, m) in markers.iter().enumerate() {
+        if let Some(m) = m {
+            groups.entry(*m).or_default().push(i);
+        }
+    }
+    let mut out = vec![None; points.len()];
+    for (m, members) in groups {
+        let n = members.len() as f64;
+        for (k, i) in members.into_iter().enumerate() {
+            let dx = 12.0 * (k as f64 - 0.5 * (n - 1.0));
+            out[i] = Some((m.0 as f64 + dx, m.1 as f64));
+        }
+    }
+    out
+}
+
+/// The marker shape, in pixels about (0, 0), as the SVG draws it.
+fn marker_svg(p: &PhasePoint) -> &'static str {
+    if p.failed {
+        return r#"<polyline class="mk failed" points="-6,-6 6,6 0,0 -6,6 6,-6"/>"#;
+    }
+    match p.dynamics {
+        PlotDynamics::Tumbling => r#"<circle class="mk tumbling" r="5"/>"#,
+        PlotDynamics::TankTreading => r#"<polygon class="mk tank" points="0,-7 6,4 -6,4"/>"#,
+        PlotDynamics::Undetermined => {
+            r#"<polyline class="mk undet" points="0,-5 5,-5 5,5 -5,5 -5,-5 0,-5"/>"#
+        }
+    }
+}
+
+/// The map: the figure's SVG without its data markers, the boundary and the interactive
+/// markers added on top. Returns the SVG and how many points got a marker.
+fn map_svg(page: &Page) -> (String, usize) {
+    let phase: Vec<PhasePoint> = page.points.iter().map(|p| p.phase).collect();
+    let (svg, frame) = render_svg_with_frame(&PhaseDiagram {
+        points: &phase,
+        reduced_area: page.reduced_area,
+        title: page.title.clone(),
+    });
+    let inks: Vec<String> = MARKER_INKS.iter().map(|c| format!("\"{}\"", hex(*c))).collect();
+    let mut out = String::with_capacity(svg.len() + 300 * page.points.len());
+    for line in svg.lines() {
+        if line.starts_with("</svg>") {
+            break;
+        }
+        if inks.iter().any(|ink| line.contains(ink.as_str())) {
+            continue;
+        }
+        if let Some(rest) = line.strip_prefix("<svg ") {
+            out.push_str(&format!(
+                "<svg id=\"map-svg\" role=\"group\" aria-label=\"{}\" {rest}\n",
+                escape(&format!("phase diagram, {} points", page.points.len()))
+            ));
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    // The boundary: a segment per bracket, a line through the midpoints per (label, axis).
+    if !page.boundary.is_empty() {
+        out.push_str("<g id=\"boundary\">\n");
+        let mut curves: BTreeMap<(String, String), Vec<(f64, (f64, f64))>> = BTreeMap::new();
+        for b in page.boundary {
+            let Some((a, z)) = b.ends() else { continue };
+            let (p, q) = (frame.pixel(a.0, a.1), frame.pixel(z.0, z.1));
+            let mid = frame.pixel((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt());
+            curves
+                .entry((b.label.clone(), b.axis.clone()))
+                .or_default()
+                .push((b.fixed_value, mid));
+            let class = if b.label == "dynamics" { "dynamics" } else { "migration" };
+            out.push_str(&format!(
+                "<g class=\"bracket b-{class}\" data-label=\"{}\"><title>{}</title>\
+                 <line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/></g>\n",
+                escape(&b.label),
+                escape(&format!(
+                    "{}: {} at {} = {} → {} at {}, {} = {}",
+                    b.label,
+                    b.label_low.replace('_', "-"),
+                    b.axis,
+                    sig(b.low),
+                    b.label_high.replace('_', "-"),
+                    sig(b.high),
+                    b.fixed_axis,
+                    sig(b.fixed_value)
+                )),
+                p.0,
+                p.1,
+                q.0,
+                q.1
+            ));
+        }
+        for ((label, _), mut mids) in curves {
+            if mids.len() < 2 {
+                continue;
+            }
+            mids.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let class = if label == "dynamics" { "dynamics" } else { "migration" };
+            let pts: Vec<String> = mids
+                .iter()
+                .map(|(_, (x, y))| format!("{x:.1},{y:.1}"))
+                .collect();
+            out.push_str(&format!(
+                "<polyline class=\"bcurve b-{class}\" points=\"{}\"/>\n",
+                pts.join(" ")
+            ));
+        }
+        out.push_str("</g>\n");
+    }
+    out.push_str("<g id=\"points\">\n");
+    let mut drawn = 0;
+    for (i, (p, at)) in page
+        .points
+        .iter()
+        .zip(spread(page.points, &frame.markers))
+        .enumerate()
+    {
+        let Some((x, y)) = at else { continue };
+        drawn += 1;
+        out.push_str(&format!(
+            "<g class=\"pt\" id=\"pt-{i}\" data-i=\"{i}\" data-key=\"{}\" data-migration=\"{}\" \
+             data-dynamics=\"{}\" data-status=\"{}\" tabindex=\"0\" role=\"button\" \
+             aria-label=\"{}\" transform=\"translate({x:.1} {y:.1})\">\
+             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"10\"/></g>\n",
+            escape(p.key()),
+            escape(p.get("migration")),
+            escape(p.get("dynamics")),
+            escape(p.get("status")),
+            escape(&format!(
+                "{}: {}, {}, {}",
+                p.title(),
+                p.get("migration"),
+                p.get("dynamics"),
+                p.get("status")
+            )),
+            marker_svg(&p.phase),
+        ));
+    }
+    out.push_str("</g>\n</svg>\n");
+    (out, drawn)
+}
+
+/// Options of a filter: "all", the known labels, then any other label in the data.
+fn filter_select(id: &str, name: &str, known: &[&str], points: &[PagePoint], col: &str) -> String {
+    let mut labels: Vec<String> = known.iter().map(|s| s.to_string()).collect();
+    let seen: BTreeSet<String> = points.iter().map(|p| p.get(col).to_string()).collect();
+    for s in seen {
+        if !s.is_empty() && !labels.contains(&s) {
+            labels.push(s);
+        }
+    }
+    let mut out = format!(
+        "<label>{} <select id=\"{id}\"><option value=\"\">all</option>",
+        escape(name)
+    );
+    for l in labels {
+        let n = points.iter().filter(|p| p.get(col) == l).count();
+        out.push_str(&format!(
+            "<option value=\"{}\">{} ({n})</option>",
+            escape(&l),
+            escape(&l.replace('_', "-"))
+        ));
+    }
+    out.push_str("</select></label>\n");
+    out
+}
+
+/// The point data the script reads: JSON with `<`, `>`, `&` escaped (safe inside `<script>`).
+fn data_json(points: &[PagePoint]) -> String {
+    let v: Vec<serde_json::Value> = points
+        .iter()
+        .map(|p| {
+            serde_json::json!({
+                "key": p.key(),
+                "title": p.title(),
+                "migration": p.get("migration"),
+                "dynamics": p.get("dynamics"),
+                "status": p.get("status"),
+                "folder": p.folder(),
+                "figure": p.figure_path(),
+                "summary": safe_key(p.key()).then(|| format!("points/{}/summary.json", p.key())),
+                "rows": p.details().into_iter().map(|(f, l, v)| [f.to_string(), l.to_string(), v]).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    serde_json::to_string(&v)
+        .expect("JSON of strings does not fail")
+        .replace('&', "\\u0026")
+        .replace('<', "\\u003c")
+        .replace('>', "\\u003e")
+}
+
+const STYLE: &str = include_str!("html/page.css");
+const SCRIPT: &str = include_str!("html/page.js");
+
+/// The page as one HTML document.
+pub fn render_page(page: &Page) -> String {
+    let (map, drawn) = map_svg(page);
+    let title = format!(
+        "{}, reduced area ν = {:.2}",
+        page.title.as_deref().unwrap_or("Phase diagram"),
+        page.reduced_area
+    );
+    let n = page.points.len();
+    let failed = page.points.iter().filter(|p| p.get("status") == "failed").count();
+    let mut h = String::with_capacity(map.len() + 4000 + 1500 * n);
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    h.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
+    // No favicon request (there is none to fetch from the file system).
+    h.push_str("<link rel=\"icon\" href=\"data:,\">\n");
+    h.push_str(&format!("<title>{}</title>\n", escape(&title)));
+    h.push_str(&format!("<style>\n{STYLE}</style>\n</head>\n<body>\n"));
+    h.push_str(&format!("<header><h1>{}</h1>\n", escape(&title)));
+    h.push_str(&format!(
+        "<p class=\"sub\">{n} points ({failed} failed{}) from <code>summary.csv</code>; \
+         hover or Tab to a point for its numbers, click it (or Enter) for its trajectory. \
+         Regions: purple inward, green outward, grey undetermined or failed; markers: \
+         ● tumbling, ▲ tank-treading, □ undetermined, <span class=\"red\">×</span> failed.</p>\n</header>\n",
+        if drawn < n {
+            format!(", {} not on the log axes", n - drawn)
+        } else {
+            String::new()
+        }
+    ));
+    h.push_str("<form id=\"filters\" onsubmit=\"return false\">\n");
+    h.push_str(&filter_select("f-migration", "migration", &MIGRATIONS, page.points, "migration"));
+    h.push_str(&filter_select("f-dynamics", "dynamics", &DYNAMICS, page.points, "dynamics"));
+    h.push_str("<label><input type=\"checkbox\" id=\"f-hide-failed\"> hide failed</label>\n");
+    if page.boundary.is_empty() {
+        h.push_str("<span class=\"note\" id=\"no-boundary\">no <code>boundary.csv</code>: no regime boundary drawn</span>\n");
+    } else {
+        h.push_str(&format!(
+            "<label><input type=\"checkbox\" id=\"f-boundary\" checked> regime boundary \
+             ({} brackets from <code>boundary.csv</code>: <span class=\"bm\">━</span> migration, \
+             <span class=\"bd\">┅</span> dynamics)</label>\n",
+            page.boundary.len()
+        ));
+    }
+    h.push_str(&format!("<output id=\"shown\">{n} of {n} points shown</output>\n</form>\n"));
+    h.push_str("<main class=\"layout\">\n<section id=\"map\">\n");
+    h.push_str(&map);
+    h.push_str("<div id=\"tip\" role=\"tooltip\" hidden></div>\n</section>\n");
+    h.push_str(
+        "<aside id=\"detail\" aria-live=\"polite\"><p class=\"hint\">Click a point (or focus it \
+         with Tab and press Enter) to show its trajectory figure here.</p></aside>\n</main>\n",
+    );
+    // The list of points, linking every figure and folder.
+    h.push_str("<section id=\"list\"><h2>Points</h2>\n<table id=\"point-list\">\n<thead><tr>\
+        <th>Ca</th><th>λ</th><th>migration</th><th>dynamics</th><th>drift (R per time unit)</th>\
+        <th>status</th><th>N</th><th>figure</th><th>folder</th></tr></thead>\n<tbody>\n");
+    for (i, p) in page.points.iter().enumerate() {
+        let d = p.details();
+        let field = |f: &str| {
+            d.iter()
+                .find(|r| r.0 == f)
+                .map(|r| r.2.clone())
+                .unwrap_or_default()
+        };
+        let figure = match p.figure_path() {
+            Some(f) => format!("<a href=\"{0}\">{1}</a>", escape(&f), POINT_FIGURE),
+            None => "—".into(),
+        };
+        let folder = if safe_key(p.key()) {
+            format!("<a href=\"{0}\">{0}</a>", escape(&p.folder()))
+        } else {
+            escape(&p.folder())
+        };
+        h.push_str(&format!(
+            "<tr data-i=\"{i}\" data-key=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{figure}</td><td>{folder}</td></tr>\n",
+            escape(p.key()),
+            escape(&field("capillary")),
+            escape(&field("viscosity_ratio")),
+            escape(&field("migration")),
+            escape(&field("dynamics")),
+            escape(&field("drift")),
+            escape(&field("status")),
+            p.resolution.map(|n| n.to_string()).unwrap_or_else(|| "—".into()),
+        ));
+    }
+    h.push_str("</tbody>\n</table>\n</section>\n");
+    h.push_str(&format!(
+        "<script type=\"application/json\" id=\"vesphase-data\">{}</script>\n",
+        data_json(page.points)
+    ));
+    h.push_str(&format!("<script>\n{SCRIPT}</script>\n</body>\n</html>\n"));
+    h
+}
+
+/// Reads a sweep's points for the page: summary.csv's rows (by column name, extra columns
+/// kept) and each point's summary.json.
+pub fn read_points(root: &Path) -> io::Result<Vec<PagePoint>> {
+    let phase = points_from_summary(root)?;
+    let mut r = csv::Reader::from_path(root.join("summary.csv")).map_err(io::Error::other)?;
+    let h = r.headers().map_err(io::Error::other)?.clone();
+    let mut out = Vec::new();
+    for (rec, phase) in r.records().zip(phase) {
+        let rec = rec.map_err(io::Error::other)?;
+        let row: BTreeMap<String, String> = h
+            .iter()
+            .zip(rec.iter())
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+        let key = row.get("key").cloned().unwrap_or_default();
+        let summary: Option<serde_json::Value> = safe_key(&key)
+            .then(|| std::fs::read_to_string(root.join("points").join(&key).join("summary.json")).ok())
+            .flatten()
+            .and_then(|t| serde_json::from_str(&t).ok());
+        let resolution = row
+            .get("points")
+            .and_then(|s| s.trim().parse::<u64>().ok())
+            .or_else(|| summary.as_ref()?.pointer("/scene/resolution/points")?.as_u64());
+        out.push(PagePoint {
+            reason: summary
+                .as_ref()
+                .and_then(|s| s.get("reason")?.as_str().map(String::from)),
+            duration: summary.as_ref().and_then(|s| s.pointer("/scene/duration")?.as_f64()),
+            resolution,
+            row,
+            phase,
+            figure: false,
+        });
+    }
+    Ok(out)
+}
+
+/// Writes `points/<key>/trajectory.svg` of a point from its stored CSVs; false when it has no
+/// readable `trajectory.csv`.
+pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
+    if !safe_key(p.key()) {
+        return Ok(false);
+    }
+    let dir = root.join("points").join(p.key());
+    let Ok(rows) = point_figure::read_trajectory(&dir.join("trajectory.csv")) else {
+        return Ok(false);
+    };
+    let shapes = point_figure::read_shapes(&dir.join("shapes.csv")).unwrap_or_default();
+    let summary: Option<serde_json::Value> = std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok());
+    let flow = summary.as_ref().and_then(|s| s.pointer("/scene/flow"));
+    let tg = flow.and_then(|f| f.get("kind")?.as_str()) == Some("taylor_green");
+    let vortex_size = tg
+        .then(|| flow.and_then(|f| f.get("vortex_size")?.as_f64()).unwrap_or(18.0));
+    let d = p.details();
+    let field = |f: &str| {
+        d.iter()
+            .find(|r| r.0 == f)
+            .map(|r| r.2.clone())
+            .unwrap_or_default()
+    };
+    let mut caption = vec![format!(
+        "{}{}: {}, {} ({}, {}, {})",
+        p.title(),
+        match (p.num("center_x"), p.num("center_y")) {
+            (Some(x), Some(y)) => format!(", start ({}, {})", num(x), num(y)),
+            _ => String::new(),
+        },
+        field("migration"),
+        field("dynamics"),
+        field("status"),
+        field("time"),
+        field("resolution"),
+    )];
+    let mut second = vec![format!("drift {}", field("drift"))];
+    for f in ["inclination", "tumbling_period", "tank_treading_frequency"] {
+        let v = field(f);
+        if !v.is_empty() && v != "—" {
+            second.push(format!("{} {v}", f.replace('_', " ")));
+        }
+    }
+    caption.push(second.join("; "));
+    if let Some(reason) = &p.reason {
+        // Wrapped at about 125 characters, three lines at most.
+        let mut line = String::new();
+        let mut lines = Vec::new();
+        for w in reason.split_whitespace() {
+            if line.chars().count() + w.chars().count() > 125 && !line.is_empty() {
+                lines.push(std::mem::take(&mut line));
+            }
+            if !line.is_empty() {
+                line.push(' ');
+            }
+            line.push_str(w);
+        }
+        lines.push(line);
+        if lines.len() > 3 {
+            lines.truncate(3);
+            lines[2].push_str(" …");
+        }
+        caption.extend(lines);
+    }
+    let ctx = point_figure::Context {
+        caption,
+        vortex_size,
+        time_label: if tg { "time t (π/γ̇)" } else { "time t (1/γ̇)" }.into(),
+    };
+    let svg = point_figure::render(&ctx, &rows, &shapes);
+    write_bytes_atomic(&dir.join(POINT_FIGURE), svg.as_bytes())?;
+    Ok(true)
+}
+
+/// `vesphase plot`'s page: every point's trajectory figure, then `phase-diagram.html` from
+/// `summary.csv`, the points' folders and `boundary.csv` (when there is one); returns its
+/// path. `title` and `reduced_area` as for the SVG.
+pub fn write_page(root: &Path, reduced_area: f64, title: Option<String>) -> io::Result<PathBuf> {
+    let mut points = read_points(root)?;
+    for p in &mut points {
+        p.figure = write_point_figure(root, p)?;
+    }
+    let boundary = read_boundary(&root.join("boundary.csv"))?;
+    let html = render_page(&Page {
+        title,
+        reduced_area,
+        points: &points,
+        boundary: &boundary,
+    });
+    let out = root.join(PAGE);
+    write_bytes_atomic(&out, html.as_bytes())?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;
