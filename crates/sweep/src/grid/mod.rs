@@ -244,6 +244,7 @@ pub fn render_figure(root: &Path) -> std::io::Result<PathBuf> {
     let points = points_from_summary(root)?;
     let out = root.join("phase-diagram.svg");
     let title = Some(format!("{} ({} points)", spec.name, points.len()));
+    plot::html::write_page(root, spec.base.vesicle.reduced_area, title.clone())?;
     plot::render_svg(
         &plot::PhaseDiagram {
             points: &points,
