@@ -259,8 +259,7 @@ fn padded_range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
     (lo - p, hi + p)
 }
 
-type Chart<'a, 'b> =
-    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 fn chart<'a, 'b>(
     area: &'a Area<'b>,
@@ -387,7 +386,14 @@ fn draw(root: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DResult {
         let mut ch = chart(&halves[0], tr, dr, &ctx.time_label, "dispersion d (R)")?;
         bands(&mut ch, rows, dr)?;
         if d.is_empty() {
-            text(&halves[0], "d undefined in this flow", (80, 20), 15, BLACK, left)?;
+            text(
+                &halves[0],
+                "d undefined in this flow",
+                (80, 20),
+                15,
+                BLACK,
+                left,
+            )?;
         }
         haloed(&mut ch, d, INK)?;
         let theta = segments(rows, |r| r.theta_unwrapped);
@@ -409,7 +415,10 @@ fn draw(root: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DResult {
     ];
     for (k, (ink, label)) in entries.iter().enumerate() {
         let y = 20 + 22 * k as i32;
-        bar.draw(&PathElement::new(vec![(4, y), (26, y)], ink.stroke_width(2)))?;
+        bar.draw(&PathElement::new(
+            vec![(4, y), (26, y)],
+            ink.stroke_width(2),
+        ))?;
         text(
             &bar,
             label,
@@ -455,7 +464,9 @@ fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DR
     let bbox = ((xa, ya), (xb, yb));
     // A square plot rectangle: 62 px of y labels, 44 of x labels, 6 + 12 margins.
     let (w, h) = area.dim_in_pixel();
-    let side = (h.saturating_sub(44 + 6 + 8)).min(w.saturating_sub(300)).max(60);
+    let side = (h.saturating_sub(44 + 6 + 8))
+        .min(w.saturating_sub(300))
+        .max(60);
     let (plot, legend) = area.split_horizontally(62 + side + 12 + 40);
     let legend = &legend;
     let plot = plot.margin(0, h.saturating_sub(side + 44 + 6), 40, 0);
@@ -550,13 +561,27 @@ fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DR
             vec![(12, y), (38, y)],
             STREAM_INK.stroke_width(1),
         ))?;
-        text(legend, "streamlines |ψ| = 0.1 … 0.9", (46, y), 14, BLACK, lpos)?;
+        text(
+            legend,
+            "streamlines |ψ| = 0.1 … 0.9",
+            (46, y),
+            14,
+            BLACK,
+            lpos,
+        )?;
         y += 24;
         legend.draw(&PathElement::new(
             vec![(12, y), (38, y)],
             BLACK.stroke_width(2),
         ))?;
-        text(legend, "cell edges; × vortex centres", (46, y), 14, BLACK, lpos)?;
+        text(
+            legend,
+            "cell edges; × vortex centres",
+            (46, y),
+            14,
+            BLACK,
+            lpos,
+        )?;
     }
     Ok(())
 }

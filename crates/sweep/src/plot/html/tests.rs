@@ -5,7 +5,14 @@ use super::*;
 use crate::plot::PlotMigration;
 use crate::plot::phase_diagram::render_svg_string;
 
-fn point(key: &str, ca: &str, lambda: &str, migration: &str, dynamics: &str, status: &str) -> PagePoint {
+fn point(
+    key: &str,
+    ca: &str,
+    lambda: &str,
+    migration: &str,
+    dynamics: &str,
+    status: &str,
+) -> PagePoint {
     let row: BTreeMap<String, String> = [
         ("key", key),
         ("capillary", ca),
@@ -25,8 +32,16 @@ fn point(key: &str, ca: &str, lambda: &str, migration: &str, dynamics: &str, sta
         phase: PhasePoint {
             capillary: ca.parse().unwrap_or(f64::NAN),
             viscosity_ratio: lambda.parse().unwrap_or(f64::NAN),
-            migration: if migration == "inward" { PlotMigration::Inward } else { PlotMigration::Undetermined },
-            dynamics: if dynamics == "tumbling" { PlotDynamics::Tumbling } else { PlotDynamics::Undetermined },
+            migration: if migration == "inward" {
+                PlotMigration::Inward
+            } else {
+                PlotMigration::Undetermined
+            },
+            dynamics: if dynamics == "tumbling" {
+                PlotDynamics::Tumbling
+            } else {
+                PlotDynamics::Undetermined
+            },
             failed: status == "failed",
         },
         row,
@@ -73,7 +88,9 @@ fn escaping_covers_markup_and_quotes_and_numbers_keep_four_digits() {
     assert!(!safe_key("../x") && !safe_key("") && safe_key("297b3e8b93e50d29"));
 
     let mut pts = points();
-    pts[0].row.insert("migration".into(), "<script>alert(1)</script>".into());
+    pts[0]
+        .row
+        .insert("migration".into(), "<script>alert(1)</script>".into());
     let page = page_of(&pts, &[], "a <b>bold</b> & \"quoted\" sweep");
     assert!(!page.contains("<script>alert"), "labels are escaped");
     assert!(!page.contains("<b>"), "title and reason are escaped");
@@ -84,8 +101,15 @@ fn escaping_covers_markup_and_quotes_and_numbers_keep_four_digits() {
     assert!(!data.contains('<') && !data.contains('>') && !data.contains('&'));
     let v: serde_json::Value = serde_json::from_str(data).unwrap();
     assert_eq!(v[0]["migration"], "<script>alert(1)</script>");
-    assert_eq!(v[0]["rows"].as_array().unwrap().iter().find(|r| r[0] == "reason").unwrap()[2],
-        "area error <b>5%</b> & \"worse\"");
+    assert_eq!(
+        v[0]["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r[0] == "reason")
+            .unwrap()[2],
+        "area error <b>5%</b> & \"worse\""
+    );
     // Nothing from outside: no URL of any network scheme (the SVG namespace is a name only).
     let rest = page.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
     for scheme in ["http:", "https:", "src=\"//", "href=\"//"] {
@@ -99,10 +123,17 @@ fn every_point_is_listed_and_every_plottable_one_has_one_marker_where_the_svg_ha
     let page = page_of(&pts, &[], "t");
     for p in &pts {
         assert_eq!(page.matches(&format!("<tr data-i=\"")).count(), pts.len());
-        assert!(page.contains(&format!("data-key=\"{}\"", p.key())), "{}", p.key());
+        assert!(
+            page.contains(&format!("data-key=\"{}\"", p.key())),
+            "{}",
+            p.key()
+        );
     }
     assert_eq!(page.matches("<g class=\"pt\"").count(), pts.len() - 1);
-    assert!(!page.contains("data-key=\"ffff\" data-migration"), "no marker off the axes");
+    assert!(
+        !page.contains("data-key=\"ffff\" data-migration"),
+        "no marker off the axes"
+    );
     assert!(page.contains("5 of 6 points") || page.contains("1 not on the log axes"));
     // The SVG's own markers are gone from the page's map (the page draws its own).
     for ink in MARKER_INKS {
@@ -110,10 +141,21 @@ fn every_point_is_listed_and_every_plottable_one_has_one_marker_where_the_svg_ha
     }
     // Markers sit where the SVG draws them: the tumbling circle of bbbb.
     let phase: Vec<PhasePoint> = pts.iter().map(|p| p.phase).collect();
-    let svg = render_svg_string(&PhaseDiagram { points: &phase, reduced_area: 0.6, title: Some("t".into()) });
-    let (_, frame) = render_svg_with_frame(&PhaseDiagram { points: &phase, reduced_area: 0.6, title: Some("t".into()) });
+    let svg = render_svg_string(&PhaseDiagram {
+        points: &phase,
+        reduced_area: 0.6,
+        title: Some("t".into()),
+    });
+    let (_, frame) = render_svg_with_frame(&PhaseDiagram {
+        points: &phase,
+        reduced_area: 0.6,
+        title: Some("t".into()),
+    });
     let (x, y) = frame.markers[1].unwrap();
-    assert!(svg.contains(&format!("<circle cx=\"{x}\" cy=\"{y}\" r=\"5\"")), "{x} {y}");
+    assert!(
+        svg.contains(&format!("<circle cx=\"{x}\" cy=\"{y}\" r=\"5\"")),
+        "{x} {y}"
+    );
     assert!(page.contains(&format!("data-key=\"bbbb\"")));
     assert!(page.contains(&format!("translate({:.1} {:.1})", x as f64, y as f64)));
     // The frame's log mapping agrees with plotters' to a pixel.
@@ -155,7 +197,13 @@ fn brackets_become_segments_and_a_line_through_their_midpoints() {
     let page = page_of(&points(), &b, "t");
     assert_eq!(page.matches("<g class=\"bracket b-migration\"").count(), 2);
     assert_eq!(page.matches("<g class=\"bracket b-dynamics\"").count(), 1);
-    assert_eq!(page.matches("<polyline class=\"bcurve b-migration\"").count(), 1);
+    assert_eq!(
+        page.matches("<polyline class=\"bcurve b-migration\"")
+            .count(),
+        1
+    );
     assert!(page.contains("id=\"f-boundary\" checked"));
-    assert!(page.contains("migration: inward at viscosity_ratio = 4 → outward at 10, capillary = 10"));
+    assert!(
+        page.contains("migration: inward at viscosity_ratio = 4 → outward at 10, capillary = 10")
+    );
 }
