@@ -141,8 +141,18 @@ fn map_svg(page: &Page) -> (String, usize) {
         let mut curves: BTreeMap<(String, String), Vec<(f64, (f64, f64))>> = BTreeMap::new();
         for b in page.boundary {
             let Some((a, z)) = b.ends() else { continue };
-            let (p, q) = (frame.pixel(a.0, a.1), frame.pixel(z.0, z.1));
-            let mid = frame.pixel((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt());
+            // Migration and dynamics brackets on one line are drawn 3 px either side of it,
+            // so both show.
+            let shift = if b.label == "dynamics" { 3.0 } else { -3.0 };
+            let off = |p: (f64, f64)| {
+                if b.axis == "viscosity_ratio" {
+                    (p.0 + shift, p.1)
+                } else {
+                    (p.0, p.1 + shift)
+                }
+            };
+            let (p, q) = (off(frame.pixel(a.0, a.1)), off(frame.pixel(z.0, z.1)));
+            let mid = off(frame.pixel((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt()));
             curves
                 .entry((b.label.clone(), b.axis.clone()))
                 .or_default()
@@ -342,13 +352,10 @@ pub fn render_page(page: &Page) -> String {
     h.push_str(&format!(
         "<output id=\"shown\">{n} of {n} points shown</output>\n</form>\n"
     ));
-    h.push_str("<main class=\"layout\">\n<section id=\"map\">\n");
+    // Left: the map and, under it, the list; right: the selected point.
+    h.push_str("<main class=\"layout\">\n<div class=\"left\">\n<section id=\"map\">\n");
     h.push_str(&map);
     h.push_str("<div id=\"tip\" role=\"tooltip\" hidden></div>\n</section>\n");
-    h.push_str(
-        "<aside id=\"detail\" aria-live=\"polite\"><p class=\"hint\">Click a point (or focus it \
-         with Tab and press Enter) to show its trajectory figure here.</p></aside>\n</main>\n",
-    );
     // The list of points, linking every figure and folder.
     h.push_str(
         "<section id=\"list\"><h2>Points</h2>\n<table id=\"point-list\">\n<thead><tr>\
@@ -387,7 +394,11 @@ pub fn render_page(page: &Page) -> String {
                 .unwrap_or_else(|| "—".into()),
         ));
     }
-    h.push_str("</tbody>\n</table>\n</section>\n");
+    h.push_str("</tbody>\n</table>\n</section>\n</div>\n");
+    h.push_str(
+        "<aside id=\"detail\" aria-live=\"polite\"><p class=\"hint\">Click a point (or focus it \
+         with Tab and press Enter) to show its trajectory figure here.</p></aside>\n</main>\n",
+    );
     h.push_str(&format!(
         "<script type=\"application/json\" id=\"vesphase-data\">{}</script>\n",
         data_json(page.points)

@@ -1,0 +1,317 @@
+//! What the page shows of each point, read from the results folder: `summary.csv`'s rows (by
+//! column name, extra columns kept), each point's `summary.json` (why it stopped, the
+//! resolution), and `boundary.csv`'s brackets; and how the numbers are printed.
+
+use std::collections::BTreeMap;
+use std::io;
+use std::path::Path;
+
+use crate::plot::svg::num;
+use crate::plot::{PhasePoint, points_from_summary};
+
+/// A point's trajectory figure, in its folder.
+pub const POINT_FIGURE: &str = "trajectory.svg";
+
+/// A number to four significant digits, trailing zeros dropped (exponent form below 10⁻³ and
+/// from 10⁶ up): 0.03722, −3.564e-4, 23.68, 250.
+pub fn sig(v: f64) -> String {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e6).contains(&a) {
+        let s = format!("{v:.3e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            m
+        };
+        return format!("{m}e{e}");
+    }
+    let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// A key safe as a folder name and in a relative URL: hex hashes, or at most letters, digits,
+/// `-` and `_`.
+pub(crate) fn safe_key(key: &str) -> bool {
+    !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+}
+
+/// One point of the page: its row of `summary.csv` (by column name) and what its folder adds.
+#[derive(Debug, Clone)]
+pub struct PagePoint {
+    /// summary.csv's row, column → text.
+    pub row: BTreeMap<String, String>,
+    /// The point as the map draws it.
+    pub phase: PhasePoint,
+    /// `reason` of its summary.json (why it stopped or failed).
+    pub reason: Option<String>,
+    /// The node count N it finished at.
+    pub resolution: Option<u64>,
+    /// The scene's duration (for "t = … of …").
+    pub duration: Option<f64>,
+    /// Whether `points/<key>/trajectory.svg` exists.
+    pub figure: bool,
+}
+
+impl PagePoint {
+    pub(crate) fn get(&self, col: &str) -> &str {
+        self.row.get(col).map(|s| s.trim()).unwrap_or("")
+    }
+    pub(crate) fn num(&self, col: &str) -> Option<f64> {
+        self.get(col).parse::<f64>().ok().filter(|v| v.is_finite())
+    }
+    /// The point's key (its folder's name).
+    pub fn key(&self) -> &str {
+        self.get("key")
+    }
+    /// The folder relative to the results root, `points/<key>/`.
+    pub fn folder(&self) -> String {
+        format!("points/{}/", self.key())
+    }
+    pub(crate) fn figure_path(&self) -> Option<String> {
+        (self.figure && safe_key(self.key()))
+            .then(|| format!("points/{}/{POINT_FIGURE}", self.key()))
+    }
+    pub(crate) fn title(&self) -> String {
+        format!(
+            "Ca = {}, λ = {}",
+            self.num("capillary")
+                .map(num)
+                .unwrap_or_else(|| self.get("capillary").into()),
+            self.num("viscosity_ratio")
+                .map(num)
+                .unwrap_or_else(|| self.get("viscosity_ratio").into())
+        )
+    }
+
+    /// The (field, label, value) rows the tooltip and the detail panel show.
+    pub fn details(&self) -> Vec<(&'static str, &'static str, String)> {
+        let dash = || "—".to_string();
+        let opt = |col: &str| self.num(col).map(sig);
+        let label = |col: &str| {
+            let v = self.get(col);
+            if v.is_empty() {
+                dash()
+            } else {
+                v.replace('_', "-")
+            }
+        };
+        let mut rows = vec![
+            ("capillary", "Ca", opt("capillary").unwrap_or_else(dash)),
+            (
+                "viscosity_ratio",
+                "λ",
+                opt("viscosity_ratio").unwrap_or_else(dash),
+            ),
+            ("migration", "migration", label("migration")),
+            ("dynamics", "dynamics", label("dynamics")),
+        ];
+        let drift = match (opt("drift_rate"), opt("drift_rate_stderr")) {
+            (Some(d), Some(e)) => format!("{d} ± {e} R per time unit"),
+            (Some(d), None) => format!("{d} R per time unit"),
+            _ => dash(),
+        };
+        rows.push(("drift", "drift", drift));
+        let dynamics = self.get("dynamics");
+        let incl = opt("mean_inclination_deg").map(|v| format!("{v}°"));
+        let period = opt("tumbling_period");
+        let freq = opt("tank_treading_frequency");
+        if incl.is_some() || dynamics == "tank_treading" {
+            rows.push(("inclination", "mean inclination", incl.unwrap_or_else(dash)));
+        }
+        if freq.is_some() {
+            rows.push((
+                "tank_treading_frequency",
+                "tank-treading",
+                format!("{} turns per time unit", freq.unwrap_or_default()),
+            ));
+        }
+        if period.is_some() || dynamics == "tumbling" {
+            rows.push((
+                "tumbling_period",
+                "tumbling period",
+                period
+                    .map(|p| format!("{p} per half-turn"))
+                    .unwrap_or_else(dash),
+            ));
+        }
+        let mut status = label("status");
+        if self.get("stopped_early") == "true" {
+            status.push_str(" (early)");
+        }
+        rows.push(("status", "status", status));
+        rows.push((
+            "reason",
+            "why it stopped",
+            self.reason
+                .clone()
+                .unwrap_or_else(|| match self.get("status") {
+                    "completed" => "ran its whole duration".into(),
+                    _ => dash(),
+                }),
+        ));
+        let time = match (self.num("final_time"), self.duration) {
+            (Some(t), Some(d)) => format!("t = {} of {}", sig(t), sig(d)),
+            (Some(t), None) => format!("t = {}", sig(t)),
+            _ => dash(),
+        };
+        rows.push(("time", "time reached", time));
+        rows.push((
+            "resolution",
+            "resolution",
+            self.resolution
+                .map(|n| format!("N = {n} nodes"))
+                .unwrap_or_else(dash),
+        ));
+        if let (Some(x), Some(y)) = (self.num("center_x"), self.num("center_y")) {
+            let angle = self
+                .num("angle_deg")
+                .map(|a| format!(", {}°", num(a)))
+                .unwrap_or_default();
+            rows.push(("start", "start", format!("({}, {}){angle}", num(x), num(y))));
+        }
+        rows.push(("key", "key", self.key().to_string()));
+        rows.push(("folder", "folder", self.folder()));
+        rows
+    }
+}
+
+/// One row of `boundary.csv`: along `axis` at `fixed_axis` = `fixed_value`, `label` changes
+/// from `label_low` (at `low`) to `label_high` (at `high`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bracket {
+    pub axis: String,
+    pub fixed_axis: String,
+    pub fixed_value: f64,
+    pub label: String,
+    pub low: f64,
+    pub high: f64,
+    pub label_low: String,
+    pub label_high: String,
+}
+
+impl Bracket {
+    /// (Ca, λ) of the two ends, or `None` when the axes are not capillary and viscosity_ratio.
+    pub(crate) fn ends(&self) -> Option<((f64, f64), (f64, f64))> {
+        match (self.axis.as_str(), self.fixed_axis.as_str()) {
+            ("viscosity_ratio", "capillary") => {
+                Some(((self.fixed_value, self.low), (self.fixed_value, self.high)))
+            }
+            ("capillary", "viscosity_ratio") => {
+                Some(((self.low, self.fixed_value), (self.high, self.fixed_value)))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// `boundary.csv` by column name; no file, no brackets. Rows with a bad number are skipped.
+pub fn read_boundary(path: &Path) -> io::Result<Vec<Bracket>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let mut r = csv::Reader::from_path(path).map_err(io::Error::other)?;
+    let h = r.headers().map_err(io::Error::other)?.clone();
+    let col = |n: &str| {
+        h.iter()
+            .position(|c| c == n)
+            .ok_or_else(|| io::Error::other(format!("{}: no column {n}", path.display())))
+    };
+    let c: Vec<usize> = [
+        "axis",
+        "fixed_axis",
+        "fixed_value",
+        "label",
+        "low",
+        "high",
+        "label_low",
+        "label_high",
+    ]
+    .iter()
+    .map(|n| col(n))
+    .collect::<io::Result<_>>()?;
+    let mut out = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(io::Error::other)?;
+        let s = |i: usize| rec.get(c[i]).unwrap_or("").trim().to_string();
+        let f = |i: usize| {
+            s(i).parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && *v > 0.0)
+        };
+        let (Some(fixed_value), Some(low), Some(high)) = (f(2), f(4), f(5)) else {
+            continue;
+        };
+        out.push(Bracket {
+            axis: s(0),
+            fixed_axis: s(1),
+            fixed_value,
+            label: s(3),
+            low,
+            high,
+            label_low: s(6),
+            label_high: s(7),
+        });
+    }
+    Ok(out)
+}
+
+/// Reads a sweep's points for the page: summary.csv's rows (by column name, extra columns
+/// kept) and each point's summary.json.
+pub fn read_points(root: &Path) -> io::Result<Vec<PagePoint>> {
+    let phase = points_from_summary(root)?;
+    let mut r = csv::Reader::from_path(root.join("summary.csv")).map_err(io::Error::other)?;
+    let h = r.headers().map_err(io::Error::other)?.clone();
+    let mut out = Vec::new();
+    for (rec, phase) in r.records().zip(phase) {
+        let rec = rec.map_err(io::Error::other)?;
+        let row: BTreeMap<String, String> = h
+            .iter()
+            .zip(rec.iter())
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+        let key = row.get("key").cloned().unwrap_or_default();
+        let summary: Option<serde_json::Value> = safe_key(&key)
+            .then(|| {
+                std::fs::read_to_string(root.join("points").join(&key).join("summary.json")).ok()
+            })
+            .flatten()
+            .and_then(|t| serde_json::from_str(&t).ok());
+        let resolution = row
+            .get("points")
+            .and_then(|s| s.trim().parse::<u64>().ok())
+            .or_else(|| {
+                summary
+                    .as_ref()?
+                    .pointer("/scene/resolution/points")?
+                    .as_u64()
+            });
+        out.push(PagePoint {
+            reason: summary
+                .as_ref()
+                .and_then(|s| s.get("reason")?.as_str().map(String::from)),
+            duration: summary
+                .as_ref()
+                .and_then(|s| s.pointer("/scene/duration")?.as_f64()),
+            resolution,
+            row,
+            phase,
+            figure: false,
+        });
+    }
+    Ok(out)
+}

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The phase-diagram page (phase-diagram.html) in a real browser: headless Chromium driven by
+# WebDriver (Debian's chromium, chromium-driver and python3-selenium, installed with apt-get when
+# missing; needs root then, as CI has).
+#
+# Copies the committed 9-point sweep tests/fixtures/sweep-page/ (a real N = 16 Taylor–Green
+# sweep, 3 Ca × 3 λ, labels inward / tumbling / failed / stopped among them) to a temporary
+# folder, runs `vesphase plot` on it, and once more on a second copy with a boundary.csv, then
+# scripts/browser_test.py opens both pages from file:// and checks every point, the hover /
+# focus numbers against summary.csv and summary.json, the click's figure, the filters, the
+# boundary and the browser log. SCREENSHOT=path also saves a picture of the page with a point
+# selected (results/figures/phase-diagram-page.png is made so). Fails rather than hangs: every
+# long step has a time limit. VESPHASE=path uses that binary instead of building one.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+t0=$SECONDS
+say() { printf '[test-browser %3ds] %s\n' "$((SECONDS - t0))" "$*"; }
+
+py=/usr/bin/python3
+if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null ||
+    ! "$py" -c 'import selenium' 2>/dev/null; then
+    say "installing chromium, chromium-driver, python3-selenium"
+    export DEBIAN_FRONTEND=noninteractive
+    timeout 300 apt-get update -q >/dev/null
+    timeout 600 apt-get install -y -q -o DPkg::Lock::Timeout=120 \
+        chromium chromium-driver python3-selenium >/dev/null
+fi
+say "$(chromium --version 2>/dev/null | head -1), selenium $("$py" -c 'import selenium; print(selenium.__version__)')"
+
+if [[ -n ${VESPHASE:-} ]]; then
+    bin=$VESPHASE
+else
+    say "building vesphase"
+    timeout 1800 flock /tmp/vesphase-cargo.lock cargo build --release -q -p vesphase-cli --bin vesphase
+    bin=$repo/target/release/vesphase
+fi
+
+tmp=$(mktemp -d /tmp/vesphase-browser.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+cp -r tests/fixtures/sweep-page "$tmp/plain"
+cp -r tests/fixtures/sweep-page "$tmp/boundary"
+# Brackets where the fixture's labels change along λ (Ca = 1 and 10: inward at λ = 1, not at
+# λ = 4; Ca = 1: tumbling from λ = 4), in the format of `boundary.csv`.
+cat >"$tmp/boundary/boundary.csv" <<'CSV'
+axis,fixed_axis,fixed_value,label,low,high,label_low,label_high
+viscosity_ratio,capillary,1,migration,1,4,inward,undetermined
+viscosity_ratio,capillary,10,migration,1,4,inward,undetermined
+viscosity_ratio,capillary,1,dynamics,1,4,undetermined,tumbling
+CSV
+for d in plain boundary; do
+    timeout 60 "$bin" plot "$tmp/$d" 2>"$tmp/$d.log" || {
+        cat "$tmp/$d.log"
+        say "FAIL: vesphase plot $d"
+        echo "browser test: 0 passed, 1 failed"
+        exit 1
+    }
+    [[ -s $tmp/$d/phase-diagram.html ]] || { say "FAIL: no phase-diagram.html"; exit 1; }
+done
+say "vesphase plot wrote $(stat -c %s "$tmp/plain/phase-diagram.html") bytes of page and $(ls "$tmp"/plain/points/*/trajectory.svg | wc -l) trajectory.svg"
+
+args=("$tmp/plain" "$tmp/boundary")
+[[ -n ${SCREENSHOT:-} ]] && args+=(--screenshot "$SCREENSHOT")
+timeout 300 "$py" scripts/browser_test.py "${args[@]}"
+say "done"
