@@ -61,5 +61,5 @@ say "vesphase plot wrote $(stat -c %s "$tmp/plain/phase-diagram.html") bytes of 
 
 args=("$tmp/plain" "$tmp/boundary")
 [[ -n ${SCREENSHOT:-} ]] && args+=(--screenshot "$SCREENSHOT")
-timeout 300 "$py" scripts/browser_test.py "${args[@]}"
+timeout 300 "$py" -B scripts/browser_test.py "${args[@]}"
 say "done"
