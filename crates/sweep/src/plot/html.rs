@@ -138,7 +138,9 @@ fn map_svg(page: &Page) -> (String, usize) {
     // The boundary: a segment per bracket, a line through the midpoints per (label, axis).
     if !page.boundary.is_empty() {
         out.push_str("<g id=\"boundary\">\n");
-        let mut curves: BTreeMap<(String, String), Vec<(f64, (f64, f64))>> = BTreeMap::new();
+        // (label, axis) → (fixed value, midpoint pixel) of its brackets.
+        type Mids = Vec<(f64, (f64, f64))>;
+        let mut curves: BTreeMap<(String, String), Mids> = BTreeMap::new();
         for b in page.boundary {
             let Some((a, z)) = b.ends() else { continue };
             // Migration and dynamics brackets on one line are drawn 3 px either side of it,

@@ -135,7 +135,9 @@ pub fn read_shapes(path: &Path) -> io::Result<Vec<Shape>> {
     };
     let (t, node, x, y) = (need("t")?, need("node")?, need("x")?, need("y")?);
     // Keyed by the time's text: rows of one shape share it exactly.
-    let mut by_t: BTreeMap<u64, (f64, Vec<(u64, f64, f64)>)> = BTreeMap::new();
+    // time's bits → (time, [(node, x, y)]).
+    type Nodes = Vec<(u64, f64, f64)>;
+    let mut by_t: BTreeMap<u64, (f64, Nodes)> = BTreeMap::new();
     for rec in r.records() {
         let rec = rec.map_err(csv_err)?;
         let f = |i: usize| rec.get(i).and_then(|s| s.trim().parse::<f64>().ok());

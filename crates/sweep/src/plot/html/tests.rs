@@ -4,6 +4,7 @@
 use super::*;
 use crate::plot::PlotMigration;
 use crate::plot::phase_diagram::render_svg_string;
+use std::path::Path;
 
 fn point(
     key: &str,
@@ -206,4 +207,71 @@ fn brackets_become_segments_and_a_line_through_their_midpoints() {
     assert!(
         page.contains("migration: inward at viscosity_ratio = 4 → outward at 10, capillary = 10")
     );
+}
+
+/// Copies a folder tree.
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            copy_tree(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+#[test]
+fn the_fixture_sweep_gives_a_page_and_a_figure_per_point_and_new_columns_are_used() {
+    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/sweep-page");
+    let root = std::env::temp_dir().join(format!("vesphase-html-page-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    copy_tree(&fixture, &root);
+    // summary.csv gains columns: `points` (used when set, else summary.json's) and others.
+    let csv = std::fs::read_to_string(root.join("summary.csv")).unwrap();
+    let mut lines: Vec<String> = Vec::new();
+    for (i, l) in csv.lines().enumerate() {
+        lines.push(match i {
+            0 => format!("{l},points,centred_time"),
+            1 => format!("{l},32,4.5"),
+            _ => format!("{l},,"),
+        });
+    }
+    std::fs::write(root.join("summary.csv"), lines.join("\n") + "\n").unwrap();
+    let points = read_points(&root).unwrap();
+    assert_eq!(points.len(), 9);
+    assert_eq!(points[0].resolution, Some(32));
+    assert!(points[1..].iter().all(|p| p.resolution == Some(16)));
+    let stopped = points
+        .iter()
+        .find(|p| p.get("status") == "stopped")
+        .unwrap();
+    assert!(
+        stopped
+            .reason
+            .as_deref()
+            .unwrap()
+            .starts_with("labels settled")
+    );
+
+    let page = write_page(&root, 0.6, Some("sweep-page (9 points)".into())).unwrap();
+    let html = std::fs::read_to_string(&page).unwrap();
+    for p in &points {
+        assert!(
+            html.contains(&format!("data-key=\"{}\" data-migration", p.key())),
+            "{}",
+            p.key()
+        );
+        let fig = root.join("points").join(p.key()).join(POINT_FIGURE);
+        let svg = std::fs::read_to_string(&fig).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("streamlines"),
+            "{}",
+            fig.display()
+        );
+    }
+    assert!(html.contains("N = 32 nodes"));
+    assert!(html.len() < 200_000, "{} bytes", html.len());
+    let _ = std::fs::remove_dir_all(&root);
 }
