@@ -1,0 +1,516 @@
+//! `phase-diagram.html`: the phase diagram as one self-contained page (inline SVG, CSS and
+//! script; nothing fetched, opens from the file system), written by `vesphase plot` beside
+//! `phase-diagram.svg`, with every point's trajectory figure (`points/<key>/trajectory.svg`,
+//! [`super::point_figure`]).
+//!
+//! The map is [`render_svg_with_frame`]'s SVG with its data markers taken out (they are the
+//! only elements in [`MARKER_INKS`]) and drawn again, same shapes and places, as focusable
+//! groups `<g class="pt" tabindex="0" data-key=…>`; `phase-diagram.svg` itself is untouched.
+//! On the page:
+//!
+//! * hovering or focusing a point shows its Ca, λ, labels, drift ± its standard error,
+//!   inclination / tumbling period / tank-treading frequency, status and why it stopped, the
+//!   resolution N it finished at (summary.csv's `points` column when there is one, else
+//!   `scene.resolution.points` of its `summary.json`), key and folder;
+//! * clicking it (or Enter / Space on a focused point, or a row of the list below the map)
+//!   shows the same beside the map with its trajectory figure (`<img>` by relative path);
+//! * filters show one migration or dynamics label only and hide failed points;
+//! * the regime boundary from `boundary.csv`, when there is one, is drawn on the map: each
+//!   bracket as a segment from `low` to `high` along its `axis` at `fixed_value`, the brackets
+//!   of one label joined through their geometric midpoints.
+//!
+//! Every value from the results goes through [`escape`] (or, for the embedded point data,
+//! JSON with `<`, `>` and `&` escaped, read by the script as text only).
+
+mod data;
+
+pub use data::{Bracket, POINT_FIGURE, PagePoint, read_boundary, read_points, sig};
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::io;
+use std::path::{Path, PathBuf};
+
+use super::phase_diagram::MARKER_INKS;
+use super::point_figure;
+use super::svg::{hex, num};
+use super::{PhaseDiagram, PhasePoint, PlotDynamics, render_svg_with_frame};
+use crate::atomic::write_bytes_atomic;
+use data::safe_key;
+
+/// The page's file name in a sweep's results folder.
+pub const PAGE: &str = "phase-diagram.html";
+
+/// HTML-escapes text for element content and quoted attribute values.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// Everything the page shows.
+#[derive(Debug, Clone)]
+pub struct Page<'a> {
+    /// Title as the SVG's (without the reduced area).
+    pub title: Option<String>,
+    pub reduced_area: f64,
+    pub points: &'a [PagePoint],
+    pub boundary: &'a [Bracket],
+}
+
+/// Known labels of each filter (others found in the data are added after them).
+const MIGRATIONS: [&str; 4] = ["inward", "outward", "none", "undetermined"];
+const DYNAMICS: [&str; 3] = ["tumbling", "tank_treading", "undetermined"];
+
+/// Pixel offset of each point's marker: points sharing (Ca, λ) (several starts) are spread
+/// 12 px apart horizontally about the true place, in order.
+fn spread(points: &[PagePoint], markers: &[Option<(i32, i32)>]) -> Vec<Option<(f64, f64)>> {
+    let mut groups: BTreeMap<(i32, i32), Vec<usize>> = BTreeMap::new();
+    for (i, m) in markers.iter().enumerate() {
+        if let Some(m) = m {
+            groups.entry(*m).or_default().push(i);
+        }
+    }
+    let mut out = vec![None; points.len()];
+    for (m, members) in groups {
+        let n = members.len() as f64;
+        for (k, i) in members.into_iter().enumerate() {
+            let dx = 12.0 * (k as f64 - 0.5 * (n - 1.0));
+            out[i] = Some((m.0 as f64 + dx, m.1 as f64));
+        }
+    }
+    out
+}
+
+/// The marker shape, in pixels about (0, 0), as the SVG draws it.
+fn marker_svg(p: &PhasePoint) -> &'static str {
+    if p.failed {
+        return r#"<polyline class="mk failed" points="-6,-6 6,6 0,0 -6,6 6,-6"/>"#;
+    }
+    match p.dynamics {
+        PlotDynamics::Tumbling => r#"<circle class="mk tumbling" r="5"/>"#,
+        PlotDynamics::TankTreading => r#"<polygon class="mk tank" points="0,-7 6,4 -6,4"/>"#,
+        PlotDynamics::Undetermined => {
+            r#"<polyline class="mk undet" points="0,-5 5,-5 5,5 -5,5 -5,-5 0,-5"/>"#
+        }
+    }
+}
+
+/// The map: the figure's SVG without its data markers, the boundary and the interactive
+/// markers added on top. Returns the SVG and how many points got a marker.
+fn map_svg(page: &Page) -> (String, usize) {
+    let phase: Vec<PhasePoint> = page.points.iter().map(|p| p.phase).collect();
+    let (svg, frame) = render_svg_with_frame(&PhaseDiagram {
+        points: &phase,
+        reduced_area: page.reduced_area,
+        title: page.title.clone(),
+    });
+    let inks: Vec<String> = MARKER_INKS
+        .iter()
+        .map(|c| format!("\"{}\"", hex(*c)))
+        .collect();
+    let mut out = String::with_capacity(svg.len() + 300 * page.points.len());
+    for line in svg.lines() {
+        if line.starts_with("</svg>") {
+            break;
+        }
+        if inks.iter().any(|ink| line.contains(ink.as_str())) {
+            continue;
+        }
+        if let Some(rest) = line.strip_prefix("<svg ") {
+            out.push_str(&format!(
+                "<svg id=\"map-svg\" role=\"group\" aria-label=\"{}\" {rest}\n",
+                escape(&format!("phase diagram, {} points", page.points.len()))
+            ));
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    // The boundary: a segment per bracket, a line through the midpoints per (label, axis).
+    if !page.boundary.is_empty() {
+        out.push_str("<g id=\"boundary\">\n");
+        // (label, axis) → (fixed value, midpoint pixel) of its brackets.
+        type Mids = Vec<(f64, (f64, f64))>;
+        let mut curves: BTreeMap<(String, String), Mids> = BTreeMap::new();
+        for b in page.boundary {
+            let Some((a, z)) = b.ends() else { continue };
+            // Migration and dynamics brackets on one line are drawn 3 px either side of it,
+            // so both show.
+            let shift = if b.label == "dynamics" { 3.0 } else { -3.0 };
+            let off = |p: (f64, f64)| {
+                if b.axis == "viscosity_ratio" {
+                    (p.0 + shift, p.1)
+                } else {
+                    (p.0, p.1 + shift)
+                }
+            };
+            let (p, q) = (off(frame.pixel(a.0, a.1)), off(frame.pixel(z.0, z.1)));
+            let mid = off(frame.pixel((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt()));
+            curves
+                .entry((b.label.clone(), b.axis.clone()))
+                .or_default()
+                .push((b.fixed_value, mid));
+            let class = if b.label == "dynamics" {
+                "dynamics"
+            } else {
+                "migration"
+            };
+            out.push_str(&format!(
+                "<g class=\"bracket b-{class}\" data-label=\"{}\"><title>{}</title>\
+                 <line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/></g>\n",
+                escape(&b.label),
+                escape(&format!(
+                    "{}: {} at {} = {} → {} at {}, {} = {}",
+                    b.label,
+                    b.label_low.replace('_', "-"),
+                    b.axis,
+                    sig(b.low),
+                    b.label_high.replace('_', "-"),
+                    sig(b.high),
+                    b.fixed_axis,
+                    sig(b.fixed_value)
+                )),
+                p.0,
+                p.1,
+                q.0,
+                q.1
+            ));
+        }
+        for ((label, _), mut mids) in curves {
+            if mids.len() < 2 {
+                continue;
+            }
+            mids.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let class = if label == "dynamics" {
+                "dynamics"
+            } else {
+                "migration"
+            };
+            let pts: Vec<String> = mids
+                .iter()
+                .map(|(_, (x, y))| format!("{x:.1},{y:.1}"))
+                .collect();
+            out.push_str(&format!(
+                "<polyline class=\"bcurve b-{class}\" points=\"{}\"/>\n",
+                pts.join(" ")
+            ));
+        }
+        out.push_str("</g>\n");
+    }
+    out.push_str("<g id=\"points\">\n");
+    let mut drawn = 0;
+    for (i, (p, at)) in page
+        .points
+        .iter()
+        .zip(spread(page.points, &frame.markers))
+        .enumerate()
+    {
+        let Some((x, y)) = at else { continue };
+        drawn += 1;
+        out.push_str(&format!(
+            "<g class=\"pt\" id=\"pt-{i}\" data-i=\"{i}\" data-key=\"{}\" data-migration=\"{}\" \
+             data-dynamics=\"{}\" data-status=\"{}\" tabindex=\"0\" role=\"button\" \
+             aria-label=\"{}\" transform=\"translate({x:.1} {y:.1})\">\
+             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"10\"/></g>\n",
+            escape(p.key()),
+            escape(p.get("migration")),
+            escape(p.get("dynamics")),
+            escape(p.get("status")),
+            escape(&format!(
+                "{}: {}, {}, {}",
+                p.title(),
+                p.get("migration"),
+                p.get("dynamics"),
+                p.get("status")
+            )),
+            marker_svg(&p.phase),
+        ));
+    }
+    out.push_str("</g>\n</svg>\n");
+    (out, drawn)
+}
+
+/// Options of a filter: "all", the known labels, then any other label in the data.
+fn filter_select(id: &str, name: &str, known: &[&str], points: &[PagePoint], col: &str) -> String {
+    let mut labels: Vec<String> = known.iter().map(|s| s.to_string()).collect();
+    let seen: BTreeSet<String> = points.iter().map(|p| p.get(col).to_string()).collect();
+    for s in seen {
+        if !s.is_empty() && !labels.contains(&s) {
+            labels.push(s);
+        }
+    }
+    let mut out = format!(
+        "<label>{} <select id=\"{id}\"><option value=\"\">all</option>",
+        escape(name)
+    );
+    for l in labels {
+        let n = points.iter().filter(|p| p.get(col) == l).count();
+        out.push_str(&format!(
+            "<option value=\"{}\">{} ({n})</option>",
+            escape(&l),
+            escape(&l.replace('_', "-"))
+        ));
+    }
+    out.push_str("</select></label>\n");
+    out
+}
+
+/// The point data the script reads: JSON with `<`, `>`, `&` escaped (safe inside `<script>`).
+fn data_json(points: &[PagePoint]) -> String {
+    let v: Vec<serde_json::Value> = points
+        .iter()
+        .map(|p| {
+            serde_json::json!({
+                "key": p.key(),
+                "title": p.title(),
+                "migration": p.get("migration"),
+                "dynamics": p.get("dynamics"),
+                "status": p.get("status"),
+                "folder": p.folder(),
+                "figure": p.figure_path(),
+                "summary": safe_key(p.key()).then(|| format!("points/{}/summary.json", p.key())),
+                "rows": p.details().into_iter().map(|(f, l, v)| [f.to_string(), l.to_string(), v]).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    serde_json::to_string(&v)
+        .expect("JSON of strings does not fail")
+        .replace('&', "\\u0026")
+        .replace('<', "\\u003c")
+        .replace('>', "\\u003e")
+}
+
+const STYLE: &str = include_str!("html/page.css");
+const SCRIPT: &str = include_str!("html/page.js");
+
+/// The page as one HTML document.
+pub fn render_page(page: &Page) -> String {
+    let (map, drawn) = map_svg(page);
+    let title = format!(
+        "{}, reduced area ν = {:.2}",
+        page.title.as_deref().unwrap_or("Phase diagram"),
+        page.reduced_area
+    );
+    let n = page.points.len();
+    let failed = page
+        .points
+        .iter()
+        .filter(|p| p.get("status") == "failed")
+        .count();
+    let mut h = String::with_capacity(map.len() + 4000 + 1500 * n);
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    h.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
+    // No favicon request (there is none to fetch from the file system).
+    h.push_str("<link rel=\"icon\" href=\"data:,\">\n");
+    h.push_str(&format!("<title>{}</title>\n", escape(&title)));
+    h.push_str(&format!("<style>\n{STYLE}</style>\n</head>\n<body>\n"));
+    h.push_str(&format!("<header><h1>{}</h1>\n", escape(&title)));
+    h.push_str(&format!(
+        "<p class=\"sub\">{n} points ({failed} failed{}) from <code>summary.csv</code>; \
+         hover or Tab to a point for its numbers, click it (or Enter) for its trajectory. \
+         Regions: purple inward, green outward, grey undetermined or failed; markers: \
+         ● tumbling, ▲ tank-treading, □ undetermined, <span class=\"red\">×</span> failed.</p>\n</header>\n",
+        if drawn < n {
+            format!(", {} not on the log axes", n - drawn)
+        } else {
+            String::new()
+        }
+    ));
+    h.push_str("<form id=\"filters\" onsubmit=\"return false\">\n");
+    h.push_str(&filter_select(
+        "f-migration",
+        "migration",
+        &MIGRATIONS,
+        page.points,
+        "migration",
+    ));
+    h.push_str(&filter_select(
+        "f-dynamics",
+        "dynamics",
+        &DYNAMICS,
+        page.points,
+        "dynamics",
+    ));
+    h.push_str("<label><input type=\"checkbox\" id=\"f-hide-failed\"> hide failed</label>\n");
+    if page.boundary.is_empty() {
+        h.push_str("<span class=\"note\" id=\"no-boundary\">no <code>boundary.csv</code>: no regime boundary drawn</span>\n");
+    } else {
+        h.push_str(&format!(
+            "<label><input type=\"checkbox\" id=\"f-boundary\" checked> regime boundary \
+             ({} brackets from <code>boundary.csv</code>: <span class=\"bm\">━</span> migration, \
+             <span class=\"bd\">┅</span> dynamics)</label>\n",
+            page.boundary.len()
+        ));
+    }
+    h.push_str(&format!(
+        "<output id=\"shown\">{n} of {n} points shown</output>\n</form>\n"
+    ));
+    // Left: the map and, under it, the list; right: the selected point.
+    h.push_str("<main class=\"layout\">\n<div class=\"left\">\n<section id=\"map\">\n");
+    h.push_str(&map);
+    h.push_str("<div id=\"tip\" role=\"tooltip\" hidden></div>\n</section>\n");
+    // The list of points, linking every figure and folder.
+    h.push_str(
+        "<section id=\"list\"><h2>Points</h2>\n<table id=\"point-list\">\n<thead><tr>\
+        <th>Ca</th><th>λ</th><th>migration</th><th>dynamics</th><th>drift (R per time unit)</th>\
+        <th>status</th><th>N</th><th>figure</th><th>folder</th></tr></thead>\n<tbody>\n",
+    );
+    for (i, p) in page.points.iter().enumerate() {
+        let d = p.details();
+        let field = |f: &str| {
+            d.iter()
+                .find(|r| r.0 == f)
+                .map(|r| r.2.clone())
+                .unwrap_or_default()
+        };
+        let figure = match p.figure_path() {
+            Some(f) => format!("<a href=\"{0}\">{1}</a>", escape(&f), POINT_FIGURE),
+            None => "—".into(),
+        };
+        let folder = if safe_key(p.key()) {
+            format!("<a href=\"{0}\">{0}</a>", escape(&p.folder()))
+        } else {
+            escape(&p.folder())
+        };
+        h.push_str(&format!(
+            "<tr data-i=\"{i}\" data-key=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{figure}</td><td>{folder}</td></tr>\n",
+            escape(p.key()),
+            escape(&field("capillary")),
+            escape(&field("viscosity_ratio")),
+            escape(&field("migration")),
+            escape(&field("dynamics")),
+            escape(&field("drift")),
+            escape(&field("status")),
+            p.resolution
+                .map(|n| n.to_string())
+                .unwrap_or_else(|| "—".into()),
+        ));
+    }
+    h.push_str("</tbody>\n</table>\n</section>\n</div>\n");
+    h.push_str(
+        "<aside id=\"detail\" aria-live=\"polite\"><p class=\"hint\">Click a point (or focus it \
+         with Tab and press Enter) to show its trajectory figure here.</p></aside>\n</main>\n",
+    );
+    h.push_str(&format!(
+        "<script type=\"application/json\" id=\"vesphase-data\">{}</script>\n",
+        data_json(page.points)
+    ));
+    h.push_str(&format!("<script>\n{SCRIPT}</script>\n</body>\n</html>\n"));
+    h
+}
+
+/// Writes `points/<key>/trajectory.svg` of a point from its stored CSVs; false when it has no
+/// readable `trajectory.csv`.
+pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
+    if !safe_key(p.key()) {
+        return Ok(false);
+    }
+    let dir = root.join("points").join(p.key());
+    let Ok(rows) = point_figure::read_trajectory(&dir.join("trajectory.csv")) else {
+        return Ok(false);
+    };
+    let shapes = point_figure::read_shapes(&dir.join("shapes.csv")).unwrap_or_default();
+    let summary: Option<serde_json::Value> = std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok());
+    let flow = summary.as_ref().and_then(|s| s.pointer("/scene/flow"));
+    let tg = flow.and_then(|f| f.get("kind")?.as_str()) == Some("taylor_green");
+    let vortex_size = tg.then(|| {
+        flow.and_then(|f| f.get("vortex_size")?.as_f64())
+            .unwrap_or(18.0)
+    });
+    let d = p.details();
+    let field = |f: &str| {
+        d.iter()
+            .find(|r| r.0 == f)
+            .map(|r| r.2.clone())
+            .unwrap_or_default()
+    };
+    let mut caption = vec![format!(
+        "{}{}: {}, {} ({}, {}, {})",
+        p.title(),
+        match (p.num("center_x"), p.num("center_y")) {
+            (Some(x), Some(y)) => format!(", start ({}, {})", num(x), num(y)),
+            _ => String::new(),
+        },
+        field("migration"),
+        field("dynamics"),
+        field("status"),
+        field("time"),
+        field("resolution"),
+    )];
+    let mut second = vec![format!("drift {}", field("drift"))];
+    for f in ["inclination", "tumbling_period", "tank_treading_frequency"] {
+        let v = field(f);
+        if !v.is_empty() && v != "—" {
+            second.push(format!("{} {v}", f.replace('_', " ")));
+        }
+    }
+    caption.push(second.join("; "));
+    if let Some(reason) = &p.reason {
+        // Wrapped at about 125 characters, three lines at most.
+        let mut line = String::new();
+        let mut lines = Vec::new();
+        for w in reason.split_whitespace() {
+            if line.chars().count() + w.chars().count() > 125 && !line.is_empty() {
+                lines.push(std::mem::take(&mut line));
+            }
+            if !line.is_empty() {
+                line.push(' ');
+            }
+            line.push_str(w);
+        }
+        lines.push(line);
+        if lines.len() > 3 {
+            lines.truncate(3);
+            lines[2].push_str(" …");
+        }
+        caption.extend(lines);
+    }
+    let ctx = point_figure::Context {
+        caption,
+        vortex_size,
+        time_label: if tg {
+            "time t (π/γ̇)"
+        } else {
+            "time t (1/γ̇)"
+        }
+        .into(),
+    };
+    let svg = point_figure::render(&ctx, &rows, &shapes);
+    write_bytes_atomic(&dir.join(POINT_FIGURE), svg.as_bytes())?;
+    Ok(true)
+}
+
+/// `vesphase plot`'s page: every point's trajectory figure, then `phase-diagram.html` from
+/// `summary.csv`, the points' folders and `boundary.csv` (when there is one); returns its
+/// path. `title` and `reduced_area` as for the SVG.
+pub fn write_page(root: &Path, reduced_area: f64, title: Option<String>) -> io::Result<PathBuf> {
+    let mut points = read_points(root)?;
+    for p in &mut points {
+        p.figure = write_point_figure(root, p)?;
+    }
+    let boundary = read_boundary(&root.join("boundary.csv"))?;
+    let html = render_page(&Page {
+        title,
+        reduced_area,
+        points: &points,
+        boundary: &boundary,
+    });
+    let out = root.join(PAGE);
+    write_bytes_atomic(&out, html.as_bytes())?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;
