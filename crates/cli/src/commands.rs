@@ -140,7 +140,12 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
         Command::Plot { dir } => {
             let out = vesphase_sweep::grid::render_figure(&dir)
                 .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
-            eprintln!("wrote {} and {}", out.display(), out.with_file_name(vesphase_sweep::plot::html::PAGE).display());
+            eprintln!(
+                "wrote {} and {}",
+                out.display(),
+                out.with_file_name(vesphase_sweep::plot::html::PAGE)
+                    .display()
+            );
             Ok(())
         }
         Command::Classify { dir } => {

@@ -6,7 +6,7 @@
 //! - [`paper`]: the figures of Kabacaoglu & Lushi, *Cross-stream migration of a vesicle in
 //!   vortical flows*, from this project's own runs (`vesphase figure`): which runs each
 //!   figure needs ([`paper::runs`]), the stored runs as read back ([`paper::data`]), the
-//!   Taylor–Green field in closed form ([`paper::flow_field`]), the drawings
+//!   drawings
 //!   ([`paper::draw`]) and `results/paper/summary.json` ([`paper::record`]).
 //! - [`accuracy`]: speed against accuracy (`vesphase accuracy`): one scene on a ladder of
 //!   resolutions against the finest ([`accuracy::ladder`]) and its Pareto plot

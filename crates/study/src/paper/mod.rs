@@ -14,7 +14,6 @@
 
 pub mod data;
 pub mod draw;
-pub mod flow_field;
 pub mod record;
 pub mod runs;
 

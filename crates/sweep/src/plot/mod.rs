@@ -8,10 +8,10 @@ pub mod html;
 pub mod phase_diagram;
 pub mod point_figure;
 pub mod svg;
+pub mod taylor_green;
 
 pub use phase_diagram::{
-    Frame, PhaseDiagram, PhasePoint, PlotDynamics, PlotMigration, render_svg,
-    render_svg_with_frame,
+    Frame, PhaseDiagram, PhasePoint, PlotDynamics, PlotMigration, render_svg, render_svg_with_frame,
 };
 
 use std::io;

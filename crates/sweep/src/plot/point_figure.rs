@@ -12,22 +12,15 @@
 //! in shear) leaves a gap in its curve.
 
 use std::collections::BTreeMap;
-use std::f64::consts::PI;
 use std::io;
 use std::path::Path;
 
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::svg::colour::{BarScale, YLGNBU, draw_colour_bar, level_colour, level_of};
-use super::svg::{Area, DResult, FONT, clip_to_box, hex, num};
-
-/// Lower end of the |κ_f| colour scale (1/R): flow lines straighter than a circle of 100 R are
-/// yellow. The same scale as the paper's Fig. 1b and Fig. 3 (`vesphase-study`'s `flow_field`).
-pub const KAPPA_LO: f64 = 0.01;
-/// Upper end (1/R): flow lines tighter than a circle of radius R are the darkest blue.
-pub const KAPPA_HI: f64 = 1.0;
+use super::svg::{Area, Chart, DResult, FONT, hex, line, num, padded_range};
+use super::taylor_green::{KAPPA_HI, KAPPA_LO, curvature_scaled, draw_cells};
 
 /// Figure size in pixels.
 pub const SIZE: (u32, u32) = (1000, 1060);
@@ -166,44 +159,6 @@ pub fn read_shapes(path: &Path) -> io::Result<Vec<Shape>> {
         .collect())
 }
 
-/// |κ_f| on the colour scale, in [0, 1] (log between [`KAPPA_LO`] and [`KAPPA_HI`]).
-pub fn curvature_scaled(kappa: f64) -> f64 {
-    let k = kappa.abs();
-    if k.is_nan() || k <= KAPPA_LO {
-        return 0.0;
-    }
-    ((k / KAPPA_LO).log10() / (KAPPA_HI / KAPPA_LO).log10()).min(1.0)
-}
-
-/// The closed Taylor–Green streamline |ψ| = `level` (0 < level < 1) of cell (i, j) of side
-/// `l`, as `n` points: along each ray from the vortex centre |ψ| falls monotonically from 1 to
-/// 0 at the cell edge, so bisection on the ray finds the one crossing.
-pub fn streamline(l: f64, cell: (i64, i64), level: f64, n: usize) -> Vec<(f64, f64)> {
-    let psi = |x: f64, y: f64| ((PI * x / l).sin() * (PI * y / l).sin()).abs();
-    let (x0, y0) = ((cell.0 as f64 + 0.5) * l, (cell.1 as f64 + 0.5) * l);
-    let mut pts: Vec<(f64, f64)> = (0..n)
-        .map(|m| {
-            let phi = 2.0 * PI * m as f64 / n as f64;
-            let (c, s) = (phi.cos(), phi.sin());
-            let (mut lo, mut hi) = (0.0, 0.5 * l / c.abs().max(s.abs()));
-            for _ in 0..50 {
-                let mid = 0.5 * (lo + hi);
-                if psi(x0 + mid * c, y0 + mid * s) > level {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            let r = 0.5 * (lo + hi);
-            (x0 + r * c, y0 + r * s)
-        })
-        .collect();
-    if let Some(&p) = pts.first() {
-        pts.push(p);
-    }
-    pts
-}
-
 /// Up to [`SNAPSHOTS`] shapes nearest to evenly spaced times from the first to the last
 /// output, without repeats.
 pub fn pick_snapshots(shapes: &[Shape]) -> Vec<&Shape> {
@@ -244,25 +199,6 @@ fn segments(rows: &[Row], f: impl Fn(&Row) -> Option<f64>) -> Vec<Vec<(f64, f64)
     out
 }
 
-/// [lo, hi] of the values padded by `pad` of the span (a flat or empty set gets ±1).
-fn padded_range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    if hi - lo < 1e-9 {
-        return (lo - 1.0, hi + 1.0);
-    }
-    let p = pad * (hi - lo);
-    (lo - p, hi + p)
-}
-
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
 fn chart<'a, 'b>(
     area: &'a Area<'b>,
     xr: (f64, f64),
@@ -286,11 +222,6 @@ fn chart<'a, 'b>(
         .disable_mesh()
         .draw()?;
     Ok(c)
-}
-
-fn line(ch: &mut Chart, pts: Vec<(f64, f64)>, style: ShapeStyle) -> DResult {
-    ch.draw_series(std::iter::once(PathElement::new(pts, style)))?;
-    Ok(())
 }
 
 /// A curve with a light halo under it, so it reads on dark bands.
@@ -478,32 +409,7 @@ fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DR
         let (j0, j1) = ((ya / l).floor() as i64, (yb / l).floor() as i64);
         // At most a few cells each way (a vesicle that left far: only the nearest are drawn).
         if (i1 - i0) <= 6 && (j1 - j0) <= 6 {
-            for i in i0..=i1 {
-                for j in j0..=j1 {
-                    for m in 1..=9 {
-                        let pts = streamline(l, (i, j), m as f64 / 10.0, 120);
-                        for seg in clip_to_box(&pts, bbox) {
-                            line(&mut ch, seg, STREAM_INK.stroke_width(1))?;
-                        }
-                    }
-                    let (xc, yc) = ((i as f64 + 0.5) * l, (j as f64 + 0.5) * l);
-                    if xc > xa && xc < xb && yc > ya && yc < yb {
-                        ch.draw_series(std::iter::once(Cross::new(
-                            (xc, yc),
-                            5,
-                            BLACK.stroke_width(2),
-                        )))?;
-                    }
-                }
-            }
-            for i in (i0 + 1)..=i1 {
-                let x = i as f64 * l;
-                line(&mut ch, vec![(x, ya), (x, yb)], BLACK.stroke_width(2))?;
-            }
-            for j in (j0 + 1)..=j1 {
-                let y = j as f64 * l;
-                line(&mut ch, vec![(xa, y), (xb, y)], BLACK.stroke_width(2))?;
-            }
+            draw_cells(&mut ch, l, bbox, 120, STREAM_INK, BLACK)?;
         }
     }
     line(
@@ -593,12 +499,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn streamlines_stay_on_their_level_and_snapshots_span_the_run() {
-        let l = 18.0;
-        for (x, y) in streamline(l, (0, 0), 0.5, 40) {
-            let psi = (PI * x / l).sin() * (PI * y / l).sin();
-            assert!((psi.abs() - 0.5).abs() < 1e-9, "{x} {y} {psi}");
-        }
+    fn snapshots_span_the_run_and_the_curvature_scale_is_logarithmic() {
         let shapes: Vec<Shape> = (0..11)
             .map(|i| Shape {
                 t: i as f64,

@@ -2,14 +2,14 @@
 //! yellow-green-blue, as the paper's "yellow is zero curvature and blue is the maximum"), drawn
 //! as embedded rasters under the streamlines, with their colour bars.
 
-use crate::paper::flow_field::{
-    KAPPA_HI, KAPPA_LO, curvature_scaled, flow_line_curvature, speed_ratio, streamline,
-};
 use plotters::prelude::*;
 use std::f64::consts::PI;
 use vesphase_sweep::plot::svg::colour::{BarScale, ColourMap, VIRIDIS, YLGNBU, draw_colour_bar};
 use vesphase_sweep::plot::svg::raster::{Raster, base64, png_rgb};
 use vesphase_sweep::plot::svg::{Area, DErr, FONT, clip_to_box};
+use vesphase_sweep::plot::taylor_green::{
+    KAPPA_HI, KAPPA_LO, curvature_scaled, flow_line_curvature, speed_ratio, streamline,
+};
 
 /// The label of the curvature colour scale.
 pub fn curvature_label(what: &str) -> String {

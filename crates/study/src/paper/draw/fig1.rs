@@ -4,9 +4,9 @@
 use super::fields::{self, Field};
 use super::*;
 use crate::paper::data::RunData;
-use crate::paper::flow_field::streamline;
+use vesphase_sweep::plot::svg::num;
 use vesphase_sweep::plot::svg::raster::embed_rasters;
-use vesphase_sweep::plot::svg::{clip_to_box, num};
+use vesphase_sweep::plot::taylor_green::draw_cells;
 
 /// Fig. 1: (a) streamlines over the flow speed, (b) the flow-line curvature map, (c) the λ = 1
 /// vesicle started near the cell edge and (d) the λ = 10 vesicle started near the centre, each
@@ -89,34 +89,7 @@ fn trajectory_panel(area: &Area, letter: &str, run: &RunData, l: f64) -> DResult
     let (plot, side) = square_plot(&body, 190);
     let mut ch = chart(&plot, (xa, xb), (ya, yb), "x (R)", "y (R)", false)?;
     // Streamlines of every visible cell, faint, and the cell edges (separatrices).
-    let (i0, i1) = ((xa / l).floor() as i64, (xb / l).floor() as i64);
-    let (j0, j1) = ((ya / l).floor() as i64, (yb / l).floor() as i64);
-    for i in i0..=i1 {
-        for j in j0..=j1 {
-            for m in 1..=9 {
-                let pts = streamline(l, (i, j), m as f64 / 10.0, 160);
-                for seg in clip_to_box(&pts, bbox) {
-                    line(&mut ch, seg, STREAM_INK.stroke_width(1))?;
-                }
-            }
-            let (xc, yc) = ((i as f64 + 0.5) * l, (j as f64 + 0.5) * l);
-            if xc > xa && xc < xb && yc > ya && yc < yb {
-                ch.draw_series(std::iter::once(Cross::new(
-                    (xc, yc),
-                    5,
-                    EDGE_INK.stroke_width(2),
-                )))?;
-            }
-        }
-    }
-    for i in (i0 + 1)..=i1 {
-        let x = i as f64 * l;
-        line(&mut ch, vec![(x, ya), (x, yb)], EDGE_INK.stroke_width(2))?;
-    }
-    for j in (j0 + 1)..=j1 {
-        let y = j as f64 * l;
-        line(&mut ch, vec![(xa, y), (xb, y)], EDGE_INK.stroke_width(2))?;
-    }
+    draw_cells(&mut ch, l, bbox, 160, STREAM_INK, EDGE_INK)?;
     // The centre's path, then the snapshots over it.
     let path: Vec<(f64, f64)> = run.rows.iter().map(|r| (r.cx, r.cy)).collect();
     line(&mut ch, path.clone(), TRAJECTORY_INK.stroke_width(1))?;

@@ -17,16 +17,13 @@ pub mod fig1;
 pub mod series;
 
 use crate::paper::data::{Shape, TrajRow};
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use vesphase_sweep::plot::svg::{Area, DErr, DResult, FONT, hex};
+pub(crate) use vesphase_sweep::plot::svg::{Chart, line, padded_range};
 
 /// A box ((x0, y0), (x1, y1)) in data coordinates.
 type Bbox = ((f64, f64), (f64, f64));
-
-pub(crate) type Chart<'a, 'b> =
-    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// Inks of the runs of one figure, in order (Okabe–Ito; blue channels even, so that
 /// [`dash_ink`] never collides with a solid ink).
@@ -102,23 +99,6 @@ pub(crate) fn segments(
         out.push(cur);
     }
     out
-}
-
-/// [lo, hi] of finite values padded by `pad` of the span (a flat or empty set gets ±1).
-pub(crate) fn padded_range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    if hi - lo < 1e-9 {
-        return (lo - 1.0, hi + 1.0);
-    }
-    let p = pad * (hi - lo);
-    (lo - p, hi + p)
 }
 
 /// Grows the shorter side of a box around its middle so the box is square.
@@ -303,11 +283,6 @@ pub(crate) fn square_plot<'a>(area: &Area<'a>, legend_width: u32) -> (Area<'a>, 
     let (left, right) = area.split_horizontally(62 + side + 12);
     let left = left.margin(0, h.saturating_sub(side + 46 + 6), 0, 0);
     (left, right)
-}
-
-pub(crate) fn line(chart: &mut Chart, pts: Vec<(f64, f64)>, style: ShapeStyle) -> DResult {
-    chart.draw_series(std::iter::once(PathElement::new(pts, style)))?;
-    Ok(())
 }
 
 /// A membrane outline (closed) shifted by (dx, dy).

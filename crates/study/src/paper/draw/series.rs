@@ -6,12 +6,12 @@
 
 use super::*;
 use crate::paper::data::{RunData, critical_bracket, fig5_window};
-use crate::paper::flow_field::{KAPPA_HI, KAPPA_LO, curvature_scaled};
 use fields::curvature_label;
 use vesphase_sweep::plot::svg::colour::{
     BarScale, YLGNBU, draw_colour_bar, level_colour, level_of,
 };
 use vesphase_sweep::plot::svg::num;
+use vesphase_sweep::plot::taylor_green::{KAPPA_HI, KAPPA_LO, curvature_scaled};
 
 /// Fig. 2: Taylor–Couette, one row per run: the centre's trajectory (x, y) about the singular
 /// core, and θ (solid) and α (dashed) against time.

@@ -11,6 +11,7 @@ pub mod raster;
 pub mod ticks;
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// A drawing area of the SVG backend.
@@ -54,4 +55,30 @@ pub fn clip_to_box(pts: &[(f64, f64)], b: ((f64, f64), (f64, f64))) -> Vec<Vec<(
     }
     out.retain(|s| s.len() >= 2);
     out
+}
+
+/// A chart with linear f64 axes on the SVG backend.
+pub type Chart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+pub fn line(chart: &mut Chart, pts: Vec<(f64, f64)>, style: ShapeStyle) -> DResult {
+    chart.draw_series(std::iter::once(PathElement::new(pts, style)))?;
+    Ok(())
+}
+
+/// [lo, hi] of finite values padded by `pad` of the span (a flat or empty set gets ±1).
+pub fn padded_range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    if hi - lo < 1e-9 {
+        return (lo - 1.0, hi + 1.0);
+    }
+    let p = pad * (hi - lo);
+    (lo - p, hi + p)
 }

@@ -1,9 +1,12 @@
-//! The Taylor–Green flow in closed form, as the paper's field maps and bands need it: the
-//! stream function ψ (whose contours are the streamlines), the flow speed |v∞|/(γ̇ℓ/π) and the
-//! flow-line curvature κ_f = (v × (v·∇)v)/|v|³, and the |κ_f| scale. The flow is
+//! The Taylor–Green flow in closed form, as the figures need it (the paper's field maps and
+//! bands, a point's trajectory figure): the stream function ψ (whose contours are the
+//! streamlines), the flow speed |v∞|/(γ̇ℓ/π) and the flow-line curvature
+//! κ_f = (v × (v·∇)v)/|v|³, the |κ_f| colour scale, and the drawing of the cells' streamlines. The flow is
 //! v∞ = U (sin kx cos ky, −cos kx sin ky) with k = π/ℓ and U = γ̇ℓ/π
 //! (`crates/solver/src/flows.rs`); everything here is in units of R and of that U.
 
+use super::svg::{Chart, DResult, clip_to_box, line};
+use plotters::prelude::*;
 use std::f64::consts::PI;
 
 /// ψ/(Uℓ/π) = sin(πx/ℓ) sin(πy/ℓ): v = (∂ψ/∂y, −∂ψ/∂x) with ψ = (U/k) sin kx sin ky.
@@ -83,6 +86,49 @@ pub fn curvature_scaled(kappa: f64) -> f64 {
         return 0.0;
     }
     ((k / KAPPA_LO).log10() / (KAPPA_HI / KAPPA_LO).log10()).min(1.0)
+}
+
+/// Draws on `ch`, clipped to `bbox`, the streamlines |ψ| = 0.1 … 0.9 of every cell the box
+/// touches (`n` points each), a cross at each visible vortex centre and the cell edges (the
+/// separatrices, ψ = 0), in `stream_ink` and `edge_ink`.
+pub fn draw_cells(
+    ch: &mut Chart,
+    l: f64,
+    bbox: ((f64, f64), (f64, f64)),
+    n: usize,
+    stream_ink: RGBColor,
+    edge_ink: RGBColor,
+) -> DResult {
+    let ((xa, ya), (xb, yb)) = bbox;
+    let (i0, i1) = ((xa / l).floor() as i64, (xb / l).floor() as i64);
+    let (j0, j1) = ((ya / l).floor() as i64, (yb / l).floor() as i64);
+    for i in i0..=i1 {
+        for j in j0..=j1 {
+            for m in 1..=9 {
+                let pts = streamline(l, (i, j), m as f64 / 10.0, n);
+                for seg in clip_to_box(&pts, bbox) {
+                    line(ch, seg, stream_ink.stroke_width(1))?;
+                }
+            }
+            let (xc, yc) = ((i as f64 + 0.5) * l, (j as f64 + 0.5) * l);
+            if xc > xa && xc < xb && yc > ya && yc < yb {
+                ch.draw_series(std::iter::once(Cross::new(
+                    (xc, yc),
+                    5,
+                    edge_ink.stroke_width(2),
+                )))?;
+            }
+        }
+    }
+    for i in (i0 + 1)..=i1 {
+        let x = i as f64 * l;
+        line(ch, vec![(x, ya), (x, yb)], edge_ink.stroke_width(2))?;
+    }
+    for j in (j0 + 1)..=j1 {
+        let y = j as f64 * l;
+        line(ch, vec![(xa, y), (xb, y)], edge_ink.stroke_width(2))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
