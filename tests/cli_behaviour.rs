@@ -1,5 +1,5 @@
-//! End-to-end: the command line as a user meets it — a sweep with failed points finishes the
-//! others and exits 3, its last line says where the results and the figure are; Ctrl-C on
+//! End-to-end: the command line as a user meets it — a sweep with failed points escalates them
+//! (N = 16 → 64 → 96), finishes the others and exits 3, its last line says where the results and the figure are; Ctrl-C on
 //! `vesphase run` ends it like a failure (summary `interrupted`, outputs kept, classifiable);
 //! printing into a closed pipe ends quietly.
 
@@ -63,6 +63,23 @@ fn a_sweep_with_failed_points_finishes_the_rest_and_exits_3() {
         csv.contains(",failed,") && csv.contains(",completed,"),
         "{csv}"
     );
+    // The failure climbed the escalation ladder (16 → 64 → 96) before it was recorded: the
+    // table says it failed at N = 96; the earlier attempts are kept.
+    let failed_row = csv.lines().find(|l| l.contains(",failed,")).unwrap();
+    assert!(failed_row.ends_with(",96,0"), "{failed_row}");
+    assert_eq!(
+        err.matches("rerun from its start at the next N").count(),
+        2,
+        "{err}"
+    );
+    let key = failed_row.split(',').next().unwrap();
+    for n in [16, 64] {
+        let s = root
+            .join("points")
+            .join(key)
+            .join(format!("escalated/n{n}/summary.json"));
+        assert!(s.exists(), "{}", s.display());
+    }
     // Nothing is left to do: the same command again runs nothing and still says 3.
     let again = vesphase(&[
         "sweep",

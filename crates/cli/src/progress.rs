@@ -143,6 +143,13 @@ impl Reporter for SweepBars {
         }
     }
 
+    fn grown(&self, total: usize) {
+        self.total.store(total, Ordering::Relaxed);
+        if let Some(b) = &*self.overall.lock().unwrap() {
+            b.set_length(total as u64);
+        }
+    }
+
     fn started(&self, p: &Point) {
         let label = format!(
             "Ca = {:.4}, λ = {:.4} [{}]",

@@ -7,7 +7,10 @@
 //! result depends only on its scene, so results are bitwise identical whatever `--jobs` is and
 //! however often the sweep was interrupted.
 
+pub mod boundary;
 pub mod claims;
+pub mod escalate;
+pub mod refine;
 pub mod report;
 pub mod spec;
 pub mod status;
@@ -104,31 +107,128 @@ fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), CliError> {
 /// Runs (or resumes) the sweep; returns once every point is done or Ctrl-C was pressed.
 /// Every stored file is checked before it is trusted ([`crate::run::stored::inspect`]): a point
 /// whose files are damaged is said so by name and path, its files are set aside, and it is
-/// run again from its start.
+/// run again from its start. A failed point climbs the escalation ladder ([`escalate`]);
+/// after the grid, refinement rounds add points along the spec's boundary ([`refine`]).
 pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, CliError> {
-    let (spec, points) = load_spec(&args.spec_path)?;
+    let (spec, grid) = load_spec(&args.spec_path)?;
     let root = args.results.join(&spec.name);
     let io = |p: &Path, e: std::io::Error| CliError::failed(format!("{}: {e}", p.display()));
     check_identity(&root, &spec)?;
     std::fs::create_dir_all(root.join("points")).map_err(|e| io(&root, e))?;
     write_json_atomic(&root.join("spec.json"), &spec).map_err(|e| io(&root, e))?;
-    for p in &points {
-        let dir = point_dir(&root, p);
-        std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
-        if !dir.join("scene.json").exists() {
-            write_json_atomic(&dir.join("scene.json"), &p.scene).map_err(|e| io(&dir, e))?;
-        }
-    }
     let mut report = SweepReport {
         root: root.clone(),
-        total: points.len(),
         ..Default::default()
     };
+    let first = all_points(&spec, &grid, &root);
+    report.already_done = first
+        .iter()
+        .filter(|p| is_settled(&standing(&root, p, &spec)))
+        .count();
+    progress.begin(first.len(), report.already_done);
+    let ran = std::sync::atomic::AtomicUsize::new(0);
+    let damaged = std::sync::atomic::AtomicUsize::new(0);
+    let mut points = first;
+    loop {
+        for p in &points {
+            let dir = point_dir(&root, p);
+            std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
+            if !dir.join("scene.json").exists() {
+                write_json_atomic(&dir.join("scene.json"), &p.scene).map_err(|e| io(&dir, e))?;
+            }
+        }
+        run_points(&spec, &root, &points, args.jobs, progress, &ran, &damaged)?;
+        if interrupted() {
+            break;
+        }
+        // The next refinement round, now that every point so far is finished.
+        let next = all_points(&spec, &grid, &root);
+        if next.len() == points.len() {
+            break;
+        }
+        progress.log(&format!(
+            "refinement: {} points added along {} (round {})",
+            next.len() - points.len(),
+            spec.refine.as_ref().map_or("", |r| r.axis.name()),
+            next.last().map_or(0, |p| p.round)
+        ));
+        points = next;
+        progress.grown(points.len());
+    }
+    progress.end();
+    let finished = write_table(&root, &spec, &points).map_err(|e| io(&root, e))?;
+    report.total = points.len();
+    report.ran = ran.into_inner();
+    report.damaged = damaged.into_inner();
+    report.interrupted = interrupted();
+    report.failed = finished.iter().filter(|s| s.status == "failed").count();
+    if !report.interrupted {
+        report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
+    }
+    Ok(report)
+}
+
+/// Where a point stands: its current attempt on the escalation ladder and what is stored.
+pub fn standing(root: &Path, p: &Point, spec: &SweepSpec) -> escalate::Current {
+    escalate::current(&point_dir(root, p), &p.scene, &spec.escalation)
+}
+
+/// Whether nothing is left to run for a point: finished, and not a failure with a larger N
+/// left on the ladder.
+pub fn is_settled(c: &escalate::Current) -> bool {
+    match &c.stored {
+        stored::Stored::Finished(s) => !(s.status == "failed" && c.can_escalate),
+        _ => false,
+    }
+}
+
+/// A settled point's outcome, as refinement and `boundary.csv` read it.
+fn outcome_of(c: &escalate::Current) -> Option<refine::Outcome> {
+    match &c.stored {
+        stored::Stored::Finished(s) if is_settled(c) => Some(refine::Outcome {
+            migration: s.migration.clone(),
+            dynamics: s.dynamics.clone(),
+            failed: s.status == "failed",
+        }),
+        _ => None,
+    }
+}
+
+/// The sweep's points: the grid, then every refinement round that can be computed from the
+/// settled points before it (see [`refine::next_round`]). The same for every process and
+/// every resume, since it depends only on stored, verified results.
+pub fn all_points(spec: &SweepSpec, grid: &[Point], root: &Path) -> Vec<Point> {
+    let mut points = grid.to_vec();
+    if let Some(r) = &spec.refine {
+        for round in 1..=r.levels {
+            let outcome = |p: &Point| outcome_of(&standing(root, p, spec));
+            match refine::next_round(r, &points, &outcome, round) {
+                Some(new) if !new.is_empty() => points.extend(new),
+                _ => break,
+            }
+        }
+    }
+    points
+}
+
+/// Runs every unsettled point of `points` on a pool of `jobs` threads, longest first; returns
+/// when all are settled, or Ctrl-C was pressed.
+fn run_points(
+    spec: &SweepSpec,
+    root: &Path,
+    points: &[Point],
+    jobs: usize,
+    progress: &dyn Reporter,
+    ran: &std::sync::atomic::AtomicUsize,
+    damaged: &std::sync::atomic::AtomicUsize,
+) -> Result<(), CliError> {
     let mut pending: Vec<&Point> = points
         .iter()
-        .filter(|p| !stored::inspect(&point_dir(&root, p), &p.scene).is_finished())
+        .filter(|p| !is_settled(&standing(root, p, spec)))
         .collect();
-    report.already_done = points.len() - pending.len();
+    if pending.is_empty() {
+        return Ok(());
+    }
     // Longest first, ties by key: the last core is not left alone with the slowest point.
     pending.sort_by(|a, b| {
         cost(b)
@@ -140,12 +240,9 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     let elsewhere: Mutex<Vec<&Point>> = Mutex::new(Vec::new());
     let waiting = Mutex::new(claims::Waiting::default());
     let table_lock = Mutex::new(());
-    progress.begin(points.len(), report.already_done);
-    let ran = std::sync::atomic::AtomicUsize::new(0);
-    let damaged = std::sync::atomic::AtomicUsize::new(0);
     let timeout = spec.claim_timeout;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.max(1))
+        .num_threads(jobs.max(1))
         .build()
         .map_err(|e| CliError::failed(e.to_string()))?;
     let worker = || {
@@ -156,12 +253,12 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
             let next = queue.lock().unwrap().pop_front();
             let Some(point) = next else {
                 // Drained: wait for points other processes hold; take them over if they die.
-                // (A summary's presence is enough here: it is written last, and the point is
-                // checked in full when the table is built.)
+                // (A claim's absence is enough here: its holder releases it after the summary;
+                // the point is judged in full when it is claimed or the table is built.)
                 let waiting_on: Vec<&Point> = std::mem::take(&mut *elsewhere.lock().unwrap());
                 let waiting_on: Vec<&Point> = waiting_on
                     .into_iter()
-                    .filter(|p| !point_dir(&root, p).join("summary.json").exists())
+                    .filter(|p| !is_settled(&standing(root, p, spec)))
                     .collect();
                 if waiting_on.is_empty() {
                     return;
@@ -170,10 +267,8 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
                 queue.lock().unwrap().extend(waiting_on);
                 continue;
             };
-            let dir = point_dir(&root, point);
-            if dir.join("summary.json").exists()
-                && stored::inspect(&dir, &point.scene).is_finished()
-            {
+            let dir = point_dir(root, point);
+            if dir.join("summary.json").exists() && is_settled(&standing(root, point, spec)) {
                 continue;
             }
             let abandoned = |b: &[u8]| waiting.lock().unwrap().unchanged_for(&dir, b, timeout);
@@ -191,93 +286,138 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
                     continue;
                 }
             };
-            // Ours now: judge what is stored (another process may have finished the point
-            // between the check above and our claim).
-            match stored::inspect(&dir, &point.scene) {
-                stored::Stored::Finished(_) => {
-                    drop(held);
-                    continue;
-                }
-                stored::Stored::Damaged(d) => {
-                    damaged.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    match stored::set_aside(&dir) {
-                        Ok(to) => progress.log(&format!(
-                            "point {} (Ca = {}, λ = {}): {d}; its files are moved to {} and it is run again from its start",
-                            point.key,
-                            point.scene.capillary_or_zero(),
-                            point.scene.viscosity_ratio,
-                            to.display()
-                        )),
-                        Err(e) => {
-                            progress.log(&format!(
-                                "point {}: {d}; cannot set its files aside ({e}): skipped, fix or remove {} by hand",
-                                point.key,
-                                dir.display()
-                            ));
-                            continue;
-                        }
-                    }
-                }
-                stored::Stored::Resumable(_) | stored::Stored::Empty => {}
-            }
             progress.started(point);
-            let mut beat = Heartbeat {
-                held: &mut held,
-                point,
-                progress,
-            };
-            let result = execute(
-                &point.scene,
-                &dir,
-                RunOptions {
-                    resume: true,
-                    checkpoint_every: Some(spec.checkpoint_every),
-                    early_stop: spec.early_stop,
-                    extra: vec![&mut beat],
-                },
-            );
+            let outcome = run_point(spec, root, point, &mut held, progress, damaged);
             progress.finished(point);
-            match result {
-                Ok(_) => {
+            drop(held);
+            match outcome {
+                PointRun::Ran => {
                     ran.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                     progress.point_done();
                 }
-                Err(e) if e.code == 130 => {}
-                Err(e) => {
-                    progress.log(&format!(
-                        "point {} (Ca = {}, λ = {}): {}",
-                        point.key,
-                        point.scene.capillary_or_zero(),
-                        point.scene.viscosity_ratio,
-                        e.message
-                    ));
-                    if dir.join("summary.json").exists() {
-                        progress.point_done();
-                    }
-                }
+                PointRun::Failed => progress.point_done(),
+                PointRun::AlreadySettled | PointRun::Stopped => {}
             }
-            drop(held);
             let _guard = table_lock.lock().unwrap();
-            if let Err(e) = write_table(&root, &points) {
+            if let Err(e) = write_table(root, spec, points) {
                 progress.log(&format!("summary.csv: {e}"));
             }
         }
     };
     pool.scope(|s| {
-        for _ in 0..args.jobs.max(1) {
+        for _ in 0..jobs.max(1) {
             s.spawn(|_| worker());
         }
     });
-    progress.end();
-    let finished = write_table(&root, &points).map_err(|e| io(&root, e))?;
-    report.ran = ran.into_inner();
-    report.damaged = damaged.into_inner();
-    report.interrupted = interrupted();
-    report.failed = finished.iter().filter(|s| s.status == "failed").count();
-    if !report.interrupted {
-        report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
+    Ok(())
+}
+
+/// How one claimed point's turn ended.
+enum PointRun {
+    /// Another process had finished it in the meantime.
+    AlreadySettled,
+    /// Run to its end (completed or stopped early).
+    Ran,
+    /// Failed at the top of the escalation ladder.
+    Failed,
+    /// Interrupted, or its files could not be set aside.
+    Stopped,
+}
+
+/// Runs the claimed point in `dir` until it is settled: judges what is stored (damaged files
+/// are named and set aside), resumes or starts its current attempt, and climbs the
+/// escalation ladder after a failure.
+fn run_point(
+    spec: &SweepSpec,
+    root: &Path,
+    point: &Point,
+    held: &mut claims::Held,
+    progress: &dyn Reporter,
+    damaged: &std::sync::atomic::AtomicUsize,
+) -> PointRun {
+    let label = |n: usize| {
+        format!(
+            "point {} (Ca = {}, λ = {}, N = {n})",
+            point.key,
+            point.scene.capillary_or_zero(),
+            point.scene.viscosity_ratio
+        )
+    };
+    let dir = &point_dir(root, point);
+    let mut ran = false;
+    loop {
+        let current = standing(root, point, spec);
+        match &current.stored {
+            stored::Stored::Finished(s) if s.status == "failed" && current.can_escalate => {
+                match escalate::set_aside_failed(dir, current.points) {
+                    Ok(to) => progress.log(&format!(
+                        "{}: failed ({}); kept in {}, rerun from its start at the next N",
+                        label(current.points),
+                        s.reason.as_deref().unwrap_or("no reason given"),
+                        to.display()
+                    )),
+                    Err(e) => {
+                        progress.log(&format!(
+                            "{}: cannot set the failed run aside: {e}",
+                            label(current.points)
+                        ));
+                        return PointRun::Stopped;
+                    }
+                }
+                continue;
+            }
+            stored::Stored::Finished(s) => {
+                return match (ran, s.status == "failed") {
+                    (false, _) => PointRun::AlreadySettled,
+                    (true, true) => PointRun::Failed,
+                    (true, false) => PointRun::Ran,
+                };
+            }
+            stored::Stored::Damaged(d) => {
+                damaged.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                match stored::set_aside(dir) {
+                    Ok(to) => progress.log(&format!(
+                        "{}: {d}; its files are moved to {} and it is run again from its start",
+                        label(current.points),
+                        to.display()
+                    )),
+                    Err(e) => {
+                        progress.log(&format!(
+                            "{}: {d}; cannot set its files aside ({e}): skipped, fix or remove {} by hand",
+                            label(current.points),
+                            dir.display()
+                        ));
+                        return PointRun::Stopped;
+                    }
+                }
+            }
+            stored::Stored::Resumable(_) | stored::Stored::Empty => {}
+        }
+        let mut beat = Heartbeat {
+            held: &mut *held,
+            point,
+            progress,
+        };
+        let result = execute(
+            &current.scene,
+            dir,
+            RunOptions {
+                resume: true,
+                checkpoint_every: Some(spec.checkpoint_every),
+                early_stop: spec.early_stop,
+                extra: vec![&mut beat],
+            },
+        );
+        ran = true;
+        match result {
+            Ok(_) => {}
+            Err(e) if e.code == 130 => return PointRun::Stopped,
+            Err(e) => progress.log(&format!("{}: {}", label(current.points), e.message)),
+        }
+        if interrupted() {
+            return PointRun::Stopped;
+        }
     }
-    Ok(report)
 }
 
 /// What a waiting sweep says, once per claim it waits on.
@@ -308,30 +448,65 @@ pub fn point_dir(root: &Path, p: &Point) -> PathBuf {
     root.join("points").join(&p.key)
 }
 
-/// The verified summaries of the finished points, in grid order, with their start indices.
-pub fn finished_points(root: &Path, points: &[Point]) -> Vec<(usize, PointSummary)> {
+/// The settled points' summaries, in order, as table rows.
+pub fn finished_points(root: &Path, spec: &SweepSpec, points: &[Point]) -> Vec<table::Row> {
     points
         .iter()
-        .filter_map(|p| match stored::inspect(&point_dir(root, p), &p.scene) {
-            stored::Stored::Finished(s) => Some((p.start_index, *s)),
-            _ => None,
+        .filter_map(|p| {
+            let c = standing(root, p, spec);
+            if !is_settled(&c) {
+                return None;
+            }
+            match c.stored {
+                stored::Stored::Finished(s) => Some(table::Row {
+                    key: p.key.clone(),
+                    start: p.start_index,
+                    round: p.round,
+                    summary: *s,
+                }),
+                _ => None,
+            }
         })
         .collect()
 }
 
-/// Rebuilds `summary.csv` from every finished, verified point, in grid order; returns their
-/// summaries.
-pub fn write_table(root: &Path, points: &[Point]) -> std::io::Result<Vec<PointSummary>> {
-    let rows = finished_points(root, points);
+/// Rebuilds `summary.csv`, `timing.csv` and `boundary.csv` from every settled, verified point,
+/// in order; returns their summaries.
+pub fn write_table(
+    root: &Path,
+    spec: &SweepSpec,
+    points: &[Point],
+) -> std::io::Result<Vec<PointSummary>> {
+    let rows = finished_points(root, spec, points);
     write_bytes_atomic(
         &root.join("summary.csv"),
         table::summary_csv(&rows)?.as_bytes(),
     )?;
     write_bytes_atomic(
         &root.join("timing.csv"),
-        table::timing_csv(points, &rows)?.as_bytes(),
+        table::timing_csv(&rows)?.as_bytes(),
     )?;
-    Ok(rows.into_iter().map(|(_, s)| s).collect())
+    let (axis, labels) = match &spec.refine {
+        Some(r) => (r.axis, r.labels.clone()),
+        None => (
+            refine::RefineAxis::ViscosityRatio,
+            vec![refine::Label::Migration, refine::Label::Dynamics],
+        ),
+    };
+    let outcome = |p: &Point| {
+        rows.iter().find(|r| r.key == p.key).and_then(|r| {
+            Some(refine::Outcome {
+                migration: r.summary.migration.clone(),
+                dynamics: r.summary.dynamics.clone(),
+                failed: r.summary.status == "failed",
+            })
+        })
+    };
+    write_bytes_atomic(
+        &root.join("boundary.csv"),
+        boundary::boundary_csv(&boundary::brackets(points, axis, &labels, &outcome))?.as_bytes(),
+    )?;
+    Ok(rows.into_iter().map(|r| r.summary).collect())
 }
 
 /// `vesphase plot results/<name>`: writes `<root>/phase-diagram.svg` from the stored results

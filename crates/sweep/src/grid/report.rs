@@ -8,6 +8,8 @@ use super::spec::Point;
 pub trait Reporter: Sync {
     /// The sweep starts: `total` points, `done` of them finished before this invocation.
     fn begin(&self, _total: usize, _done: usize) {}
+    /// Refinement added points: the sweep now has `total`.
+    fn grown(&self, _total: usize) {}
     /// A worker claimed `point` and starts (or resumes) its simulation.
     fn started(&self, _point: &Point) {}
     /// `point` reached time `t` (flow time units) at a delivered sample.

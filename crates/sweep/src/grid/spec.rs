@@ -31,6 +31,17 @@ pub struct SweepSpec {
     /// abandoned and taken over (see `grid::claims`); in [1, 86400].
     #[serde(default = "default_claim_timeout")]
     pub claim_timeout: f64,
+    /// Refinement of the regime boundary after the grid ([`super::refine`]); none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<super::refine::Refine>,
+    /// Node counts a failed point is rerun at, in order, above its own N
+    /// ([`super::escalate`]); `[]` turns escalation off.
+    #[serde(default = "default_escalation")]
+    pub escalation: Vec<usize>,
+}
+
+fn default_escalation() -> Vec<usize> {
+    super::escalate::DEFAULT_LADDER.to_vec()
 }
 
 fn default_claim_timeout() -> f64 {
@@ -124,6 +135,8 @@ pub struct Point {
     pub scene: Scene,
     /// Index of the start in `starts` (0 without starts).
     pub start_index: usize,
+    /// 0 for a point of the grid; r for one added by the r-th round of refinement.
+    pub round: usize,
 }
 
 impl Axis {
@@ -212,6 +225,28 @@ impl SweepSpec {
                 message: format!("must be in [1, 86400] seconds, got {}", self.claim_timeout),
             });
         }
+        if let Some(r) = &self.refine {
+            r.validate()?;
+        }
+        if let Some(w) = self.escalation.windows(2).find(|w| w[1] <= w[0]) {
+            return Err(SceneError {
+                field: "escalation".into(),
+                message: format!("node counts must increase, got {} then {}", w[0], w[1]),
+            });
+        }
+        if let Some(&n) = self
+            .escalation
+            .iter()
+            .find(|&&n| !(16..=vesphase_solver::scene::MAX_POINTS).contains(&n) || n % 2 != 0)
+        {
+            return Err(SceneError {
+                field: "escalation".into(),
+                message: format!(
+                    "node counts must be even and in [16, {}], got {n}",
+                    vesphase_solver::scene::MAX_POINTS
+                ),
+            });
+        }
         if self.checkpoint_every == 0 {
             return Err(SceneError {
                 field: "checkpoint_every".into(),
@@ -281,6 +316,7 @@ impl SweepSpec {
                         key: scene_key(&scene),
                         scene,
                         start_index: i,
+                        round: 0,
                     });
                 }
             }
@@ -291,7 +327,8 @@ impl SweepSpec {
 
 impl SweepSpec {
     /// How this spec differs from `stored` in what decides its points' results (everything but
-    /// the axes, which may grow, and `checkpoint_every`, which changes no result); empty when
+    /// the axes and `refine`, which may add points, and `checkpoint_every` and
+    /// `claim_timeout`, which change no result); empty when
     /// they are the same sweep. Each entry names the field.
     pub fn identity_differences(&self, stored: &SweepSpec) -> Vec<String> {
         let mut d = Vec::new();
@@ -310,6 +347,12 @@ impl SweepSpec {
         }
         if self.starts != stored.starts {
             d.push("starts differ".into());
+        }
+        if self.escalation != stored.escalation {
+            d.push(format!(
+                "escalation: {:?} here, {:?} stored",
+                self.escalation, stored.escalation
+            ));
         }
         if self.early_stop != stored.early_stop {
             d.push(format!(

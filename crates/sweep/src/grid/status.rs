@@ -5,7 +5,10 @@
 //! pid, claim age, heartbeat, how far its trajectory got; a stale claim is flagged), damaged
 //! (stored files that do not check out: the next sweep sets them aside and reruns the point) or
 //! pending (nothing yet, or a checkpoint a later sweep resumes from). Points are judged by the
-//! same function as `vesphase sweep` ([`crate::run::stored::inspect`]). Nothing is written.
+//! same functions as `vesphase sweep` ([`super::standing`]: the current attempt on the
+//! escalation ladder, judged by [`crate::run::stored::inspect`]); the points are the grid and
+//! the refinement rounds computable from finished points ([`super::all_points`]). A failed
+//! point with a larger N left on its ladder is pending. Nothing is written.
 //!
 //! DIR is a sweep's results folder (`results/<name>`, holding `spec.json`) or the folder given
 //! to `vesphase sweep --results`, in which case every sweep in it is reported.
@@ -14,7 +17,7 @@ use super::claims::{self, Claim, UNREADABLE_AFTER};
 use super::point_dir;
 use super::spec::Point;
 use crate::error::CliError;
-use crate::run::stored::{self, Stored};
+use crate::run::stored::Stored;
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -239,9 +242,10 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
     let spec_path = root.join("spec.json");
     let text = std::fs::read_to_string(&spec_path)
         .map_err(|e| CliError::input(format!("{}: cannot read: {e}", spec_path.display())))?;
-    let (spec, points) = super::SweepSpec::from_json(&text)
+    let (spec, grid) = super::SweepSpec::from_json(&text)
         .map_err(|e| CliError::input(format!("{}: {e}", spec_path.display())))?;
     let timeout = spec.claim_timeout;
+    let points = super::all_points(&spec, &grid, root);
     let now = claims::now();
     let mut st = SweepStatus {
         name: spec.name.clone(),
@@ -273,7 +277,7 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
             };
             // Its holder is gone, so its files are at rest and can be judged.
             if let Some(why) = &stale {
-                if let Stored::Damaged(d) = stored::inspect(&dir, &p.scene) {
+                if let Stored::Damaged(d) = super::standing(root, p, &spec).stored {
                     st.damaged
                         .push((p.clone(), format!("{d} (its claim is stale: {why})")));
                     continue;
@@ -287,7 +291,13 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
             });
             continue;
         }
-        match stored::inspect(&dir, &p.scene) {
+        let standing = super::standing(root, p, &spec);
+        if !super::is_settled(&standing) && matches!(standing.stored, Stored::Finished(_)) {
+            // Failed at an N below the ladder's top: the next sweep reruns it at the next N.
+            st.pending += 1;
+            continue;
+        }
+        match standing.stored {
             Stored::Finished(s) if s.status == "failed" => st.failed.push((
                 p.clone(),
                 s.reason.unwrap_or_else(|| "no reason given".into()),

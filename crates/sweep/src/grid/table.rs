@@ -1,15 +1,29 @@
 //! `summary.csv` (one row per point, physics only, so that it is byte-identical however the
 //! sweep was scheduled or interrupted) and `timing.csv` (wall seconds, which are not).
 
-use super::spec::{Point, scene_key};
 use crate::run::PointSummary;
+
+/// One settled point: its key (of the scene it was asked for), start, refinement round, and
+/// the summary of the run that stands for it (at the N it finished at).
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// The point's key.
+    pub key: String,
+    /// Index of its start.
+    pub start: usize,
+    /// 0 for the grid, r for the r-th refinement round.
+    pub round: usize,
+    /// Its summary.
+    pub summary: PointSummary,
+}
 
 fn opt(v: Option<f64>) -> String {
     v.map(|x| x.to_string()).unwrap_or_default()
 }
 
-/// The rows, in grid order, as CSV text.
-pub fn summary_csv(rows: &[(usize, PointSummary)]) -> std::io::Result<String> {
+/// The rows, in order (the grid's, then each refinement round's), as CSV text. `points` is the
+/// N the point finished at (above the scene's after escalation); `round` its refinement round.
+pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
         "key",
@@ -32,11 +46,14 @@ pub fn summary_csv(rows: &[(usize, PointSummary)]) -> std::io::Result<String> {
         "final_time",
         "max_area_error",
         "max_length_error",
+        "points",
+        "round",
     ])?;
-    for (start, s) in rows {
+    for row in rows {
+        let (start, s) = (row.start, &row.summary);
         let sc = &s.scene;
         w.write_record([
-            scene_key(sc),
+            row.key.clone(),
             sc.capillary_or_zero().to_string(),
             sc.viscosity_ratio.to_string(),
             start.to_string(),
@@ -56,14 +73,15 @@ pub fn summary_csv(rows: &[(usize, PointSummary)]) -> std::io::Result<String> {
             s.final_time.to_string(),
             s.max_area_error.to_string(),
             s.max_length_error.to_string(),
+            sc.resolution.points.to_string(),
+            row.round.to_string(),
         ])?;
     }
     String::from_utf8(w.into_inner().map_err(|e| e.into_error())?).map_err(std::io::Error::other)
 }
 
 /// Wall-clock cost per finished point.
-pub fn timing_csv(points: &[Point], rows: &[(usize, PointSummary)]) -> std::io::Result<String> {
-    let _ = points;
+pub fn timing_csv(rows: &[Row]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
         "key",
@@ -72,9 +90,10 @@ pub fn timing_csv(points: &[Point], rows: &[(usize, PointSummary)]) -> std::io::
         "wall_seconds",
         "steps_per_second",
     ])?;
-    for (_, s) in rows {
+    for row in rows {
+        let s = &row.summary;
         w.write_record([
-            scene_key(&s.scene),
+            row.key.clone(),
             s.scene.capillary_or_zero().to_string(),
             s.scene.viscosity_ratio.to_string(),
             format!("{:.3}", s.wall_seconds),
