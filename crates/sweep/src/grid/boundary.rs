@@ -59,17 +59,7 @@ pub fn brackets(
 /// `boundary.csv` text: `axis,fixed_axis,fixed_value,label,low,high,label_low,label_high,start`.
 pub fn boundary_csv(brackets: &[Bracket]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record([
-        "axis",
-        "fixed_axis",
-        "fixed_value",
-        "label",
-        "low",
-        "high",
-        "label_low",
-        "label_high",
-        "start",
-    ])?;
+    w.write_record(crate::plot::boundary::BOUNDARY_COLUMNS)?;
     for b in brackets {
         w.write_record([
             b.axis.name().to_string(),

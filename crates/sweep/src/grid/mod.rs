@@ -519,11 +519,13 @@ pub fn render_figure(root: &Path) -> std::io::Result<PathBuf> {
     let out = root.join("phase-diagram.svg");
     let title = Some(format!("{} ({} points)", spec.name, points.len()));
     plot::html::write_page(root, spec.base.vesicle.reduced_area, title.clone())?;
+    let boundary = plot::boundary::read_boundary(&root.join("boundary.csv"))?;
     plot::render_svg(
         &plot::PhaseDiagram {
             points: &points,
             reduced_area: spec.base.vesicle.reduced_area,
             title,
+            boundary: &boundary,
         },
         &out,
     )?;

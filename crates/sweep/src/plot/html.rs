@@ -24,13 +24,14 @@
 
 mod data;
 
-pub use data::{Bracket, POINT_FIGURE, PagePoint, read_boundary, read_points, sig};
+pub use super::boundary::{Bracket, read_boundary};
+pub use data::{POINT_FIGURE, PagePoint, read_points, sig};
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::io;
 use std::path::{Path, PathBuf};
 
-use super::phase_diagram::MARKER_INKS;
+use super::phase_diagram::{BOUNDARY_INKS, MARKER_INKS};
 use super::point_figure;
 use super::svg::{hex, num};
 use super::{PhaseDiagram, PhasePoint, PlotDynamics, render_svg_with_frame};
@@ -112,9 +113,12 @@ fn map_svg(page: &Page) -> (String, usize) {
         points: &phase,
         reduced_area: page.reduced_area,
         title: page.title.clone(),
+        boundary: page.boundary,
     });
+    // The page draws its own markers and boundary, interactive, over the map.
     let inks: Vec<String> = MARKER_INKS
         .iter()
+        .chain(BOUNDARY_INKS.iter())
         .map(|c| format!("\"{}\"", hex(*c)))
         .collect();
     let mut out = String::with_capacity(svg.len() + 300 * page.points.len());

@@ -4,6 +4,7 @@
 //! every figure of the project shares. `vesphase plot` is `crate::grid::render_figure`, which
 //! adds the spec's name and reduced area.
 
+pub mod boundary;
 pub mod html;
 pub mod phase_diagram;
 pub mod point_figure;
@@ -27,6 +28,8 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
             .position(|h| h == name)
             .ok_or_else(|| io::Error::other(format!("summary.csv has no column {name}")))
     };
+    // Written by newer sweeps only: a point that ended at the vortex centre has its time.
+    let centred = headers.iter().position(|h| h == "centred_time");
     let (ca, lam, mig, dyn_, status) = (
         col("capillary")?,
         col("viscosity_ratio")?,
@@ -47,6 +50,7 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
             migration: match &r[mig] {
                 "inward" => PlotMigration::Inward,
                 "outward" => PlotMigration::Outward,
+                "none" => PlotMigration::None,
                 _ => PlotMigration::Undetermined,
             },
             dynamics: match &r[dyn_] {
@@ -54,6 +58,7 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
                 "tank_treading" => PlotDynamics::TankTreading,
                 _ => PlotDynamics::Undetermined,
             },
+            centred: centred.is_some_and(|i| !r[i].is_empty()),
             failed: &r[status] == "failed",
         });
     }

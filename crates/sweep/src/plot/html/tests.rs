@@ -43,6 +43,7 @@ fn point(
             } else {
                 PlotDynamics::Undetermined
             },
+            centred: false,
             failed: status == "failed",
         },
         row,
@@ -146,11 +147,13 @@ fn every_point_is_listed_and_every_plottable_one_has_one_marker_where_the_svg_ha
         points: &phase,
         reduced_area: 0.6,
         title: Some("t".into()),
+        boundary: &[],
     });
     let (_, frame) = render_svg_with_frame(&PhaseDiagram {
         points: &phase,
         reduced_area: 0.6,
         title: Some("t".into()),
+        boundary: &[],
     });
     let (x, y) = frame.markers[1].unwrap();
     assert!(

@@ -19,14 +19,20 @@
 //!   where `Sx`, `Sy` are the log10 spans of the plotted axis ranges (so both axes weigh the
 //!   same regardless of how many decades they cover). Ties go to the earlier point in
 //!   [`PhaseDiagram::points`]. Inward cells are translucent purple and outward cells
-//!   translucent green (the paper: purple = inward, green = outward); cells whose nearest point
-//!   is [`PlotMigration::Undetermined`] or `failed` are a very light translucent grey.
+//!   translucent green (the paper: purple = inward, green = outward), cells of
+//!   [`PlotMigration::None`] (no net migration, bounded) translucent amber; cells whose nearest
+//!   point is [`PlotMigration::Undetermined`] or `failed` are a very light translucent grey.
 //!   Horizontal runs of equal cells are merged into one rectangle, so the SVG stays small.
 //! * **Markers**, drawn above the regions, exactly one per plotted point: tumbling = filled
 //!   circle, tank-treading = filled triangle, dynamics undetermined = hollow square, failed =
 //!   red `×` (a failed point shows the cross whatever its labels say, and its region is grey).
-//! * **Legend**, in a strip right of the axes, always with the same six entries in this order:
-//!   `inward`, `outward`, `tumbling`, `tank-treading`, `undetermined`, `failed`.
+//!   A point that ended at the vortex centre, co-rotating there ([`PhasePoint::centred`]), has
+//!   a ring around its marker.
+//! * **Boundary** ([`PhaseDiagram::boundary`], from `boundary.csv`): each bracket in which a
+//!   label changes is a bar between its two points (orange for migration, blue for dynamics),
+//!   and the brackets of one label are joined by a line through their geometric midpoints.
+//! * **Legend**, in a strip right of the axes, with the entries [`LEGEND_ENTRIES`] in order,
+//!   then one entry per label with a boundary.
 //! * **Title**: `Phase diagram, reduced area ν = 0.60`, or `<custom title>, reduced area
 //!   ν = 0.60` when [`PhaseDiagram::title`] is set (ν printed with two decimals).
 //!
@@ -43,6 +49,7 @@
 use std::io;
 use std::path::Path;
 
+use super::boundary::Bracket;
 use super::svg::FONT;
 use super::svg::ticks::{format_tick, log_ticks};
 use plotters::coord::Shift;
@@ -56,6 +63,8 @@ pub enum PlotMigration {
     Inward,
     /// Away from the vortex centre, across the vortex array (green region).
     Outward,
+    /// No net migration, shown by a bound on the drift (amber region).
+    None,
     /// The classifier could not decide (light grey region).
     Undetermined,
 }
@@ -80,6 +89,8 @@ pub struct PhasePoint {
     pub viscosity_ratio: f64,
     pub migration: PlotMigration,
     pub dynamics: PlotDynamics,
+    /// The vesicle ended at the vortex centre, co-rotating there: a ring around the marker.
+    pub centred: bool,
     /// The run did not finish (or could not be classified at all): red `×`, grey region.
     /// Overrides `migration` and `dynamics`.
     pub failed: bool,
@@ -93,6 +104,8 @@ pub struct PhaseDiagram<'a> {
     pub reduced_area: f64,
     /// Title text; `None` gives "Phase diagram". The reduced area is always appended.
     pub title: Option<String>,
+    /// The regime boundary's brackets (`boundary.csv`); empty draws none.
+    pub boundary: &'a [Bracket],
 }
 
 /// Figure size in pixels.
@@ -102,11 +115,12 @@ pub const GRID_CELLS: usize = 120;
 /// Multiplicative padding on each side of the data range.
 const PAD_FACTOR: f64 = 1.3;
 /// Width of the legend strip on the right.
-const LEGEND_WIDTH: u32 = 185;
+const LEGEND_WIDTH: u32 = 228;
 
 const INWARD: RGBColor = RGBColor(0x7B, 0x32, 0x94);
 const OUTWARD: RGBColor = RGBColor(0x00, 0x88, 0x37);
 const NEUTRAL: RGBColor = RGBColor(0xA0, 0xA0, 0xA0);
+const NO_MIGRATION: RGBColor = RGBColor(0xE6, 0xA8, 0x17);
 const REGION_ALPHA: f64 = 0.32;
 const NEUTRAL_ALPHA: f64 = 0.15;
 
@@ -115,6 +129,11 @@ const INK_TUMBLING: RGBColor = RGBColor(0x10, 0x10, 0x11);
 const INK_TANK_TREADING: RGBColor = RGBColor(0x10, 0x10, 0x12);
 const INK_UNDETERMINED: RGBColor = RGBColor(0x10, 0x10, 0x13);
 const INK_FAILED: RGBColor = RGBColor(0xD7, 0x19, 0x1C);
+/// Ring of a centred point (not a marker: the page keeps it).
+pub const INK_CENTRED: RGBColor = RGBColor(0x10, 0x10, 0x14);
+/// Boundary inks, migration then dynamics (the page draws its own boundary over the map and
+/// drops these).
+pub const BOUNDARY_INKS: [RGBColor; 2] = [RGBColor(0xE6, 0x61, 0x01), RGBColor(0x1F, 0x5F, 0xA8)];
 /// The four data-marker inks (tumbling, tank-treading, undetermined, failed): an overlay that
 /// redraws the markers (the HTML page) drops the SVG elements drawn in these.
 pub const MARKER_INKS: [RGBColor; 4] = [
@@ -128,14 +147,18 @@ const LEGEND_INK: RGBColor = RGBColor(0x00, 0x00, 0x00);
 const LEGEND_RED: RGBColor = RGBColor(0xD7, 0x19, 0x1D);
 
 /// Legend labels, in order.
-pub const LEGEND_ENTRIES: [&str; 6] = [
+pub const LEGEND_ENTRIES: [&str; 8] = [
     "inward",
     "outward",
+    "no net migration",
     "tumbling",
     "tank-treading",
     "undetermined",
+    "ended at the centre",
     "failed",
 ];
+/// Legend labels of the boundary lines (migration, dynamics), shown when drawn.
+pub const BOUNDARY_LEGEND: [&str; 2] = ["migration boundary", "dynamics boundary"];
 /// x axis description.
 pub const X_LABEL: &str = "capillary number Ca";
 /// y axis description.
@@ -238,6 +261,7 @@ fn title_text(diagram: &PhaseDiagram) -> String {
 enum Region {
     Inward,
     Outward,
+    NoMigration,
     Neutral,
 }
 
@@ -257,6 +281,7 @@ struct Placed {
     lambda: f64,
     region: Region,
     marker: Marker,
+    centred: bool,
 }
 
 fn plottable(v: f64) -> bool {
@@ -274,6 +299,7 @@ fn place(points: &[PhasePoint]) -> Vec<Placed> {
                 let region = match p.migration {
                     PlotMigration::Inward => Region::Inward,
                     PlotMigration::Outward => Region::Outward,
+                    PlotMigration::None => Region::NoMigration,
                     PlotMigration::Undetermined => Region::Neutral,
                 };
                 let marker = match p.dynamics {
@@ -288,6 +314,7 @@ fn place(points: &[PhasePoint]) -> Vec<Placed> {
                 lambda: p.viscosity_ratio,
                 region,
                 marker,
+                centred: p.centred && !p.failed,
             }
         })
         .collect()
@@ -362,6 +389,7 @@ fn region_style(r: Region) -> ShapeStyle {
     match r {
         Region::Inward => INWARD.mix(REGION_ALPHA).filled(),
         Region::Outward => OUTWARD.mix(REGION_ALPHA).filled(),
+        Region::NoMigration => NO_MIGRATION.mix(REGION_ALPHA).filled(),
         Region::Neutral => NEUTRAL.mix(NEUTRAL_ALPHA).filled(),
     }
 }
@@ -396,6 +424,43 @@ fn cross_marker<C: Color>(ink: &C) -> PathElement<(i32, i32)> {
         vec![(-h, -h), (h, h), (0, 0), (-h, h), (h, -h)],
         ink.stroke_width(3),
     )
+}
+
+/// The ring around a centred point's marker.
+fn ring<C: Color>(ink: &C) -> Circle<(i32, i32), i32> {
+    Circle::new((0, 0), 9, ink.stroke_width(2))
+}
+
+/// Legend inks of the boundary lines: one blue step off the drawn ones, so the drawn lines
+/// stay countable by ink.
+fn legend_boundary_ink(k: usize) -> RGBColor {
+    let c = BOUNDARY_INKS[k];
+    RGBColor(c.0, c.1, c.2 ^ 1)
+}
+
+/// The boundary's lines: a bar between the two points of each bracket and, per label, a line
+/// through the brackets' geometric midpoints in order of the fixed axis, as (ink, width,
+/// points); and which labels have any.
+fn boundary_paths(brackets: &[Bracket]) -> (Vec<(RGBColor, u32, Vec<(f64, f64)>)>, [bool; 2]) {
+    let mut paths = Vec::new();
+    let mut drawn = [false; 2];
+    for (k, label) in ["migration", "dynamics"].iter().enumerate() {
+        let mut mids: Vec<(f64, (f64, f64))> = Vec::new();
+        for b in brackets.iter().filter(|b| b.label == *label) {
+            let Some((a, z)) = b.ends() else { continue };
+            if !(plottable(a.0) && plottable(a.1) && plottable(z.0) && plottable(z.1)) {
+                continue;
+            }
+            paths.push((BOUNDARY_INKS[k], 4, vec![a, z]));
+            mids.push((b.fixed_value, ((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt())));
+            drawn[k] = true;
+        }
+        mids.sort_by(|x, y| x.0.total_cmp(&y.0));
+        if mids.len() >= 2 {
+            paths.push((BOUNDARY_INKS[k], 2, mids.iter().map(|m| m.1).collect()));
+        }
+    }
+    (paths, drawn)
 }
 
 fn draw<DB: DrawingBackend>(
@@ -478,6 +543,19 @@ fn draw<DB: DrawingBackend>(
     chart.draw_series(at(Marker::TankTreading).map(|e| e + triangle_marker(&INK_TANK_TREADING)))?;
     chart.draw_series(at(Marker::Undetermined).map(|e| e + square_marker(&INK_UNDETERMINED)))?;
     chart.draw_series(at(Marker::Failed).map(|e| e + cross_marker(&INK_FAILED)))?;
+    chart.draw_series(
+        points
+            .iter()
+            .filter(|p| p.centred)
+            .map(|p| EmptyElement::at((p.ca, p.lambda)) + ring(&INK_CENTRED)),
+    )?;
+    let (paths, drawn) = boundary_paths(diagram.boundary);
+    for (ink, width, pts) in paths {
+        chart.draw_series(std::iter::once(PathElement::new(
+            pts,
+            ink.stroke_width(width),
+        )))?;
+    }
 
     let (bottom_left, top_right) = (
         chart.backend_coord(&(xr.0, yr.0)),
@@ -497,36 +575,56 @@ fn draw<DB: DrawingBackend>(
             })
             .collect(),
     };
-    draw_legend(&legend_area)?;
+    draw_legend(&legend_area, drawn)?;
     Ok(frame)
 }
 
-/// The fixed six-entry legend, in pixel coordinates of the legend strip.
+/// The legend: [`LEGEND_ENTRIES`], then the boundary lines drawn (`drawn`: migration,
+/// dynamics), in pixel coordinates of the legend strip.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    drawn: [bool; 2],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let (x0, y0, row_h) = (8, 20, 30);
-    let (w, h) = (LEGEND_WIDTH as i32 - 22, row_h * 6 + 14);
+    let extra: Vec<usize> = (0..2).filter(|&k| drawn[k]).collect();
+    let rows = LEGEND_ENTRIES.len() + extra.len();
+    let (w, h) = (LEGEND_WIDTH as i32 - 22, row_h * rows as i32 + 14);
     area.draw(&Rectangle::new(
         [(x0, y0), (x0 + w, y0 + h)],
         RGBColor(0x60, 0x60, 0x60).stroke_width(1),
     ))?;
-    let font = (FONT, 19).into_font();
+    let font = (FONT, 17).into_font();
     let gx = x0 + 20; // glyph centre
-    for (i, label) in LEGEND_ENTRIES.iter().enumerate() {
+    let labels = LEGEND_ENTRIES
+        .iter()
+        .copied()
+        .chain(extra.iter().map(|&k| BOUNDARY_LEGEND[k]));
+    for (i, label) in labels.enumerate() {
         let cy = y0 + 7 + row_h * i as i32 + row_h / 2;
         let swatch =
             |style: ShapeStyle| Rectangle::new([(gx - 10, cy - 8), (gx + 10, cy + 8)], style);
         match i {
             0 => area.draw(&swatch(region_style(Region::Inward)))?,
             1 => area.draw(&swatch(region_style(Region::Outward)))?,
-            2 => area.draw(&(EmptyElement::at((gx, cy)) + circle_marker(&LEGEND_INK)))?,
-            3 => area.draw(&(EmptyElement::at((gx, cy + 1)) + triangle_marker(&LEGEND_INK)))?,
-            4 => area.draw(&(EmptyElement::at((gx, cy)) + square_marker(&LEGEND_INK)))?,
-            _ => area.draw(&(EmptyElement::at((gx, cy)) + cross_marker(&LEGEND_RED)))?,
+            2 => area.draw(&swatch(region_style(Region::NoMigration)))?,
+            3 => area.draw(&(EmptyElement::at((gx, cy)) + circle_marker(&LEGEND_INK)))?,
+            4 => area.draw(&(EmptyElement::at((gx, cy + 1)) + triangle_marker(&LEGEND_INK)))?,
+            5 => area.draw(&(EmptyElement::at((gx, cy)) + square_marker(&LEGEND_INK)))?,
+            6 => {
+                area.draw(&(EmptyElement::at((gx, cy)) + circle_marker(&LEGEND_INK)))?;
+                area.draw(&(EmptyElement::at((gx, cy)) + ring(&LEGEND_INK)))?
+            }
+            7 => area.draw(&(EmptyElement::at((gx, cy)) + cross_marker(&LEGEND_RED)))?,
+            _ => {
+                let k = extra[i - LEGEND_ENTRIES.len()];
+                area.draw(&PathElement::new(
+                    vec![(gx - 11, cy), (gx + 11, cy)],
+                    legend_boundary_ink(k).stroke_width(3),
+                ))?
+            }
         }
         area.draw(&Text::new(
-            *label,
+            label,
             (gx + 20, cy),
             font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center)),
         ))?;

@@ -8,6 +8,7 @@ fn pt(ca: f64, lambda: f64, m: PlotMigration, d: PlotDynamics) -> PhasePoint {
         viscosity_ratio: lambda,
         migration: m,
         dynamics: d,
+        centred: false,
         failed: false,
     }
 }
@@ -91,6 +92,7 @@ fn fixture_svg_has_labels_legend_title_and_one_marker_per_point() {
         points: &points,
         reduced_area: 0.6,
         title: None,
+        boundary: &[],
     };
     let svg = render_svg_string(&diagram);
     assert!(svg.starts_with("<svg "), "{}", &svg[..80]);
@@ -131,6 +133,7 @@ fn custom_title_keeps_reduced_area() {
         points: &points,
         reduced_area: 0.75,
         title: Some("Taylor–Green sweep".to_string()),
+        boundary: &[],
     });
     let want = "Taylor–Green sweep, reduced area ν = 0.75";
     assert!(texts(&svg).iter().any(|t| t == want));
@@ -143,6 +146,7 @@ fn single_point_renders_one_marker_in_a_sensible_range() {
         points: &points,
         reduced_area: 0.6,
         title: None,
+        boundary: &[],
     });
     assert_eq!(markers(&svg), (1, 0, 0, 0));
     std::fs::write(std::env::temp_dir().join("phase-single.svg"), &svg).unwrap();
@@ -173,6 +177,7 @@ fn empty_and_unplottable_points_render_without_markers() {
             points,
             reduced_area: 0.6,
             title: None,
+            boundary: &[],
         });
         assert_eq!(markers(&svg), (0, 0, 0, 0));
         let texts = texts(&svg);
@@ -245,6 +250,7 @@ fn render_svg_replaces_the_file_and_leaves_no_temporary() {
         points: &points,
         reduced_area: 0.6,
         title: None,
+        boundary: &[],
     };
     render_svg(&diagram, &path).unwrap();
     assert_eq!(
@@ -258,4 +264,49 @@ fn render_svg_replaces_the_file_and_leaves_no_temporary() {
     assert_eq!(names, ["phase.svg"]);
     assert!(render_svg(&diagram, &dir.join("missing/phase.svg")).is_err());
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn boundary_brackets_centred_rings_and_the_no_migration_region_are_drawn() {
+    let mut points = fixture();
+    points[0].centred = true;
+    points[1].migration = PlotMigration::None;
+    let bracket = |ca: f64, low: f64, high: f64| Bracket {
+        axis: "viscosity_ratio".into(),
+        fixed_axis: "capillary".into(),
+        fixed_value: ca,
+        label: "dynamics".into(),
+        low,
+        high,
+        label_low: "tank_treading".into(),
+        label_high: "tumbling".into(),
+    };
+    let boundary = [bracket(0.1, 1.0, 3.0), bracket(1.0, 3.0, 10.0)];
+    let svg = render_svg_string(&PhaseDiagram {
+        points: &points,
+        reduced_area: 0.6,
+        title: None,
+        boundary: &boundary,
+    });
+    // One ring, two bars and one line through their midpoints, in their own inks.
+    assert_eq!(count(&svg, "circle", "stroke", INK_CENTRED), 1);
+    assert_eq!(count(&svg, "polyline", "stroke", BOUNDARY_INKS[1]), 3);
+    assert_eq!(count(&svg, "polyline", "stroke", BOUNDARY_INKS[0]), 0);
+    let words = texts(&svg);
+    assert!(words.iter().any(|t| t == "dynamics boundary"), "{words:?}");
+    assert!(
+        !words.iter().any(|t| t == "migration boundary"),
+        "{words:?}"
+    );
+    // The no-net-migration region shows, in its own fill.
+    assert!(ink_used(&svg, NO_MIGRATION) > 0, "no amber region");
+    // No boundary, no boundary legend.
+    let plain = render_svg_string(&PhaseDiagram {
+        points: &points,
+        reduced_area: 0.6,
+        title: None,
+        boundary: &[],
+    });
+    assert_eq!(count(&plain, "polyline", "stroke", BOUNDARY_INKS[1]), 0);
+    assert!(!texts(&plain).iter().any(|t| t.ends_with("boundary")));
 }

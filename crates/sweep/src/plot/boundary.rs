@@ -1,0 +1,99 @@
+//! `boundary.csv` read back (the sweep's `grid::boundary` writes it): the brackets in which a
+//! label changes along an axis, as the phase diagram and the page draw them.
+
+use std::io;
+use std::path::Path;
+
+/// The columns of `boundary.csv`, in order: along `axis` at `fixed_axis` = `fixed_value`,
+/// `label` changes from `label_low` (at `low`) to `label_high` (at `high`); `start` is the
+/// index of the start the line of points belongs to.
+pub const BOUNDARY_COLUMNS: [&str; 9] = [
+    "axis",
+    "fixed_axis",
+    "fixed_value",
+    "label",
+    "low",
+    "high",
+    "label_low",
+    "label_high",
+    "start",
+];
+
+/// One row of `boundary.csv`: along `axis` at `fixed_axis` = `fixed_value`, `label` changes
+/// from `label_low` (at `low`) to `label_high` (at `high`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bracket {
+    /// The axis the label changes along (`viscosity_ratio` or `capillary`).
+    pub axis: String,
+    /// The other axis.
+    pub fixed_axis: String,
+    /// Its value on this line.
+    pub fixed_value: f64,
+    /// `migration` or `dynamics`.
+    pub label: String,
+    /// Lower end along `axis`.
+    pub low: f64,
+    /// Upper end along `axis`.
+    pub high: f64,
+    /// The label at `low`.
+    pub label_low: String,
+    /// The label at `high`.
+    pub label_high: String,
+}
+
+impl Bracket {
+    /// (Ca, λ) of the two ends, or `None` when the axes are not capillary and viscosity_ratio.
+    pub fn ends(&self) -> Option<((f64, f64), (f64, f64))> {
+        match (self.axis.as_str(), self.fixed_axis.as_str()) {
+            ("viscosity_ratio", "capillary") => {
+                Some(((self.fixed_value, self.low), (self.fixed_value, self.high)))
+            }
+            ("capillary", "viscosity_ratio") => {
+                Some(((self.low, self.fixed_value), (self.high, self.fixed_value)))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// `boundary.csv` by column name; no file, no brackets. Rows with a bad number are skipped.
+pub fn read_boundary(path: &Path) -> io::Result<Vec<Bracket>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let mut r = csv::Reader::from_path(path).map_err(io::Error::other)?;
+    let h = r.headers().map_err(io::Error::other)?.clone();
+    let col = |n: &str| {
+        h.iter()
+            .position(|c| c == n)
+            .ok_or_else(|| io::Error::other(format!("{}: no column {n}", path.display())))
+    };
+    let c: Vec<usize> = BOUNDARY_COLUMNS[..8]
+        .iter()
+        .map(|n| col(n))
+        .collect::<io::Result<_>>()?;
+    let mut out = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(io::Error::other)?;
+        let s = |i: usize| rec.get(c[i]).unwrap_or("").trim().to_string();
+        let f = |i: usize| {
+            s(i).parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && *v > 0.0)
+        };
+        let (Some(fixed_value), Some(low), Some(high)) = (f(2), f(4), f(5)) else {
+            continue;
+        };
+        out.push(Bracket {
+            axis: s(0),
+            fixed_axis: s(1),
+            fixed_value,
+            label: s(3),
+            low,
+            high,
+            label_low: s(6),
+            label_high: s(7),
+        });
+    }
+    Ok(out)
+}
