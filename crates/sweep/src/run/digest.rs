@@ -9,11 +9,21 @@ use std::io::{self, Read, Write};
 use std::path::Path;
 use std::rc::Rc;
 
+/// Files found to match a digest: (path, length, modification time, digest).
+type Verified = std::collections::HashSet<(
+    std::path::PathBuf,
+    u64,
+    Option<std::time::SystemTime>,
+    Digest,
+)>;
+static VERIFIED: std::sync::LazyLock<std::sync::Mutex<Verified>> =
+    std::sync::LazyLock::new(Default::default);
+
 const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
 
 /// Length and checksum of a file's first `bytes` bytes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Digest {
     /// Bytes covered.
     pub bytes: u64,
@@ -84,8 +94,20 @@ impl Digest {
                 self.bytes
             ));
         }
+        // A file verified before and not modified since (same length and modification time)
+        // is not read again: a sweep judges every point several times.
+        let stamp = std::fs::metadata(path).and_then(|m| m.modified()).ok();
+        let memo_key = (path.to_path_buf(), len, stamp, *self);
+        if stamp.is_some() && VERIFIED.lock().unwrap().contains(&memo_key) {
+            return Ok(());
+        }
         match Digest::of_prefix(path, self.bytes) {
-            Ok(Some(d)) if d == *self => Ok(()),
+            Ok(Some(d)) if d == *self => {
+                if stamp.is_some() {
+                    VERIFIED.lock().unwrap().insert(memo_key);
+                }
+                Ok(())
+            }
             Ok(_) => Err(format!(
                 "its first {} bytes differ from what was written (checksum mismatch)",
                 self.bytes
