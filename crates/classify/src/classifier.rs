@@ -15,6 +15,10 @@ pub struct Verdict {
     pub settled: bool,
     /// One line: both reasons and, where settled, why.
     pub reason: String,
+    /// Taylor–Green: time the vesicle reached the vortex centre and stayed there (entered the
+    /// disc d < `center_radius` and stayed `center_dwell`), co-rotating with the core; the
+    /// migration is then inward. `None` if it did not (yet).
+    pub centred: Option<f64>,
     pub migration_report: MigrationReport,
     pub dynamics_report: DynamicsReport,
     /// Samples pushed (accepted ones; see `ignored_samples`).
@@ -115,6 +119,7 @@ impl Classifier {
             dynamics: dy.label,
             settled,
             reason,
+            centred: mig.report.reached_center_at,
             migration_report: mig.report,
             dynamics_report: dy.report,
             samples: all.len(),

@@ -51,6 +51,10 @@ pub struct DynamicsReport {
     pub swing_amplitude_deg: Option<f64>,
     /// Tank-treading with a swing amplitude above the threshold.
     pub swinging: bool,
+    /// Taylor–Green: time the orbit ended (d first fell below `orbit_radius` after being at
+    /// 2 `orbit_radius` or more); the label rests on the samples before it and is final from
+    /// then on.
+    pub orbit_ended_at: Option<f64>,
 }
 
 pub(crate) struct DynamicsAnalysis {
@@ -124,7 +128,44 @@ fn span(x: &[f64]) -> f64 {
     max - min
 }
 
+/// Taylor–Green: index of the first sample with d < `orbit_radius` after one with
+/// d ≥ 2 `orbit_radius` (the end of the orbit: an arrival from outside, which the oscillation
+/// of d within an orbit does not produce), if any.
+fn orbit_end(ctx: &Context, window: &[Sample]) -> Option<usize> {
+    if !matches!(ctx.flow, FlowKind::TaylorGreen { .. }) {
+        return None;
+    }
+    let r = ctx.thresholds.orbit_radius;
+    let mut outside = false;
+    for (i, s) in window.iter().enumerate() {
+        match ctx.dispersion(s) {
+            Some(d) if d >= 2.0 * r => outside = true,
+            Some(d) if d >= r => {}
+            Some(_) if outside => return Some(i),
+            _ => {}
+        }
+    }
+    None
+}
+
 pub(crate) fn analyse(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
+    let th = &ctx.thresholds;
+    let end = orbit_end(ctx, window);
+    let orbit_ended_at = end.map(|i| window[i].t);
+    let window = &window[..end.unwrap_or(window.len())];
+    let mut analysis = analyse_window(ctx, window);
+    analysis.report.orbit_ended_at = orbit_ended_at;
+    if let Some(t) = orbit_ended_at {
+        analysis.is_final = true;
+        analysis.report.reason = format!(
+            "{} (orbit ended at t = {t:.3}: d < {} R; final, later samples ignored)",
+            analysis.report.reason, th.orbit_radius
+        );
+    }
+    analysis
+}
+
+fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     let th = &ctx.thresholds;
     let a = stitched(ctx, window);
     let n = a.t.len();
@@ -138,6 +179,7 @@ pub(crate) fn analyse(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
         inclination_deg: None,
         swing_amplitude_deg: None,
         swinging: false,
+        orbit_ended_at: None,
     };
     let undetermined = |report: DynamicsReport| DynamicsAnalysis {
         label: Dynamics::Undetermined,

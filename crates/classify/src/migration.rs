@@ -13,6 +13,10 @@ pub enum Migration {
     Inward,
     /// Cycle-averaged d trends up, or the vesicle left its starting cell.
     Outward,
+    /// No net migration: the drift of cycle-averaged d is bounded below
+    /// [`Thresholds::no_drift_rate`] (with its confidence, over at least
+    /// [`Thresholds::no_drift_duration`]); the bound is [`MigrationReport::drift_bound`].
+    None,
     /// Not enough evidence either way.
     Undetermined,
 }
@@ -23,6 +27,7 @@ impl std::fmt::Display for Migration {
         f.write_str(match self {
             Self::Inward => "inward",
             Self::Outward => "outward",
+            Self::None => "none",
             Self::Undetermined => "undetermined",
         })
     }
@@ -40,6 +45,10 @@ pub struct MigrationReport {
     pub drift_rate_stderr: Option<f64>,
     /// Slope times the span the averages cover (R).
     pub total_drift: Option<f64>,
+    /// Upper confidence bound on the drift's size, |slope| + `significance` × its standard
+    /// error (R per time unit): the label is [`Migration::None`] when it is below
+    /// `no_drift_rate` over a long enough span.
+    pub drift_bound: Option<f64>,
     /// Slope over the later half of the averages (R per time unit): the persistence check.
     pub late_drift_rate: Option<f64>,
     /// Mean length of the oscillation cycles of d that were averaged over (time units);
@@ -136,6 +145,7 @@ pub(crate) fn analyse(
         drift_rate: None,
         drift_rate_stderr: None,
         total_drift: None,
+        drift_bound: None,
         late_drift_rate: None,
         oscillation_period: None,
         averaged_points: 0,
@@ -155,6 +165,7 @@ pub(crate) fn analyse(
     report.drift_rate = trend.slope;
     report.drift_rate_stderr = trend.stderr;
     report.total_drift = trend.total;
+    report.drift_bound = trend.bound;
     report.late_drift_rate = trend.late_slope;
     report.oscillation_period = trend.period;
     report.averaged_points = trend.points;
@@ -200,6 +211,7 @@ struct Trend {
     slope: Option<f64>,
     stderr: Option<f64>,
     total: Option<f64>,
+    bound: Option<f64>,
     late_slope: Option<f64>,
     period: Option<f64>,
     points: usize,
@@ -214,6 +226,7 @@ impl Trend {
             slope: None,
             stderr: None,
             total: None,
+            bound: None,
             late_slope: None,
             period: None,
             points: 0,
@@ -257,6 +270,7 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
         slope: Some(fit.slope),
         stderr: Some(fit.slope_stderr),
         total: Some(total),
+        bound: Some(fit.slope.abs() + th.significance * fit.slope_stderr),
         late_slope: None,
         period: avg.period,
         points: avg.mid.len(),
@@ -273,22 +287,17 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
     out.late_slope = late.map(|f| f.slope);
     let sense = fit.slope.signum();
     let persistent = late.is_some_and(|f| sense * f.slope >= th.persistence * fit.slope.abs());
+    // No net migration: the 3σ interval of the drift within ±ε over a long span.
+    let bound = fit.slope.abs() + th.significance * fit.slope_stderr;
+    let bounded = avg.span >= th.no_drift_duration
+        && avg.mid.len() >= 2 * th.min_cycles
+        && bound < th.no_drift_rate;
     if duration < th.min_trend_duration {
         out.reason = format!(
             "{numbers}; series covers {duration:.1} < {} time units",
             th.min_trend_duration
         );
-    } else if !significant {
-        out.reason = format!("{numbers}; not significant (< {}σ)", th.significance);
-    } else if total.abs() < th.min_drift {
-        out.reason = format!("{numbers}; below the {} R threshold", th.min_drift);
-    } else if !persistent {
-        out.reason = format!(
-            "{numbers}; not persistent: the later half drifts {} R per time unit, less than {:.2} of the whole",
-            late.map_or("?".to_string(), |f| format!("{:.4}", f.slope)),
-            th.persistence
-        );
-    } else {
+    } else if significant && total.abs() >= th.min_drift && persistent {
         out.label = if fit.slope < 0.0 {
             Migration::Inward
         } else {
@@ -301,6 +310,31 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
         out.reason = format!(
             "{numbers}; significant{}",
             if out.settled { " and settled" } else { "" }
+        );
+    } else if bounded {
+        out.label = Migration::None;
+        // Final once the bound holds at the settling confidence over twice the span.
+        out.settled = avg.span >= 2.0 * th.no_drift_duration
+            && fit.slope.abs() + th.settle_significance * fit.slope_stderr < th.no_drift_rate;
+        out.reason = format!(
+            "{numbers}; no net migration: |drift| + {}σ = {bound:.5} < {} R per time unit over {:.1} time units{}",
+            th.significance,
+            th.no_drift_rate,
+            avg.span,
+            if out.settled { ", settled" } else { "" }
+        );
+    } else if !significant {
+        out.reason = format!(
+            "{numbers}; not significant (< {}σ), drift bound {bound:.5} not below {} R per time unit over {:.1} (≥ {} needed)",
+            th.significance, th.no_drift_rate, avg.span, th.no_drift_duration
+        );
+    } else if total.abs() < th.min_drift {
+        out.reason = format!("{numbers}; below the {} R threshold", th.min_drift);
+    } else {
+        out.reason = format!(
+            "{numbers}; not persistent: the later half drifts {} R per time unit, less than {:.2} of the whole",
+            late.map_or("?".to_string(), |f| format!("{:.4}", f.slope)),
+            th.persistence
         );
     }
     out

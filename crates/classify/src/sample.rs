@@ -67,10 +67,19 @@ pub struct Thresholds {
     pub persistence: f64,
     /// Smallest total drift of cycle-averaged d (R) that counts as migration.
     pub min_drift: f64,
+    /// No net migration: the drift's upper confidence bound (|slope| + `significance` standard
+    /// errors) must be below this (R per time unit).
+    pub no_drift_rate: f64,
+    /// No net migration: the cycle averages must span at least this long (time units);
+    /// the label settles over twice this at `settle_significance`.
+    pub no_drift_duration: f64,
     /// Below this RMS (R) about a quadratic, d is treated as not oscillating at all.
     pub oscillation_floor: f64,
     /// Taylor–Green: d below this (R) is "at the vortex centre".
     pub center_radius: f64,
+    /// Taylor–Green: the orbit ends when d falls below this (R) after having been at twice
+    /// this or more; dynamics is judged on the samples before.
+    pub orbit_radius: f64,
     /// Taylor–Green: time (time units) d must stay below `center_radius` to count as sitting
     /// at the centre.
     pub center_dwell: f64,
@@ -91,8 +100,11 @@ impl Default for Thresholds {
             settle_significance: 5.0,
             persistence: 1.0 / 3.0,
             min_drift: 0.5,
+            no_drift_rate: 1e-3,
+            no_drift_duration: 200.0,
             oscillation_floor: 0.02,
             center_radius: 0.5,
+            orbit_radius: 2.0,
             center_dwell: 10.0,
             swing_amplitude_deg: 10.0,
             max_area_error: 0.01,

@@ -124,6 +124,7 @@ fn accelerating_outward_drift() {
 #[test]
 fn no_drift_with_large_oscillation() {
     let ctx = tg();
+    let th = ctx.thresholds;
     // One period, and two periods (12.5 within an orbit of 50) with unequal cycles.
     type Dispersion = Box<dyn Fn(f64) -> f64>;
     let cases: [(&str, Dispersion); 2] = [
@@ -139,24 +140,65 @@ fn no_drift_with_large_oscillation() {
         ),
     ];
     for (name, d) in cases {
-        let s = tg_series(400.0, 0.1, d, 0.1, 19);
+        // 150 time units: cycle averages span less than `no_drift_duration`: undetermined.
+        let short = tg_series(150.0, 0.1, &d, 0.1, 19);
+        let v = classify(&ctx, &short);
+        eprintln!("no drift ({name}, 150): {} {}", v.migration, v.migration_report.reason);
+        assert_eq!(v.migration, Migration::Undetermined);
+        assert!(!v.settled);
+        // 300: `none`, with its bound, not yet settled (that needs twice the span).
+        let s = tg_series(300.0, 0.1, &d, 0.1, 19);
         let v = classify(&ctx, &s);
         let m = &v.migration_report;
         eprintln!(
-            "no drift ({name}): {} drift {:.6} ± {:.6} total {:.4} R; {}",
+            "no drift ({name}, 300): {} drift {:.6} ± {:.6} bound {:.6} total {:.4} R; {}",
             v.migration,
             m.drift_rate.unwrap(),
             m.drift_rate_stderr.unwrap(),
+            m.drift_bound.unwrap(),
             m.total_drift.unwrap(),
             m.reason
         );
-        assert_eq!(v.migration, Migration::Undetermined);
+        assert_eq!(v.migration, Migration::None);
         assert!(m.drift_rate.unwrap().abs() < 0.001);
-        assert!(m.total_drift.unwrap().abs() < ctx.thresholds.min_drift);
-        assert!(!v.settled);
-        let (stop, _, _) = early_stop(&ctx, &s);
-        assert_eq!(stop, None);
+        let bound = m.drift_bound.unwrap();
+        assert!(bound < th.no_drift_rate, "bound {bound}");
+        assert!(
+            (bound - m.drift_rate.unwrap().abs() - th.significance * m.drift_rate_stderr.unwrap())
+                .abs()
+                < 1e-12
+        );
+        assert!(!v.settled, "{}", v.reason);
+        assert_eq!(early_stop(&ctx, &s).0, None);
+        // 500: `none` settles once the averages span 2 × `no_drift_duration`, and the
+        // early-stopped run says the same.
+        let s = tg_series(500.0, 0.1, &d, 0.1, 19);
+        let (stop, early, full) = early_stop(&ctx, &s);
+        eprintln!(
+            "no drift ({name}, 500): {} settled at {stop:?}, bound {:.6}",
+            full.migration,
+            early.migration_report.drift_bound.unwrap()
+        );
+        assert_eq!(full.migration, Migration::None);
+        let stop = stop.expect("settles");
+        assert!((2.0 * th.no_drift_duration..500.0).contains(&stop), "stop {stop}");
     }
+}
+
+#[test]
+fn slow_drift_is_neither_migration_nor_none() {
+    // 0.002 R per time unit over 200 time units: 0.4 R, below `min_drift`, but the drift
+    // bound is above `no_drift_rate`: undetermined, the bound says why.
+    let ctx = tg();
+    let d = |t: f64| 6.0 - 0.002 * t + 0.7 * (2.0 * PI * t / 12.5).sin();
+    let s = tg_series(220.0, 0.1, d, 0.1, 41);
+    let v = classify(&ctx, &s);
+    let m = &v.migration_report;
+    eprintln!("slow drift: {} bound {:?}; {}", v.migration, m.drift_bound, m.reason);
+    assert_eq!(v.migration, Migration::Undetermined);
+    assert!(m.total_drift.unwrap().abs() < ctx.thresholds.min_drift);
+    assert!(m.drift_bound.unwrap() > ctx.thresholds.no_drift_rate);
+    assert!(!v.settled);
 }
 
 #[test]
@@ -215,31 +257,66 @@ fn leaving_the_cell_is_outward_and_settled() {
 #[test]
 fn sitting_at_the_vortex_centre_is_inward_and_settled() {
     let ctx = tg();
-    // Spirals in from 4 R, enters the 0.5 R disc near t = 70 and sits at 0.2 R from t = 76 on.
+    // Spirals in from 4 R, crosses `orbit_radius` (2 R) at t = 40, enters the 0.5 R disc near
+    // t = 70 and sits at 0.2 R from t = 76 on.
     let d = |t: f64| (4.0 - 0.05 * t).max(0.2) + 0.05 * (2.0 * PI * t / 12.5).sin();
     let mut s = tg_series(200.0, 0.1, d, 0.01, 31);
-    for x in s.iter_mut().filter(|x| x.t > 76.0) {
-        // Inside the disc the frame spins with the core: θ would wind; it must not count.
-        x.theta_unwrapped = Some(0.25 + PI * (x.t - 76.0));
+    for x in s.iter_mut().filter(|x| x.t > 40.0) {
+        // After the orbit the vesicle co-rotates with the core: α stops winding (which alone
+        // would leave tank-treading unproven over the last half), and inside the disc the
+        // frame spins with the core: θ would wind. Neither may count.
+        x.alpha_unwrapped = Some(0.8 * 40.0);
+        if x.t > 76.0 {
+            x.theta_unwrapped = Some(0.25 + PI * (x.t - 76.0));
+        }
     }
     let v = classify(&ctx, &s);
     let m = &v.migration_report;
     eprintln!(
-        "centre: {} arrived {:?} end {:?} dynamics {} ({:.2} half-turns)",
+        "centre: {} arrived {:?} centred {:?} end {:?} dynamics {} ({:.2} half-turns, orbit ended {:?}): {}",
         v.migration,
         m.reached_center_at,
+        v.centred,
         v.analysis_end,
         v.dynamics,
-        v.dynamics_report.theta_half_turns
+        v.dynamics_report.theta_half_turns,
+        v.dynamics_report.orbit_ended_at,
+        v.reason
     );
     assert_eq!(v.migration, Migration::Inward);
     assert!(v.settled);
     let arrived = m.reached_center_at.unwrap();
     assert!((arrived - 70.0).abs() < 1.5, "arrived {arrived}");
+    assert_eq!(v.centred, Some(arrived));
     assert!((v.analysis_end.unwrap() - arrived - ctx.thresholds.center_dwell).abs() < 0.2);
+    let orbit_end = v.dynamics_report.orbit_ended_at.unwrap();
+    assert!((orbit_end - 40.0).abs() < 1.5, "orbit ended {orbit_end}");
     assert_eq!(v.dynamics, Dynamics::TankTreading);
-    let (stop, _, _) = early_stop(&ctx, &s);
+    assert!(v.dynamics_report.analysed_duration < orbit_end);
+    let (stop, early, _) = early_stop(&ctx, &s);
     assert!(stop.is_some());
+    assert_eq!(early.centred, v.centred);
+
+    // Dynamics is final once the orbit has ended, before the centre is reached.
+    let upto: Vec<Sample> = s.iter().copied().filter(|x| x.t <= 60.0).collect();
+    let v = classify(&ctx, &upto);
+    eprintln!("centre, up to t = 60: {}", v.reason);
+    assert_eq!(v.dynamics, Dynamics::TankTreading);
+    assert_eq!(v.centred, None);
+    assert!(v.reason.contains("orbit ended"));
+}
+
+#[test]
+fn a_vesicle_that_never_orbits_is_not_centred_without_arriving() {
+    // Started at 0.3 R (inside `orbit_radius` and the centre disc) and staying there: no
+    // arrival, so not `centred` and no centre event; no orbit end either.
+    let ctx = tg();
+    let s = tg_series(120.0, 0.1, |_| 0.3, 0.01, 43);
+    let v = classify(&ctx, &s);
+    eprintln!("never orbits: {}", v.reason);
+    assert_eq!(v.centred, None);
+    assert_eq!(v.dynamics_report.orbit_ended_at, None);
+    assert_eq!(v.dynamics, Dynamics::Undetermined);
 }
 
 #[test]

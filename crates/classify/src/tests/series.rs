@@ -85,6 +85,7 @@ fn labels_display_as_their_serialized_names() {
     let names: Vec<String> = [
         Migration::Inward,
         Migration::Outward,
+        Migration::None,
         Migration::Undetermined,
     ]
     .iter()
@@ -104,6 +105,7 @@ fn labels_display_as_their_serialized_names() {
         [
             "inward",
             "outward",
+            "none",
             "undetermined",
             "tumbling",
             "tank_treading",
