@@ -182,6 +182,13 @@ fn report(c: &Case) {
         opt(d.tank_treading_frequency, 4),
         opt(d.swing_amplitude_deg, 2)
     );
+    eprintln!(
+        "[{}]   drift bound {} R/time unit; centred at {}; orbit ended at {}",
+        c.name,
+        opt(m.drift_bound, 5),
+        opt(v.centred, 2),
+        opt(d.orbit_ended_at, 2)
+    );
     eprintln!("[{}]   reason: {}", c.name, v.reason);
     match c.settled_at {
         Some(t) => eprintln!(
@@ -409,10 +416,13 @@ fn taylor_green_scene(
 /// half-turn (0 → −π, most of it in the first ~40 time units, approaching −π slowly) and then
 /// stays aligned: no repeated tumbling.
 ///
-/// The classifier says `inward` (decisive: at the centre for 10 time units, t ≈ 200) and
-/// `undetermined` dynamics: θ spans 1.004–1.005 half-turns (−3.155 rad at most) over 190
-/// analysed time units — one flip, not the contract's "winds through π … repeatedly", which the
-/// classifier reads as two half-turns. (An earlier rule also accepted one half-turn over 100
+/// The classifier says `inward` (decisive: at the centre for 10 time units, t ≈ 200), centred
+/// at t = 189.9, and `undetermined` dynamics: θ spans 1.004–1.005 half-turns (−3.155 rad at
+/// most) over the 190 time units before the centre — one flip, not the contract's "winds
+/// through π … repeatedly", which the classifier reads as two half-turns; after the flip the
+/// orientation locks and the membrane does not move (α 0.04 turns over the last half): not
+/// tank-treading either. Neither regime within the duration: `undetermined` is the honest
+/// label for "one flip, then locked co-rotation", which the two labels have no name for. (An earlier rule also accepted one half-turn over 100
 /// time units and called this `tumbling`, with a meaningless "period" of ≈ 153, the time to
 /// first pass −π; it was aligned with the contract's definition, not with this case.)
 ///
@@ -452,6 +462,10 @@ fn taylor_green_fig1d_lambda10_near_centre() {
         (170.0..220.0).contains(&arrived),
         "reached centre at {arrived}"
     );
+    // Centred is the same fact, on the verdict; started at 1.8 R (inside 2 `orbit_radius`),
+    // the vesicle orbits until then, so no orbit end cuts the dynamics earlier.
+    assert_eq!(v.centred, Some(arrived));
+    assert_eq!(v.dynamics_report.orbit_ended_at, None);
     assert!(c.d_at(200.0) < 0.5 && c.d_at(c.final_t) < 0.5);
     // One flip, then locked: not tumbling (which needs θ to wind repeatedly), not tank-treading.
     assert_eq!(v.dynamics, Dynamics::Undetermined, "{}", v.reason);
@@ -473,57 +487,127 @@ fn taylor_green_fig1d_lambda10_near_centre() {
 /// spec's two readings of the paper's Ca: 17 and 40.5.
 ///
 /// The paper: inward migration and tank-treading. Measured (N = 32, dt = 1e-3, correction on;
-/// earlier runs at N = 64, dt = 5e-4 agree): d falls from 6.84 R to 1.35 R at t = 100 and
-/// 0.78 R at t = 120 (Ca = 17; Ca = 40.5: 1.54 R and 0.95 R), a steady trend (−0.072 ± 0.0003
-/// R per time unit over 78 cycle averages at Ca = 17, −0.069 ± 0.0003 over 82 at Ca = 40.5;
-/// the trend itself settled): `inward`, as in the paper, at both Ca. θ stays bounded
-/// (0.2–0.5 rad, 0.16 half-turns) and α winds ≈ 2.5 turns up to t ≈ 90, but then stops
-/// winding as the vesicle nears the centre and co-rotates with the vortex core: over the last
-/// half (t = 60–120) α turns only 0.30 (Ca = 17) and 0.47 (Ca = 40.5) of a turn, below the
-/// classifier's one turn, so dynamics is `undetermined`, not the paper's tank-treading
-/// (θ is bounded, as in the paper; the membrane's tank-treading is slower than the rule
-/// assumes). Neither run settles (dynamics never final), so early stop saves nothing here.
-/// These labels and numbers (to 1 %) held both before and after a change of the solver's
-/// redistribution policy that took the refused area/length corrections at N = 32 from ≈ 107,000
-/// of 120,000 steps (area error 1.7e-3) to none (area error 4e-5).
+/// earlier runs at N = 64, dt = 5e-4 agree), over 200 time units (the scene was 120; it now
+/// runs on to see the centre):
+/// - d falls from 6.84 R to 1.35 R at t = 100 (Ca = 17; Ca = 40.5: 1.55 R), a steady inward
+///   trend (−0.072 ± 0.0003 R per time unit over 81 cycle averages at Ca = 17, −0.068 ± 0.0003
+///   over 85 at Ca = 40.5, settled at t = 100.45); the orbit ends (d < 2 R) at t = 82.55
+///   (87.25) and the vesicle is centred (d < 0.5 R for 10 time units) at t = 132.60 (139.05):
+///   `inward`, as in the paper. It does not stay exactly there: at t = 200 d is back at
+///   0.99 R (0.62 R), the slow wandering about the core seen on the grid too.
+/// - On the orbit θ stays within 0.12 half-turns (inclination 18.0° / 18.2°, swing 0.8°)
+///   while the membrane (α − θ) winds 2.31 (2.35) turns after the start transient:
+///   `tank_treading`, as in the paper. α slows as the strain fades towards the centre (0.76 /
+///   0.65 turns over the orbit's last half, which is why the earlier last-half rule called it
+///   `undetermined`), and stops once the vesicle co-rotates with the core: `centred`.
+/// - Both labels are final at t = 100.45, but the early-stopped run goes on until the vesicle
+///   is centred (settled at t = CENTRE17 / CENTRE40), with the same labels and centring time.
 #[test]
 fn taylor_green_fig1c_lambda1_near_edge() {
     let mut cases = Vec::new();
     for ca in [17.0, 40.5] {
         let c = run_case(
             &format!("Taylor–Green λ=1 edge Ca={ca}"),
-            &taylor_green_scene(ca, 1.0, [2.16, 9.0], 32, 0.001, 120.0),
+            &taylor_green_scene(ca, 1.0, [2.16, 9.0], 32, 0.001, 200.0),
         );
+        let v = &c.verdict_full;
+        let d = &v.dynamics_report;
         eprintln!(
-            "[{}] d(0) = {:.3}, d(50) = {:.3}, d(100) = {:.3}, d(end) = {:.3}; θ(100) = {:.3}",
+            "[{}] d(0) = {:.3}, d(50) = {:.3}, d(100) = {:.3}, d(end) = {:.3}; θ(100) = {:.3}; \
+             membrane turns {:.3}; early-stopped run: centred {}",
             c.name,
             c.d_at(0.0),
             c.d_at(50.0),
             c.d_at(100.0),
             c.d_at(c.final_t),
-            c.at(100.0).theta_unwrapped.unwrap()
+            c.at(100.0).theta_unwrapped.unwrap(),
+            d.membrane_turns,
+            opt(c.verdict_early.centred, 2)
         );
-        let v = &c.verdict_full;
         assert_eq!(c.status, Status::Completed);
         assert_eq!(v.migration, Migration::Inward, "{}", v.reason);
         assert!(!v.migration_report.left_start_cell);
         assert!(c.d_at(100.0) < 2.0, "d(100) = {}", c.d_at(100.0));
-        // Bounded θ, but α stops winding near the centre: undetermined (see above).
-        assert_eq!(v.dynamics, Dynamics::Undetermined, "{}", v.reason);
-        assert!(v.dynamics_report.theta_half_turns < 0.5, "{}", v.reason);
+        // The orbit ends (d < 2 R) before the centre; the dynamics rests on it.
+        let orbit_end = d.orbit_ended_at.expect("orbit ends");
+        let centred = v.centred.expect("reaches the centre within 200");
         assert!(
-            v.dynamics_report.alpha_turns_last_half < 1.0,
-            "{}",
-            v.reason
+            orbit_end < centred,
+            "orbit end {orbit_end}, centred {centred}"
         );
-        assert!(!v.settled, "{}", v.reason);
-        assert_eq!(c.settled_at, None);
+        // Measured: orbit end 82.55 / 87.25, centred 132.60 / 139.05 (Ca = 17 / 40.5).
+        assert!(
+            (75.0..95.0).contains(&orbit_end),
+            "orbit ended at {orbit_end}"
+        );
+        assert!((120.0..150.0).contains(&centred), "centred at {centred}");
+        // Tank-treading on the orbit: θ within 0.12 half-turns while the membrane goes round
+        // 2.31 / 2.35 times after the start transient (α only 0.76 / 0.65 turns in the orbit's
+        // last half, where the strain has faded).
+        assert_eq!(v.dynamics, Dynamics::TankTreading, "{}", v.reason);
+        assert!((1.5..3.5).contains(&d.membrane_turns), "{}", v.reason);
+        let incl = d.inclination_deg.expect("inclination");
+        assert!((10.0..25.0).contains(&incl), "inclination {incl}°");
+        assert!(!d.swinging, "{}", v.reason);
+        // Both labels are final at t = 100.45 (the orbit over, the inward trend settled), but an
+        // inward vesicle settles only once centred: the early-stopped run ends 10 time units
+        // (`center_dwell`) after the arrival and reports it.
+        let t = c.settled_at.expect("settles");
+        assert!(
+            (t - centred - 10.0).abs() < 0.5,
+            "settled at {t}, centred at {centred}"
+        );
+        assert_eq!(c.verdict_early.centred, Some(centred));
+        assert!(d.theta_half_turns < 0.5, "{}", v.reason);
+        assert!(v.settled, "{}", v.reason);
         assert_early_stop_agrees(&c);
         cases.push(c);
     }
-    // The paper's Ca is uncertain between 17 and 40.5: both give the same migration label.
+    // The paper's Ca is uncertain between 17 and 40.5: both give the same labels.
     assert_eq!(
-        cases[0].verdict_full.migration,
-        cases[1].verdict_full.migration
+        (
+            cases[0].verdict_full.migration,
+            cases[0].verdict_full.dynamics
+        ),
+        (
+            cases[1].verdict_full.migration,
+            cases[1].verdict_full.dynamics
+        )
     );
+}
+
+/// A point of the Taylor–Green phase-diagram grid (`sweeps/tg-phase-paper.json`: start a quarter
+/// cell from the vortex centre, balanced preset N = 48) at λ = 100, Ca = 0.1304, over the
+/// paper's 500 time units: the vesicle tumbles (≈ 45 half-turns, one per ≈ 11.2 time units) on
+/// an orbit whose cycle-averaged d does not move: drift 1.1e-4 R per time unit (0.055 R over
+/// the run), its 3σ bound 1.1e-4, an order below `no_drift_rate` (1e-3): migration `none`,
+/// the label from t ≈ 208 (when the averages first span `no_drift_duration`) on, settled at
+/// t ≈ 410 (5σ over twice that span), so the early-stopped run ends there with the same labels.
+#[test]
+fn taylor_green_grid_lambda100_tumbles_without_migrating() {
+    let c = run_case(
+        "Taylor–Green grid λ=100 Ca=0.13",
+        r#"{
+  "flow": {"kind": "taylor_green", "vortex_size": 18}, "capillary": 0.1304, "viscosity_ratio": 100,
+  "vesicle": {"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90},
+  "duration": 500,
+  "resolution": {"preset": "balanced"},
+  "output": {"every": 100}
+}"#,
+    );
+    let v = &c.verdict_full;
+    let m = &v.migration_report;
+    assert_eq!(c.status, Status::Completed);
+    assert_eq!(v.migration, Migration::None, "{}", v.reason);
+    assert_eq!(v.dynamics, Dynamics::Tumbling, "{}", v.reason);
+    assert_eq!(v.centred, None);
+    let bound = m.drift_bound.expect("bound");
+    // Measured 1.1e-4 (drift 1.1e-4 ± 1e-6).
+    assert!(bound < 0.5 * 1e-3, "drift bound {bound}");
+    assert!(m.total_drift.unwrap().abs() < 0.2, "{}", v.reason);
+    let h = v.dynamics_report.theta_half_turns;
+    assert!((40.0..50.0).contains(&h), "θ half-turns {h}");
+    let t = c.settled_at.expect("settles before the end");
+    assert!((400.0..450.0).contains(&t), "settled at {t}");
+    assert_early_stop_agrees(&c);
 }

@@ -2,7 +2,7 @@
 
 use crate::dynamics::{self, Dynamics, DynamicsReport};
 use crate::migration::{self, Migration, MigrationReport};
-use crate::sample::{Context, Sample};
+use crate::sample::{Context, FlowKind, Sample};
 use serde::Serialize;
 
 /// The classification of a (possibly still running) trajectory.
@@ -10,8 +10,10 @@ use serde::Serialize;
 pub struct Verdict {
     pub migration: Migration,
     pub dynamics: Dynamics,
-    /// Neither label can change any more under the rules, whatever samples follow: the run
-    /// may stop.
+    /// Neither label nor `centred` can change any more under the rules, whatever samples
+    /// follow: the run may stop. (In Taylor–Green an inward vesicle whose orbit has ended is
+    /// settled only once centred, so that an early-stopped run reports when it reached the
+    /// centre.)
     pub settled: bool,
     /// One line: both reasons and, where settled, why.
     pub reason: String,
@@ -96,7 +98,15 @@ impl Classifier {
         };
         let mig = migration::analyse(ctx, window, decisive);
         let dy = dynamics::analyse(ctx, window);
-        let settled = frozen || (mig.is_final && dy.is_final);
+        // Taylor–Green: an inward vesicle whose orbit has ended (within `orbit_radius` of the
+        // centre) but that is not yet centred is about to be: `centred` is still open and the
+        // run goes on until it is (a decisive event) or the duration ends. A slow inward drift
+        // still orbiting settles on its trend as before.
+        let centring_open = matches!(ctx.flow, FlowKind::TaylorGreen { .. })
+            && mig.label == Migration::Inward
+            && decisive.is_none()
+            && dy.report.orbit_ended_at.is_some();
+        let settled = frozen || (mig.is_final && dy.is_final && !centring_open);
         let why = match (decisive.is_some(), unreliable_from) {
             (true, _) => "settled: decisive migration event, later samples ignored".to_string(),
             (false, Some(t)) => format!(
@@ -104,6 +114,10 @@ impl Classifier {
                 th.max_area_error
             ),
             _ if settled => "settled: both labels final".to_string(),
+            _ if mig.is_final && dy.is_final => {
+                "not settled: both labels final, inward and the orbit over but not yet centred"
+                    .to_string()
+            }
             _ => "not settled".to_string(),
         };
         let reason = if all.is_empty() {

@@ -41,6 +41,10 @@ pub struct DynamicsReport {
     pub theta_half_turns: f64,
     /// Net winding of α over the last half of the analysed span, in turns.
     pub alpha_turns_last_half: f64,
+    /// Net winding of the marker relative to the main axis, α − θ, after the start transient
+    /// (from `min_dynamics_duration` after the first analysed sample to the last), in turns:
+    /// the membrane's circulation, which a rigid rotation (α and θ turning together) lacks.
+    pub membrane_turns: f64,
     /// Tumbling: time per half-turn (π) of θ.
     pub tumbling_period: Option<f64>,
     /// Tank-treading: turns of α per time unit (last half).
@@ -174,6 +178,7 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
         analysed_duration: if n > 0 { a.t[n - 1] - a.t[0] } else { 0.0 },
         theta_half_turns: 0.0,
         alpha_turns_last_half: 0.0,
+        membrane_turns: 0.0,
         tumbling_period: None,
         tank_treading_frequency: None,
         inclination_deg: None,
@@ -200,6 +205,12 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     let (tl, thl, all) = (&a.t[mid..], &a.theta[mid..], &a.alpha[mid..]);
     let alpha_turns = (all[all.len() - 1] - all[0]).abs() / (2.0 * PI);
     report.alpha_turns_last_half = alpha_turns;
+    let k =
+        a.t.partition_point(|&t| t < a.t[0] + th.min_dynamics_duration)
+            .min(n - 1);
+    let membrane =
+        ((a.alpha[n - 1] - a.theta[n - 1]) - (a.alpha[k] - a.theta[k])).abs() / (2.0 * PI);
+    report.membrane_turns = membrane;
 
     // "Winds through π or more, in one sense, repeatedly" (physics contract): two half-turns.
     // A single flip followed by a locked orientation is not tumbling (seen in Taylor–Green at
@@ -231,9 +242,10 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
         );
         return undetermined(report);
     }
-    if alpha_turns < 1.0 || tl.len() < 3 {
+    if membrane < 1.0 || tl.len() < 3 {
         report.reason = format!(
-            "θ bounded ({half_turns:.2} half-turns) but α wound only {alpha_turns:.2} turns over the last half"
+            "θ bounded ({half_turns:.2} half-turns) but the membrane (α − θ) wound only {membrane:.2} turns \
+             after the start transient ({alpha_turns:.2} turns of α over the last half)"
         );
         return undetermined(report);
     }
@@ -245,7 +257,8 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     report.tank_treading_frequency = fit_line(tl, all).map(|f| f.slope.abs() / (2.0 * PI));
     let settled = duration >= th.long_duration;
     report.reason = format!(
-        "θ bounded ({half_turns:.2} half-turns) while α wound {alpha_turns:.2} turns over the last half{}{}",
+        "θ bounded ({half_turns:.2} half-turns) while the membrane (α − θ) wound {membrane:.2} turns after \
+         the start transient ({alpha_turns:.2} turns of α over the last half){}{}",
         if report.swinging { ", swinging" } else { "" },
         if settled {
             " (settled: bounded for a long time)"

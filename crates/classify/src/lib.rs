@@ -1,18 +1,27 @@
 //! Labels a vesicle trajectory from the solver's per-output-step measurements.
 //!
-//! Two labels, as in `shared/spec/physics.md` ("Classification"):
+//! Two labels, as in `shared/spec/physics.md` ("Classification"), and one fact:
 //!
-//! - **migration** — [`Migration::Inward`], [`Migration::Outward`] or
+//! - **migration** — [`Migration::Inward`], [`Migration::Outward`], [`Migration::None`] or
 //!   [`Migration::Undetermined`]: the trend of the *cycle-averaged* dispersion d (distance of
 //!   the centre from the flow's reference point, in R), never of raw d, which oscillates within
 //!   a tumble or an orbit around a vortex. In Taylor–Green, leaving the starting cell is
-//!   decisively outward and sitting at the vortex centre decisively inward.
+//!   decisively outward and sitting at the vortex centre decisively inward. `none` is a bound,
+//!   not an absence of evidence: the drift is shown to be smaller than a stated rate
+//!   ([`MigrationReport::drift_bound`]).
 //! - **dynamics** — [`Dynamics::Tumbling`], [`Dynamics::TankTreading`] or
 //!   [`Dynamics::Undetermined`]: whether the main-axis angle θ (an axis without a head, so
 //!   modulo π) winds through half-turns, or stays bounded while the membrane marker angle α
-//!   winds. Large bounded θ oscillations are tank-treading with the `swinging` flag.
+//!   winds. Large bounded θ oscillations are tank-treading with the `swinging` flag. In
+//!   Taylor–Green it is the regime *while the vesicle orbits* the vortex centre: judged on the
+//!   samples before the orbit ends ([`DynamicsReport::orbit_ended_at`]), final from then on.
+//! - **centred** — [`Verdict::centred`]: in Taylor–Green, the time the vesicle reached the
+//!   vortex centre and stayed there, co-rotating with the core. Near the centre the strain
+//!   that drives tank-treading vanishes and α stops winding; that is a fact about where the
+//!   vesicle went, not a regime, so it never makes the dynamics `undetermined`.
 //!
-//! Too little data gives `Undetermined`, never a guess. Nothing here depends on the solver: a
+//! `undetermined` means "could not decide within the samples given" (the scene's duration, or
+//! for dynamics the orbit), never a guess. Nothing here depends on the solver: a
 //! [`Sample`] is one row of `trajectory.csv` ([`read_trajectory`] loads one).
 //!
 //! # Use
@@ -74,29 +83,55 @@
 //!    drift (slope × the span the averages cover) is at least `min_drift`, the series covers
 //!    at least `min_trend_duration`, and the drift persists: a line through the later half of
 //!    the averages drifts the same way at no less than `persistence` times the whole rate (a
-//!    start transient relaxing onto a steady orbit is not migration); otherwise undetermined.
-//!    Shear has no reference point: migration is always undetermined there.
+//!    start transient relaxing onto a steady orbit is not migration);
+//! 4. otherwise **none** when the drift is bounded: |slope| + `significance` × stderr (the
+//!    report's `drift_bound`, the far end of the slope's 3σ interval) is below
+//!    `no_drift_rate`, over at least 2 `min_cycles` averages that span at least
+//!    `no_drift_duration`; otherwise undetermined (the reason gives the bound and the span).
+//!    A significant drift too small to be migration (total below `min_drift`) is `none` when
+//!    it is also below `no_drift_rate`: `none` says "slower than ε", not "exactly zero".
 //!
-//! **Dynamics.** On the samples with a defined frame (in Taylor–Green also outside the centre
+//! Shear has no reference point: migration is always undetermined there.
+//!
+//! **Dynamics.** In Taylor–Green only the orbit counts: the samples before the first one with
+//! d < `orbit_radius` after the vesicle has been at d ≥ 2 `orbit_radius` (an arrival from
+//! outside; a vesicle started nearer the centre than that orbits until it is centred, and the
+//! samples in the centre disc never count). Once the orbit has ended the label is final, so
+//! it is decided before the vesicle reaches the centre. On those samples with a defined frame
+//! (in Taylor–Green also outside the centre
 //! disc d < `center_radius`, where the frame follows a vanishing v∞(c)), θ and α are stitched
 //! across gaps keeping only their change modulo π and 2π. With H = (max θ − min θ)/π
 //! completed half-turns and the analysed span T ≥ `min_dynamics_duration`:
 //! tumbling if H ≥ 2 (the contract's "repeatedly"); tank-treading if H < 1, θ stays within a
-//! quarter turn (π/2) over the last half of T and α winds through at least one turn (2π) over
-//! that last half; otherwise undetermined. Tumbling
+//! quarter turn (π/2) over the last half of T and the membrane winds through at least one turn:
+//! α − θ (the marker relative to the main axis, constant under a rigid rotation) changes by
+//! 2π or more from `min_dynamics_duration` after the first analysed sample (the start
+//! transient) to the last; otherwise undetermined. (The one-turn window was the last half of
+//! T; on a Taylor–Green orbit that spirals in, the strain and with it the membrane's rate fall
+//! along the orbit, so the last half is its weakest part: on the Fig. 1c case α turns 0.76 in
+//! the last half of the orbit and ≈ 2 after the transient, θ within 0.12 half-turns.) Tumbling
 //! period: mean spacing of the first passages of θ through θ₀ ∓ kπ (after the first, which
 //! may hold a start transient). Tank-treading: frequency = |slope of α| / 2π over the last half;
 //! inclination = time mean of θ over the last half wrapped to (−90°, 90°]; swing amplitude =
 //! √2 × RMS of θ about that mean; swinging when above `swing_amplitude_deg`.
 //!
-//! **Settled** (the run may stop: the labels can no longer change): a decisive migration event
-//! or untrusted samples (later samples are ignored, so nothing can change); or both labels
-//! final: migration final in shear (always undetermined) or when the trend is beyond
+//! **Settled** (the run may stop: the labels and `centred` can no longer change): a decisive
+//! migration event or untrusted samples (later samples are ignored, so nothing can change); or
+//! both labels final, except that in Taylor–Green an `inward` vesicle whose orbit has ended
+//! settles only when it is centred (the decisive event), so that an early-stopped run of a
+//! vesicle that came within `orbit_radius` says when it reached the centre (measured: 10–70
+//! time units after the orbit ends; a vesicle that never gets there runs to the end of the
+//! scene). A slow inward drift still orbiting (λ = 7.2, Ca = 6.1 on the grid: −0.0022 R per time
+//! unit at d ≈ 4 R) settles on its trend. Final labels: migration final in shear (always undetermined) or when the trend is beyond
 //! `settle_significance` standard errors with a total drift ≥ 2 `min_drift` over
 //! ≥ 2 `min_cycles` averages and the later half's own slope beyond `significance` standard
-//! errors; dynamics final when θ has wound through ≥ 3 half-turns (H only grows, and H ≥ 2 is
-//! tumbling), or when tank-treading holds over T ≥ `long_duration`. The tank-treading and
-//! trend rules are the heuristic part: they assume that a state held that long persists.
+//! errors, or when `none` holds at `settle_significance` (|slope| + 5 stderr < `no_drift_rate`)
+//! over averages spanning ≥ 2 `no_drift_duration`; dynamics final when θ has wound through
+//! ≥ 3 half-turns (H only grows, and H ≥ 2 is tumbling), when tank-treading holds over
+//! T ≥ `long_duration`, or (Taylor–Green) when the orbit has ended, whatever the label then.
+//! The tank-treading, trend and `none` rules are the heuristic part: they assume that a state
+//! held that long persists; the real-run replays of the crate's `replay` example check it
+//! (early-stopped labels equal the full run's on every point measured).
 //!
 //! # Thresholds ([`Thresholds::default`], lengths in R, times in the flow's time unit)
 //!
@@ -110,8 +145,11 @@
 //! | `settle_significance` | 5 | stopping the run is irreversible, so it needs a margin on the label's 3σ |
 //! | `persistence` | 1/3 | a steady drift passes easily (its later half matches the whole), as does an accelerating one; an exponential approach passes until it has covered ~96 % of its way (window ≈ 3.2 decay times); a relaxation that has stopped fails |
 //! | `min_drift` | 0.5 | half a vesicle radius: above what an uneven orbit leaves in cycle means (the spec's λ = 1 edge case swings 0.7 R peak to peak with no resolvable drift), small against the 9 R half-cell; settling needs 1 R |
+//! | `no_drift_rate` | 1e-3 | ε: a drift below it moves the vesicle less than `min_drift` (0.5 R) in 500 time units, the paper's horizon: migration the paper's own runs could not have shown; 1/18000 of the cell side per time unit |
+//! | `no_drift_duration` | 200 | twice `min_trend_duration` (four orbits near the cell edge): the bound must cover more than the shortest window a trend is called on, or a drift that `min_trend_duration` would not yet resolve could be called `none`; settling needs 400, more than the 300 of today's sweeps, so the label is only final on a long run |
 //! | `oscillation_floor` | 0.02 | an oscillation of d this small (1/25 of `min_drift`) cannot bias averages; below it d is its own cycle average |
 //! | `center_radius` | 0.5 | a quarter of the vesicle's own half-length (≈ 1.9 R at ν = 0.6), so the vesicle covers the centre; there v∞ ≈ γ̇ d is small and its direction, the frame of θ, turns with the centroid's position about the centre (those samples are left out of the dynamics); arrival is required from d ≥ 1 R so that a vesicle slowly leaving an unstable centre is not called inward |
+//! | `orbit_radius` | 2 | the vesicle's half-length at ν = 0.6 (≈ 1.9 R): inside it the vesicle covers the vortex centre and turns with the core instead of orbiting it (α stops winding: measured on λ = 1, Ca = 6.1 from 4.5 R, |dα/dt| falls from 0.1–0.2 rad per time unit at d = 2.8–4.5 R to 0.04 at 1.9–2.8 R, 0.011 at 1.5–1.9 R and 0.003 at 1.2–1.5 R, while θ stays within 0.03 rad); the hysteresis (an arrival from 2 `orbit_radius`) keeps a vesicle started near the centre and oscillating about 2 R orbiting |
 //! | `center_dwell` | 10 | the vortex core turns at γ̇ = π rad per time unit: 10 time units are five turns spent at the centre, not a pass |
 //! | `swing_amplitude_deg` | 10 | the value: an order above the fraction of a degree that sampling noise puts on a resolved steady θ, and the amplitude is measured over whole swing cycles so a steady angle with noise reads ≪ 10° |
 //! | `max_area_error` | 0.01 | a 1 % area change moves the reduced area ν = 4πA/L² by 1 % (0.006 at ν = 0.6): past that the run no longer models the vesicle it started as; with its correction on the solver keeps the error near 1e-14 |
@@ -142,14 +180,40 @@
 //! | shear, Ca = 2, λ = 2 | N = 32, Δt = 2e-3 | tank-treading, 11.70° |
 //! | shear, Ca = 2, λ = 6 | N = 32, Δt = 2e-3 | tumbling |
 //! | Taylor–Couette, a = −40, r0 = 10 R, λ = 1 (Fig. 2) | N = 32, Δt = 5e-3 | inward, tank-treading, −19.5°; settled at t = 37.25 |
-//! | Taylor–Green, Ca = 17, λ = 10, 0.1ℓ from the centre (Fig. 1d) | N = 48, Δt = 1e-3 | inward (at the centre from t ≈ 190), dynamics undetermined (one flip of θ): the paper's outward + tumbling does not survive refinement (N = 32, 48, 64; Δt down to 2e-4) |
-//! | Taylor–Green, λ = 1, 0.12ℓ from the edge (Fig. 1c), Ca = 17 | N = 32, Δt = 1e-3: d(100) = 1.348 R; N = 64, Δt = 5e-4: d(100) = 1.340 R | inward, dynamics undetermined at both (θ bounded, but α stops winding near the centre, where the vesicle co-rotates with the vortex core) |
-//! | the same, Ca = 40.5 | N = 32: d(100) = 1.547 R; N = 64: 1.531 R | inward, undetermined at both |
+//! | Taylor–Green, Ca = 17, λ = 10, 0.1ℓ from the centre (Fig. 1d) | N = 48, Δt = 1e-3 | inward, centred at t = 189.9; dynamics undetermined (one flip of θ, 1.004 half-turns, then a locked orientation with the membrane still: α 0.04 turns over the last half): the paper's outward + tumbling does not survive refinement (N = 32, 48, 64; Δt down to 2e-4) |
+//! | Taylor–Green, λ = 1, 0.12ℓ from the edge (Fig. 1c), Ca = 17, 200 time units | N = 32, Δt = 1e-3: d(100) = 1.355 R (earlier N = 64, Δt = 5e-4: 1.340 R) | inward (−0.072 ± 0.0003 R per time unit), tank-treading on the orbit (ended t = 82.55; membrane 2.31 turns, θ within 0.12 half-turns, 18.0°), centred at t = 132.60; settled at t = 100.45 |
+//! | the same, Ca = 40.5 | N = 32: d(100) = 1.547 R (N = 64: 1.531 R) | inward, tank-treading (orbit ended t = 87.25; 2.35 turns, 18.2°), centred at t = 139.05; settled at t = 100.45 |
+//! | grid point λ = 100, Ca = 0.1304, 500 time units | balanced (N = 48) | none (drift 1.1e-4 R per time unit, bound 1.1e-4), tumbling; settled at t ≈ 410 |
 //!
-//! The Fig. 1c case, open in the spec, is settled here: the same labels at both resolutions and
-//! both readings of Ca. It never settles early (its dynamics label never becomes final), so early
-//! stop saves nothing there; on the Fig. 1d case it saves 55 %, on the Fig. 2 case 51 % of the
-//! full run.
+//! Early stop saves 50 % on the Fig. 1c case (it stops before the centre: the early-stopped
+//! run reports no centring time), 55 % on the Fig. 1d case, 51 % on the Fig. 2 case.
+//!
+//! # On the phase-diagram grid (`sweeps/tg-phase-paper.json` at 500 time units, measured)
+//!
+//! Start a quarter cell (4.5 R) from the vortex centre, balanced preset (N = 48), no early
+//! stop, relabelled and replayed with the `replay` example ("decided": the label at every
+//! later check equals the final one; "settles": where an early-stopped run ends; its labels
+//! equal the full run's on every point):
+//!
+//! | λ | Ca | migration (decided) | dynamics | centred | settles |
+//! |---|---|---|---|---|---|
+//! | 1 | 0.1304 | inward (101) | undetermined: orbit ended t = 47.3, membrane 0.58 turns | 101.7 | 101 |
+//! | 1 | 6.13 | inward (102) | undetermined: orbit ended 47.2, 0.62 turns | 99.2 | 102 |
+//! | 1 | 80 | inward (102) | undetermined: orbit ended 55.3, 0.65 turns | 111.5 | 102 |
+//! | 1.931 | 6.13 | inward (101) | undetermined: orbit ended 73.8, 0.83 turns | 141.0 | 101 |
+//! | 3.728 | 0.1304 | none (223; bound 5e-5) | tumbling (period 26.9) | – | 413 |
+//! | 13.89 | 0.1304 | none (207; bound 8e-5) | tumbling (12.6) | – | 409 |
+//! | 13.89 | 6.13 | outward (152; 0.0041 ± 0.00003 R per time unit) | tumbling (9.8) | – | 286 |
+//! | 100 | 0.1304 | none (208; bound 1.1e-4) | tumbling (11.2) | – | 410 |
+//! | 100 | 6.13 | none (214; bound 2.6e-4) | tumbling (11.3) | – | 414 |
+//!
+//! Tumbling is decided within 24–55 time units everywhere. The solver did not finish λ = 3.728,
+//! Ca = 6.13 (its step fell to 2e-7 at t = 51), nor λ ≥ 3.728 at Ca = 80 (tolerance not
+//! reachable at N = 48, at t = 3–40): no labels there. From a quarter cell, λ ≤ 1.93 vesicles
+//! orbit only 47–74 time units before they cover the centre, and the membrane turns 0.58–0.83
+//! times on that orbit, short of the one-turn standard: their dynamics stays `undetermined`
+//! ("not decided on the orbit"); started near the cell edge (Fig. 1c) the same vesicle orbits
+//! 83 time units with 2.3 turns and is tank-treading.
 
 mod classifier;
 mod dynamics;

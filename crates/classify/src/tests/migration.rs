@@ -4,7 +4,8 @@ use super::*;
 use crate::*;
 use std::f64::consts::PI;
 
-/// A drift of `rate` R per time unit from `d0` under the oscillation of period 12.5 (4 per
+/// A drift of `rate` R per time unit from `d0` (inward cases start at 7 R so that d stays above
+/// `orbit_radius`: the vesicle still orbits at the end) under the oscillation of period 12.5 (4 per
 /// orbit), with ±0.1 R noise; `modulated` adds a once-per-orbit component of 0.15 R.
 fn drifting(d0: f64, rate: f64, modulated: bool, seed: u64) -> Vec<Sample> {
     let m = if modulated { 0.15 } else { 0.0 };
@@ -52,13 +53,13 @@ fn check_drift(name: &str, s: &[Sample], rate: f64, label: Migration) {
 fn slow_inward_drift_under_large_oscillation() {
     check_drift(
         "inward",
-        &drifting(6.0, -0.01, false, 11),
+        &drifting(7.0, -0.01, false, 11),
         -0.01,
         Migration::Inward,
     );
     check_drift(
         "inward, orbit-modulated",
-        &drifting(6.0, -0.01, true, 12),
+        &drifting(7.0, -0.01, true, 12),
         -0.01,
         Migration::Inward,
     );
@@ -143,7 +144,10 @@ fn no_drift_with_large_oscillation() {
         // 150 time units: cycle averages span less than `no_drift_duration`: undetermined.
         let short = tg_series(150.0, 0.1, &d, 0.1, 19);
         let v = classify(&ctx, &short);
-        eprintln!("no drift ({name}, 150): {} {}", v.migration, v.migration_report.reason);
+        eprintln!(
+            "no drift ({name}, 150): {} {}",
+            v.migration, v.migration_report.reason
+        );
         assert_eq!(v.migration, Migration::Undetermined);
         assert!(!v.settled);
         // 300: `none`, with its bound, not yet settled (that needs twice the span).
@@ -181,7 +185,10 @@ fn no_drift_with_large_oscillation() {
         );
         assert_eq!(full.migration, Migration::None);
         let stop = stop.expect("settles");
-        assert!((2.0 * th.no_drift_duration..500.0).contains(&stop), "stop {stop}");
+        assert!(
+            (2.0 * th.no_drift_duration..500.0).contains(&stop),
+            "stop {stop}"
+        );
     }
 }
 
@@ -194,7 +201,10 @@ fn slow_drift_is_neither_migration_nor_none() {
     let s = tg_series(220.0, 0.1, d, 0.1, 41);
     let v = classify(&ctx, &s);
     let m = &v.migration_report;
-    eprintln!("slow drift: {} bound {:?}; {}", v.migration, m.drift_bound, m.reason);
+    eprintln!(
+        "slow drift: {} bound {:?}; {}",
+        v.migration, m.drift_bound, m.reason
+    );
     assert_eq!(v.migration, Migration::Undetermined);
     assert!(m.total_drift.unwrap().abs() < ctx.thresholds.min_drift);
     assert!(m.drift_bound.unwrap() > ctx.thresholds.no_drift_rate);
@@ -351,4 +361,34 @@ fn tumbling_and_outward_together() {
     let (stop, _, _) = early_stop(&ctx, &s);
     eprintln!("tumbling + outward: settled at t = {stop:?}");
     assert!(stop.is_some());
+}
+
+#[test]
+fn an_inward_vesicle_past_its_orbit_settles_only_when_centred() {
+    // A spiral from 8 R at 0.065 R per time unit: the orbit ends (d < 2 R) near t = 90, before
+    // tank-treading could settle on `long_duration`; the trend is settled once its averages
+    // cover `min_trend_duration` (t ≈ 100), and the centre disc is entered near t = 115. Both labels are final from t ≈ 100, but the run must go on to the
+    // centring so that it is reported.
+    let ctx = tg();
+    let d = |t: f64| {
+        let r = 8.0 - 0.065 * t;
+        r.max(0.2) + 0.3 * (2.0 * PI * t / 6.0).sin() * r.clamp(0.0, 1.0)
+    };
+    let s = tg_series(250.0, 0.1, d, 0.01, 47);
+    let upto: Vec<Sample> = s.iter().copied().filter(|x| x.t <= 106.0).collect();
+    let v = classify(&ctx, &upto);
+    eprintln!("spiral, t ≤ 106: {}", v.reason);
+    assert_eq!(
+        (v.migration, v.dynamics, v.centred),
+        (Migration::Inward, Dynamics::TankTreading, None)
+    );
+    assert!(v.dynamics_report.orbit_ended_at.is_some());
+    assert!(!v.settled, "{}", v.reason);
+    assert!(v.reason.contains("not yet centred"), "{}", v.reason);
+    let (stop, early, full) = early_stop(&ctx, &s);
+    let centred = full.centred.expect("centred");
+    eprintln!("spiral: centred at {centred:.2}, settled at {stop:?}");
+    assert!((centred - 115.0).abs() < 4.0, "centred at {centred}");
+    assert_eq!(early.centred, Some(centred));
+    assert!((stop.unwrap() - centred - ctx.thresholds.center_dwell).abs() < 0.2);
 }
