@@ -17,9 +17,10 @@
 //! the cost. `shear_lambda6_tumbles` also checks that equivalence against a genuine
 //! early-stopped run.
 //!
-//! Runtime: ≈ 100 s in release on the project's 2-core machine (tests on 2 threads), dominated
-//! by the N = 48 Taylor–Green λ = 10 case (450 time units, ≈ 92 s); each test prints its
-//! numbers (`-- --nocapture`).
+//! Runtime: ≈ 200 s in release on the project's 2-core machine (tests on 2 threads, one core
+//! busy with another simulation: 199.6 s measured), dominated by the N = 48 Taylor–Green
+//! λ = 10 case (450 time units, 92–133 s) and the grid point λ = 100 (500 time units, 58–77 s);
+//! each test prints its numbers (`-- --nocapture`).
 
 use std::time::Instant;
 use vesphase_classify::{Dynamics, Migration, Sample as ClassSample, Verdict};
@@ -501,7 +502,7 @@ fn taylor_green_fig1d_lambda10_near_centre() {
 ///   0.65 turns over the orbit's last half, which is why the earlier last-half rule called it
 ///   `undetermined`), and stops once the vesicle co-rotates with the core: `centred`.
 /// - Both labels are final at t = 100.45, but the early-stopped run goes on until the vesicle
-///   is centred (settled at t = CENTRE17 / CENTRE40), with the same labels and centring time.
+///   is centred (settled at t = 142.95 / 149.45, saving 28.5 % / 25.3 % of the 200), with the same labels and centring time.
 #[test]
 fn taylor_green_fig1c_lambda1_near_edge() {
     let mut cases = Vec::new();

@@ -58,8 +58,9 @@
 //! [`Classifier::verdict`] and [`classify`] return a [`Verdict`]: both labels, `settled`, a
 //! one-line `reason`, and a [`MigrationReport`] and [`DynamicsReport`] with the numbers
 //! (drift rate ± standard error, start and end dispersion, tumbling period, tank-treading
-//! frequency, inclination, swing amplitude). Everything serializes with serde; labels as
-//! `"inward"`, `"outward"`, `"undetermined"`, `"tumbling"`, `"tank_treading"`.
+//! frequency, inclination, swing amplitude, membrane turns, end of the orbit, drift bound), and
+//! `centred`. Everything serializes with serde; labels as `"inward"`, `"outward"`, `"none"`,
+//! `"undetermined"`, `"tumbling"`, `"tank_treading"`, and `Display` gives the same names.
 //!
 //! # Rules
 //!
@@ -109,7 +110,7 @@
 //! transient) to the last; otherwise undetermined. (The one-turn window was the last half of
 //! T; on a Taylor–Green orbit that spirals in, the strain and with it the membrane's rate fall
 //! along the orbit, so the last half is its weakest part: on the Fig. 1c case α turns 0.76 in
-//! the last half of the orbit and ≈ 2 after the transient, θ within 0.12 half-turns.) Tumbling
+//! the last half of the orbit and 2.31 after the transient, θ within 0.12 half-turns.) Tumbling
 //! period: mean spacing of the first passages of θ through θ₀ ∓ kπ (after the first, which
 //! may hold a start transient). Tank-treading: frequency = |slope of α| / 2π over the last half;
 //! inclination = time mean of θ over the last half wrapped to (−90°, 90°]; swing amplitude =
@@ -119,10 +120,12 @@
 //! migration event or untrusted samples (later samples are ignored, so nothing can change); or
 //! both labels final, except that in Taylor–Green an `inward` vesicle whose orbit has ended
 //! settles only when it is centred (the decisive event), so that an early-stopped run of a
-//! vesicle that came within `orbit_radius` says when it reached the centre (measured: 10–70
+//! vesicle that came within `orbit_radius` says when it reached the centre (measured: 50–70
 //! time units after the orbit ends; a vesicle that never gets there runs to the end of the
 //! scene). A slow inward drift still orbiting (λ = 7.2, Ca = 6.1 on the grid: −0.0022 R per time
-//! unit at d ≈ 4 R) settles on its trend. Final labels: migration final in shear (always undetermined) or when the trend is beyond
+//! unit at d ≈ 4 R) settles on its trend, and so does a tank-treader whose trend and
+//! `long_duration` both hold before its orbit ends: those early-stopped runs end before any
+//! centring. Final labels: migration final in shear (always undetermined) or when the trend is beyond
 //! `settle_significance` standard errors with a total drift ≥ 2 `min_drift` over
 //! ≥ 2 `min_cycles` averages and the later half's own slope beyond `significance` standard
 //! errors, or when `none` holds at `settle_significance` (|slope| + 5 stderr < `no_drift_rate`)
@@ -168,6 +171,8 @@
 //! last half, 15, free of the transient, while α must still wind a full turn in it). The other
 //! guards are unchanged: a 5σ slope over 8 block means, a total drift of 1 R, a later half
 //! drifting the same way (which an exponential relaxation onto a steady radius fails).
+//! `none` keeps its Taylor–Green span (200, settling over 400): no Taylor–Couette case has
+//! been measured that runs that long without reaching the core.
 //! Measured on the paper's Fig. 2 case (λ = 1, a = −40, start at 10 R; `tests/labels.rs`):
 //! d falls smoothly from 10 R, inward and tank-treading, both settled by t ≈ 40, long before
 //! the vesicle reaches the singular core of a/r at t ≈ 76.6.
@@ -181,12 +186,12 @@
 //! | shear, Ca = 2, λ = 6 | N = 32, Δt = 2e-3 | tumbling |
 //! | Taylor–Couette, a = −40, r0 = 10 R, λ = 1 (Fig. 2) | N = 32, Δt = 5e-3 | inward, tank-treading, −19.5°; settled at t = 37.25 |
 //! | Taylor–Green, Ca = 17, λ = 10, 0.1ℓ from the centre (Fig. 1d) | N = 48, Δt = 1e-3 | inward, centred at t = 189.9; dynamics undetermined (one flip of θ, 1.004 half-turns, then a locked orientation with the membrane still: α 0.04 turns over the last half): the paper's outward + tumbling does not survive refinement (N = 32, 48, 64; Δt down to 2e-4) |
-//! | Taylor–Green, λ = 1, 0.12ℓ from the edge (Fig. 1c), Ca = 17, 200 time units | N = 32, Δt = 1e-3: d(100) = 1.355 R (earlier N = 64, Δt = 5e-4: 1.340 R) | inward (−0.072 ± 0.0003 R per time unit), tank-treading on the orbit (ended t = 82.55; membrane 2.31 turns, θ within 0.12 half-turns, 18.0°), centred at t = 132.60; settled at t = 100.45 |
-//! | the same, Ca = 40.5 | N = 32: d(100) = 1.547 R (N = 64: 1.531 R) | inward, tank-treading (orbit ended t = 87.25; 2.35 turns, 18.2°), centred at t = 139.05; settled at t = 100.45 |
+//! | Taylor–Green, λ = 1, 0.12ℓ from the edge (Fig. 1c), Ca = 17, 200 time units | N = 32, Δt = 1e-3: d(100) = 1.355 R (earlier N = 64, Δt = 5e-4: 1.340 R) | inward (−0.072 ± 0.0003 R per time unit), tank-treading on the orbit (ended t = 82.55; membrane 2.31 turns, θ within 0.12 half-turns, 18.0°), centred at t = 132.60; both labels final at t = 100.45, settled at the centring, t = 142.95 |
+//! | the same, Ca = 40.5 | N = 32: d(100) = 1.547 R (N = 64: 1.531 R) | inward, tank-treading (orbit ended t = 87.25; 2.35 turns, 18.2°), centred at t = 139.05; settled at t = 149.45 |
 //! | grid point λ = 100, Ca = 0.1304, 500 time units | balanced (N = 48) | none (drift 1.1e-4 R per time unit, bound 1.1e-4), tumbling; settled at t ≈ 410 |
 //!
-//! Early stop saves 50 % on the Fig. 1c case (it stops before the centre: the early-stopped
-//! run reports no centring time), 55 % on the Fig. 1d case, 51 % on the Fig. 2 case.
+//! Early stop saves 28.5 % / 25.3 % of the Fig. 1c case's 200 time units (it waits for the
+//! centring), 55 % on the Fig. 1d case, 51 % on the Fig. 2 case.
 //!
 //! # On the phase-diagram grid (`sweeps/tg-phase-paper.json` at 500 time units, measured)
 //!
@@ -195,19 +200,23 @@
 //! later check equals the final one; "settles": where an early-stopped run ends; its labels
 //! equal the full run's on every point):
 //!
-//! | λ | Ca | migration (decided) | dynamics | centred | settles |
+//! | λ | Ca | migration (decided at t) | dynamics | centred at t | settles at t |
 //! |---|---|---|---|---|---|
-//! | 1 | 0.1304 | inward (101) | undetermined: orbit ended t = 47.3, membrane 0.58 turns | 101.7 | 101 |
-//! | 1 | 6.13 | inward (102) | undetermined: orbit ended 47.2, 0.62 turns | 99.2 | 102 |
-//! | 1 | 80 | inward (102) | undetermined: orbit ended 55.3, 0.65 turns | 111.5 | 102 |
-//! | 1.931 | 6.13 | inward (101) | undetermined: orbit ended 73.8, 0.83 turns | 141.0 | 101 |
-//! | 3.728 | 0.1304 | none (223; bound 5e-5) | tumbling (period 26.9) | – | 413 |
+//! | 1 | 0.1304 | inward (101) | undetermined: orbit ended 47.3, membrane 0.58 turns | 101.7 | 113 |
+//! | 1 | 6.13 | inward (102) | undetermined: orbit ended 47.2, 0.62 turns | 99.2 | 110 |
+//! | 1 | 80 | inward (102) | undetermined: orbit ended 55.3, 0.65 turns | 111.5 | 122 |
+//! | 1.931 | 0.1304 | inward (101) | undetermined: orbit ended 70.2, 0.73 turns | 139.8 | 151 |
+//! | 1.931 | 6.13 | inward (101) | undetermined: orbit ended 73.8, 0.83 turns | 141.0 | 151 |
+//! | 3.728 | 0.1304 | none (223; bound 5e-5) | tumbling (26.9 per half-turn; decided 55) | – | 413 |
+//! | 7.197 | 6.13 | inward (278; −0.0022 ± 0.00004) | tumbling (20.1) | – | 482 |
 //! | 13.89 | 0.1304 | none (207; bound 8e-5) | tumbling (12.6) | – | 409 |
-//! | 13.89 | 6.13 | outward (152; 0.0041 ± 0.00003 R per time unit) | tumbling (9.8) | – | 286 |
+//! | 13.89 | 6.13 | outward (152; +0.0041 ± 0.00003) | tumbling (9.8) | – | 286 |
+//! | 26.83 | 6.13 | outward (264; +0.0018 ± 0.00004, total 0.88 R) | tumbling (10.4) | – | never (total < 1 R) |
 //! | 100 | 0.1304 | none (208; bound 1.1e-4) | tumbling (11.2) | – | 410 |
 //! | 100 | 6.13 | none (214; bound 2.6e-4) | tumbling (11.3) | – | 414 |
 //!
-//! Tumbling is decided within 24–55 time units everywhere. The solver did not finish λ = 3.728,
+//! Tumbling is decided within 24–55 time units everywhere. Truncated to 300 time units every
+//! point has the labels of its 500-unit run. The solver did not finish λ = 3.728,
 //! Ca = 6.13 (its step fell to 2e-7 at t = 51), nor λ ≥ 3.728 at Ca = 80 (tolerance not
 //! reachable at N = 48, at t = 3–40): no labels there. From a quarter cell, λ ≤ 1.93 vesicles
 //! orbit only 47–74 time units before they cover the centre, and the membrane turns 0.58–0.83
