@@ -242,7 +242,7 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
         );
         return undetermined(report);
     }
-    if membrane < 1.0 || tl.len() < 3 {
+    if membrane < th.min_membrane_turns || tl.len() < 3 {
         report.reason = format!(
             "θ bounded ({half_turns:.2} half-turns) but the membrane (α − θ) wound only {membrane:.2} turns \
              after the start transient ({alpha_turns:.2} turns of α over the last half)"

@@ -104,10 +104,10 @@
 //! across gaps keeping only their change modulo π and 2π. With H = (max θ − min θ)/π
 //! completed half-turns and the analysed span T ≥ `min_dynamics_duration`:
 //! tumbling if H ≥ 2 (the contract's "repeatedly"); tank-treading if H < 1, θ stays within a
-//! quarter turn (π/2) over the last half of T and the membrane winds through at least one turn:
-//! α − θ (the marker relative to the main axis, constant under a rigid rotation) changes by
-//! 2π or more from `min_dynamics_duration` after the first analysed sample (the start
-//! transient) to the last; otherwise undetermined. (The one-turn window was the last half of
+//! quarter turn (π/2) over the last half of T and the membrane winds: α − θ (the marker
+//! relative to the main axis, constant under a rigid rotation) changes by at least
+//! `min_membrane_turns` turns from `min_dynamics_duration` after the first analysed sample (the
+//! start transient) to the last; otherwise undetermined. (The one-turn window was the last half of
 //! T; on a Taylor–Green orbit that spirals in, the strain and with it the membrane's rate fall
 //! along the orbit, so the last half is its weakest part: on the Fig. 1c case α turns 0.76 in
 //! the last half of the orbit and 2.31 after the transient, θ within 0.12 half-turns.) Tumbling
@@ -153,6 +153,7 @@
 //! | `oscillation_floor` | 0.02 | an oscillation of d this small (1/25 of `min_drift`) cannot bias averages; below it d is its own cycle average |
 //! | `center_radius` | 0.5 | a quarter of the vesicle's own half-length (≈ 1.9 R at ν = 0.6), so the vesicle covers the centre; there v∞ ≈ γ̇ d is small and its direction, the frame of θ, turns with the centroid's position about the centre (those samples are left out of the dynamics); arrival is required from d ≥ 1 R so that a vesicle slowly leaving an unstable centre is not called inward |
 //! | `orbit_radius` | 2 | the vesicle's half-length at ν = 0.6 (≈ 1.9 R): inside it the vesicle covers the vortex centre and turns with the core instead of orbiting it (α stops winding: measured on λ = 1, Ca = 6.1 from 4.5 R, |dα/dt| falls from 0.1–0.2 rad per time unit at d = 2.8–4.5 R to 0.04 at 1.9–2.8 R, 0.011 at 1.5–1.9 R and 0.003 at 1.2–1.5 R, while θ stays within 0.03 rad); the hysteresis (an arrival from 2 `orbit_radius`) keeps a vesicle started near the centre and oscillating about 2 R orbiting |
+//! | `min_membrane_turns` | 0.5 | α − θ stays constant under a rigid rotation, so a tumbling or rigidly turning body keeps it within noise (the Fig. 1d vesicle, locked after its flip: 0.04 turns); half a turn has carried every material point half way round the membrane relative to the axis, membrane motion no noise makes. A full turn was the standard when only the last half of T was looked at; on a Taylor–Green orbit that spirals in from a quarter cell (λ ≤ 1.93), the orbit lasts 47–74 time units and the membrane turns 0.58–0.83 times on it, with θ bounded |
 //! | `center_dwell` | 10 | the vortex core turns at γ̇ = π rad per time unit: 10 time units are five turns spent at the centre, not a pass |
 //! | `swing_amplitude_deg` | 10 | the value: an order above the fraction of a degree that sampling noise puts on a resolved steady θ, and the amplitude is measured over whole swing cycles so a steady angle with noise reads ≪ 10° |
 //! | `max_area_error` | 0.01 | a 1 % area change moves the reduced area ν = 4πA/L² by 1 % (0.006 at ν = 0.6): past that the run no longer models the vesicle it started as; with its correction on the solver keeps the error near 1e-14 |
@@ -202,11 +203,11 @@
 //!
 //! | λ | Ca | migration (decided at t) | dynamics | centred at t | settles at t |
 //! |---|---|---|---|---|---|
-//! | 1 | 0.1304 | inward (101) | undetermined: orbit ended 47.3, membrane 0.58 turns | 101.7 | 113 |
-//! | 1 | 6.13 | inward (102) | undetermined: orbit ended 47.2, 0.62 turns | 99.2 | 110 |
-//! | 1 | 80 | inward (102) | undetermined: orbit ended 55.3, 0.65 turns | 111.5 | 122 |
-//! | 1.931 | 0.1304 | inward (101) | undetermined: orbit ended 70.2, 0.73 turns | 139.8 | 151 |
-//! | 1.931 | 6.13 | inward (101) | undetermined: orbit ended 73.8, 0.83 turns | 141.0 | 151 |
+//! | 1 | 0.1304 | inward (101) | tank-treading (20.2°): orbit ended 47.3, membrane 0.58 turns | 101.7 | 113 |
+//! | 1 | 6.13 | inward (102) | tank-treading (19.0°): orbit ended 47.2, 0.62 turns | 99.2 | 110 |
+//! | 1 | 80 | inward (102) | tank-treading (18.7°): orbit ended 55.3, 0.65 turns | 111.5 | 122 |
+//! | 1.931 | 0.1304 | inward (101) | tank-treading (13.3°): orbit ended 70.2, 0.73 turns | 139.8 | 151 |
+//! | 1.931 | 6.13 | inward (101) | tank-treading (12.0°): orbit ended 73.8, 0.83 turns | 141.0 | 151 |
 //! | 3.728 | 0.1304 | none (223; bound 5e-5) | tumbling (26.9 per half-turn; decided 55) | – | 413 |
 //! | 7.197 | 6.13 | inward (278; −0.0022 ± 0.00004) | tumbling (20.1) | – | 482 |
 //! | 13.89 | 0.1304 | none (207; bound 8e-5) | tumbling (12.6) | – | 409 |
@@ -220,9 +221,9 @@
 //! Ca = 6.13 (its step fell to 2e-7 at t = 51), nor λ ≥ 3.728 at Ca = 80 (tolerance not
 //! reachable at N = 48, at t = 3–40): no labels there. From a quarter cell, λ ≤ 1.93 vesicles
 //! orbit only 47–74 time units before they cover the centre, and the membrane turns 0.58–0.83
-//! times on that orbit, short of the one-turn standard: their dynamics stays `undetermined`
-//! ("not decided on the orbit"); started near the cell edge (Fig. 1c) the same vesicle orbits
-//! 83 time units with 2.3 turns and is tank-treading.
+//! times on that orbit with θ bounded: tank-treading by the half-turn standard
+//! (`min_membrane_turns`; under the earlier one-turn standard they were `undetermined`); started
+//! near the cell edge (Fig. 1c) the same vesicle orbits 83 time units with 2.3 turns.
 
 mod classifier;
 mod dynamics;

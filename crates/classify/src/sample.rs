@@ -83,6 +83,9 @@ pub struct Thresholds {
     /// Taylor–Green: time (time units) d must stay below `center_radius` to count as sitting
     /// at the centre.
     pub center_dwell: f64,
+    /// Turns the membrane must wind relative to the main axis (α − θ) after the start
+    /// transient, with θ bounded, for tank-treading.
+    pub min_membrane_turns: f64,
     /// θ oscillation amplitude (degrees) above which tank-treading is flagged as swinging.
     pub swing_amplitude_deg: f64,
     /// Samples from the first one with a larger relative area error on are not trusted.
@@ -106,6 +109,7 @@ impl Default for Thresholds {
             center_radius: 0.5,
             orbit_radius: 2.0,
             center_dwell: 10.0,
+            min_membrane_turns: 0.5,
             swing_amplitude_deg: 10.0,
             max_area_error: 0.01,
         }

@@ -122,3 +122,39 @@ fn swinging_is_tank_treading_with_flag() {
     assert!(stop.is_some());
     assert!(early.dynamics_report.swinging);
 }
+
+#[test]
+fn half_a_membrane_turn_with_theta_bounded_is_tank_treading() {
+    // θ steady at 0.3 rad; the membrane turns `turns` times over 60 time units, after the
+    // 10-unit start transient (α − θ is what counts: a rigid rotation keeps it constant).
+    let case = |turns: f64| {
+        let rate = turns * 2.0 * PI / 50.0;
+        let s = shear_series(60.0, 0.1, |_| 0.3, |t| -rate * t);
+        classify(&shear(), &s)
+    };
+    let tt = case(0.6);
+    assert_eq!(
+        tt.dynamics,
+        Dynamics::TankTreading,
+        "{}",
+        tt.dynamics_report.reason
+    );
+    assert!((tt.dynamics_report.membrane_turns - 0.6).abs() < 0.01);
+    let slow = case(0.3);
+    assert_eq!(
+        slow.dynamics,
+        Dynamics::Undetermined,
+        "{}",
+        slow.dynamics_report.reason
+    );
+    assert!((slow.dynamics_report.membrane_turns - 0.3).abs() < 0.01);
+    // A rigid rotation (θ and α turning together) has no membrane motion: never tank-treading.
+    let rigid = shear_series(60.0, 0.1, |t| 0.3 + 0.001 * t, |t| 0.3 + 0.001 * t);
+    let v = classify(&shear(), &rigid);
+    assert_ne!(
+        v.dynamics,
+        Dynamics::TankTreading,
+        "{}",
+        v.dynamics_report.reason
+    );
+}

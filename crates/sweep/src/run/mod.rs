@@ -203,6 +203,8 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
         tank_treading_frequency: verdict.dynamics_report.tank_treading_frequency,
         drift_rate: verdict.migration_report.drift_rate,
         drift_rate_stderr: verdict.migration_report.drift_rate_stderr,
+        drift_bound: verdict.migration_report.drift_bound,
+        centred_time: verdict.centred,
         stopped_early,
         outputs: Some(writer.digests()),
         resumed_from,

@@ -49,10 +49,16 @@ pub struct PointSummary {
     pub double_layer: bool,
     /// Which tension `mean_tension` in trajectory.csv holds.
     pub tension_convention: String,
-    /// `inward`, `outward` or `undetermined`.
+    /// `inward`, `outward`, `none` (no net migration, bounded by `drift_bound`) or
+    /// `undetermined`.
     pub migration: String,
-    /// `tumbling`, `tank_treading` or `undetermined`.
+    /// `tumbling`, `tank_treading` or `undetermined`; in Taylor–Green the regime while the
+    /// vesicle orbits, before it reaches the centre.
     pub dynamics: String,
+    /// Time at which the vesicle reached the vortex centre and stayed (Taylor–Green); none
+    /// when it did not.
+    #[serde(default)]
+    pub centred_time: Option<f64>,
     /// Mean inclination θ (degrees) over the settled part, tank-treading only.
     pub mean_inclination_deg: Option<f64>,
     /// Time per half-turn of θ (flow time units), tumbling only.
@@ -63,6 +69,10 @@ pub struct PointSummary {
     pub drift_rate: Option<f64>,
     /// Standard error of `drift_rate`.
     pub drift_rate_stderr: Option<f64>,
+    /// Upper bound on the drift, |drift_rate| + 3 standard errors (R per time unit): what
+    /// `none` is judged by.
+    #[serde(default)]
+    pub drift_bound: Option<f64>,
     /// Whether the classifier stopped the run before its duration.
     pub stopped_early: bool,
     /// Length and checksum of `trajectory.csv` and `shapes.csv` as the run left them: a
