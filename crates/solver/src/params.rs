@@ -27,6 +27,12 @@ pub struct Numerics {
     /// never redistributing let a λ = 10 run at N = 32 bunch its nodes to a ratio of 7 and blow
     /// up. With 2 and 200 steps both run.
     pub redistribute_ratio: f64,
+    /// The node density redistribution moves to, and against which the spacing ratio is
+    /// measured ([`crate::redistribute::Density`]).
+    pub redistribute_density: crate::redistribute::Density,
+    /// Low-pass filter every resampled field after a redistribution
+    /// ([`crate::redistribute::low_pass`]).
+    pub redistribute_filter: bool,
     /// Fewest steps between two redistributions.
     pub redistribute_interval: u64,
     /// Steps between samples sent to observers.
@@ -55,6 +61,8 @@ impl Numerics {
             area_length_correction: scene.resolution.area_length_correction,
             redistribute: scene.resolution.redistribute,
             redistribute_ratio: 2.0,
+            redistribute_density: scene.resolution.redistribute_density,
+            redistribute_filter: scene.resolution.redistribute_filter,
             redistribute_interval: 200,
             output_every: scene.output.every,
             max_area_error: 0.05,

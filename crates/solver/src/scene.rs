@@ -15,6 +15,7 @@
 //! `duration` and `dt` are in the flow's time unit ([`crate::flows::Flow::time_unit`]).
 
 use crate::flows::FlowSpec;
+use crate::redistribute::Density;
 use crate::shape::semi_major_axis;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -95,6 +96,20 @@ pub struct Resolution {
     /// ([`crate::redistribute`]); the material marker is tracked through it. On by default:
     /// without it tank-treading bunches the nodes and coarse runs blow up.
     pub redistribute: bool,
+    /// The node density redistribution moves to ([`crate::redistribute::Density`]):
+    /// `curvature` (default; nodes denser where the membrane is curved, as on the start
+    /// ellipse) or `arclength` (equal spacing, the behaviour before issue #12).
+    #[serde(default)]
+    pub redistribute_density: Density,
+    /// After a redistribution, remove the Fourier modes above N/3 of the resampled nodes
+    /// ([`crate::redistribute::low_pass`]); on by default (`false`: the behaviour before
+    /// issue #12).
+    #[serde(default = "yes")]
+    pub redistribute_filter: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
@@ -129,6 +144,8 @@ impl Preset {
             order: 2,
             area_length_correction: true,
             redistribute: true,
+            redistribute_density: Density::default(),
+            redistribute_filter: true,
         }
     }
 
@@ -157,6 +174,8 @@ struct ResolutionFile {
     order: Option<u8>,
     area_length_correction: Option<bool>,
     redistribute: Option<bool>,
+    redistribute_density: Option<Density>,
+    redistribute_filter: Option<bool>,
 }
 
 impl TryFrom<ResolutionFile> for Resolution {
@@ -184,6 +203,8 @@ impl TryFrom<ResolutionFile> for Resolution {
                     order: 1,
                     area_length_correction: false,
                     redistribute: true,
+                    redistribute_density: Density::default(),
+                    redistribute_filter: true,
                 }
             }
         };
@@ -204,6 +225,12 @@ impl TryFrom<ResolutionFile> for Resolution {
         }
         if let Some(c) = f.redistribute {
             r.redistribute = c;
+        }
+        if let Some(d) = f.redistribute_density {
+            r.redistribute_density = d;
+        }
+        if let Some(b) = f.redistribute_filter {
+            r.redistribute_filter = b;
         }
         Ok(r)
     }

@@ -366,13 +366,6 @@ impl Simulation {
         }
 
         let (mut nx, mut ny) = (sol.position[..n].to_vec(), sol.position[n..].to_vec());
-        if self.numerics.area_length_correction {
-            let (a0, l0) = (self.state.area0, self.state.length0);
-            match correction::restore_area_and_length(&nx, &ny, self.stepper.spectral(), a0, l0) {
-                Some((cx, cy, _)) => (nx, ny) = (cx, cy),
-                None => self.state.corrections_refused += 1,
-            }
-        }
         let (mut old_x, mut old_y, mut tension) = (
             std::mem::take(&mut self.state.x),
             std::mem::take(&mut self.state.y),
@@ -380,9 +373,11 @@ impl Simulation {
         );
         let due =
             self.state.step >= self.state.last_redistribution + self.numerics.redistribute_interval;
+        let density = self.numerics.redistribute_density;
         if self.numerics.redistribute
             && due
-            && spacing_ratio(&nx, &ny) > self.numerics.redistribute_ratio
+            && density.spacing_ratio(&Geometry::new(&nx, &ny, self.stepper.spectral()))
+                > self.numerics.redistribute_ratio
         {
             // The new nodes define the new parameter; the previous step (for SBDF2) and the
             // tension are carried to it so every nodal history stays consistent.
@@ -391,12 +386,24 @@ impl Simulation {
                 &ny,
                 &[&old_x, &old_y, &tension],
                 self.stepper.spectral(),
+                density,
+                self.numerics.redistribute_filter,
             );
             (nx, ny) = (r.x, r.y);
             let mut f = r.fields.into_iter();
             (old_x, old_y, tension) = (f.next().unwrap(), f.next().unwrap(), f.next().unwrap());
             self.state.redistributions += 1;
             self.state.last_redistribution = self.state.step;
+        }
+        // The correction after the redistribution, so the state carried to the next step holds
+        // A0 and L0 even on a redistribution step (a resampling changes the length by up to
+        // ~1e-6 at N = 48, ν = 0.6).
+        if self.numerics.area_length_correction {
+            let (a0, l0) = (self.state.area0, self.state.length0);
+            match correction::restore_area_and_length(&nx, &ny, self.stepper.spectral(), a0, l0) {
+                Some((cx, cy, _)) => (nx, ny) = (cx, cy),
+                None => self.state.corrections_refused += 1,
+            }
         }
         self.state.x = nx;
         self.state.y = ny;
@@ -535,15 +542,3 @@ const MAX_STEPS_AT_MIN_DT: u64 = 1000;
 /// An adaptive run that has taken this many times the steps its largest step needs for the
 /// whole duration fails as stalled (the tolerance is out of reach at its N).
 const STALL_FACTOR: u64 = 20;
-
-/// Largest over smallest distance between neighbouring nodes.
-fn spacing_ratio(x: &[f64], y: &[f64]) -> f64 {
-    let n = x.len();
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
-    for j in 0..n {
-        let d = (x[(j + 1) % n] - x[j]).hypot(y[(j + 1) % n] - y[j]);
-        lo = lo.min(d);
-        hi = hi.max(d);
-    }
-    hi / lo
-}

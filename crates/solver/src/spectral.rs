@@ -61,6 +61,15 @@ impl Spectral {
         buf
     }
 
+    /// Nodal values from Fourier coefficients in FFT order (the inverse of
+    /// [`Spectral::coefficients`]), real part. Cost O(N log N).
+    pub fn synthesize(&self, c: &[Complex64]) -> Vec<f64> {
+        assert_eq!(c.len(), self.n);
+        let mut buf = c.to_vec();
+        self.inverse.process(&mut buf);
+        buf.iter().map(|v| v.re).collect()
+    }
+
     /// The p-th derivative ∂_α^p f (p ≥ 1), spectrally, Nyquist mode dropped. Cost O(N log N).
     pub fn derivative(&self, f: &[f64], p: u32) -> Vec<f64> {
         assert_eq!(f.len(), self.n);

@@ -39,6 +39,8 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
                         order: 2,
                         area_length_correction: aids,
                         redistribute: aids,
+                        redistribute_density: Default::default(),
+                        redistribute_filter: true,
                     },
                 });
             }
