@@ -50,12 +50,10 @@ fn run(scene: &Scene) -> (Status, f64, f64, u64, u64) {
     )
 }
 
-/// Every corner at `balanced` — except Taylor–Green Ca = 80, λ = 100, ν = 0.6, which fails at
-/// N = 48 (at t ≈ 1.73 the adaptive step is driven to its smallest size and stopped as stalled;
-/// an earlier version of the control let the area error reach 6 % at t ≈ 1.75, and a fixed
-/// Δt = 1e-3 fails too: the redistribution of a strongly deformed, barely resolved membrane
-/// injects grid-scale noise; it runs with redistribution off, and at N = 64,
-/// which this test uses there). The README says so.
+/// Every corner at `balanced`, N = 48. Taylor–Green Ca = 80, λ = 100, ν = 0.6 failed here before
+/// issue #12 (the stall guard at t ≈ 1.73; fixed Δt = 1e-3 failed too): resampling to equal
+/// arclength left the tips under-resolved. With the curvature density and the filter
+/// (`redistribute` module docs) it runs at N = 48 like every other corner.
 #[test]
 fn every_corner_of_the_parameter_space_runs_at_the_balanced_preset() {
     let mut failures = Vec::new();
@@ -69,13 +67,7 @@ fn every_corner_of_the_parameter_space_runs_at_the_balanced_preset() {
                         lambda,
                         nu,
                     };
-                    // The one corner N = 48 does not hold (see below) runs at N = 64.
-                    let hard = flow == "taylor_green" && ca == 80.0 && lambda == 100.0 && nu == 0.6;
-                    let resolution = if hard {
-                        r#"{"preset": "balanced", "points": 64}"#
-                    } else {
-                        r#"{"preset": "balanced"}"#
-                    };
+                    let resolution = r#"{"preset": "balanced"}"#;
                     let (status, area, length, steps, rejected) = run(&scene_of(&c, resolution));
                     eprintln!(
                         "{flow:>12} Ca {ca:>5} λ {lambda:>5} ν {nu:.2}: {status:?}, {steps} steps \
