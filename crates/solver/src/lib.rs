@@ -29,6 +29,7 @@
 //!   the scene file: [`scene`].
 
 pub mod adaptive;
+pub mod antialias;
 pub mod correction;
 pub mod double_layer;
 pub mod flows;

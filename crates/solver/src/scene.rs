@@ -99,18 +99,17 @@ pub struct Resolution {
     /// The node density redistribution moves to ([`crate::redistribute::Density`]):
     /// `curvature` (default; nodes denser where the membrane is curved, as on the start
     /// ellipse) or `arclength` (equal spacing, the behaviour before issue #12).
-    #[serde(default)]
     pub redistribute_density: Density,
     /// After a redistribution, remove the Fourier modes above N/3 of the resampled nodes
     /// ([`crate::redistribute::low_pass`]); on by default (`false`: the behaviour before
     /// issue #12).
-    #[serde(default = "yes")]
     pub redistribute_filter: bool,
+    /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
+    /// points and truncate back ([`crate::antialias`]); 1 (default): at the nodes.
+    pub anti_alias: usize,
 }
 
-fn yes() -> bool {
-    true
-}
+
 
 /// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
 /// measurements of `vesphase accuracy` (README, "Speed against accuracy").
@@ -146,6 +145,7 @@ impl Preset {
             redistribute: true,
             redistribute_density: Density::default(),
             redistribute_filter: true,
+            anti_alias: 1,
         }
     }
 
@@ -176,6 +176,7 @@ struct ResolutionFile {
     redistribute: Option<bool>,
     redistribute_density: Option<Density>,
     redistribute_filter: Option<bool>,
+    anti_alias: Option<usize>,
 }
 
 impl TryFrom<ResolutionFile> for Resolution {
@@ -205,6 +206,7 @@ impl TryFrom<ResolutionFile> for Resolution {
                     redistribute: true,
                     redistribute_density: Density::default(),
                     redistribute_filter: true,
+                    anti_alias: 1,
                 }
             }
         };
@@ -231,6 +233,12 @@ impl TryFrom<ResolutionFile> for Resolution {
         }
         if let Some(b) = f.redistribute_filter {
             r.redistribute_filter = b;
+        }
+        if let Some(a) = f.anti_alias {
+            if !(1..=4).contains(&a) {
+                return Err(format!("resolution.anti_alias: {a} is outside 1 … 4"));
+            }
+            r.anti_alias = a;
         }
         Ok(r)
     }

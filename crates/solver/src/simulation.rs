@@ -93,7 +93,11 @@ impl Simulation {
         let numerics = Numerics::from_scene(scene);
         let start = (scene.vesicle.center[0], scene.vesicle.center[1]);
         let flow = Flow::new(&scene.flow, scene.capillary_or_zero(), start);
-        let stepper = Stepper::new(numerics.points, scene.viscosity_ratio);
+        let stepper = Stepper::with_antialias(
+            numerics.points,
+            scene.viscosity_ratio,
+            scene.resolution.anti_alias,
+        );
         let state = state.unwrap_or_else(|| {
             let g = Geometry::new(&x, &y, stepper.spectral());
             State {

@@ -16,6 +16,7 @@
 //!
 //! For λ = 1, P = I: no double-layer matrix is built and no D term is formed.
 
+use crate::antialias::AntiAlias;
 use crate::double_layer;
 use crate::geometry::Geometry;
 use crate::log_quadrature::LogQuadrature;
@@ -48,6 +49,14 @@ pub struct Stepper {
     bending: Mat<f64>,
     tension_x: Mat<f64>,
     tension_y: Mat<f64>,
+    /// The divergence's blocks diag(t_x) D_s, diag(t_y) D_s (anti-aliased: R diag(P t) P D_s).
+    div_x: Mat<f64>,
+    div_y: Mat<f64>,
+    /// Products formed on an upsampled grid ([`crate::antialias`]); `None`: at the nodes.
+    antialias: Option<AntiAlias>,
+    /// Dα as a matrix, and the N × N multiplication matrices of the anti-aliased path.
+    d_alpha_mat: Mat<f64>,
+    mult: [Mat<f64>; 3],
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
     buffer: MemBuffer,
@@ -65,9 +74,17 @@ impl Stepper {
     /// Workspace for N nodes and viscosity contrast λ. Memory: 14N² doubles (S, the 3N system,
     /// Dα), +4N² with a double layer, and about 5N² of temporaries per step.
     pub fn new(n: usize, lambda: f64) -> Self {
+        Self::with_antialias(n, lambda, 1)
+    }
+
+    /// As [`Stepper::new`], with the geometry's products formed on `rate`·N points
+    /// ([`crate::antialias`]; 1: at the nodes). Extra cost per step with rate r > 1:
+    /// 3 products of 2rN³ flops and 4 of 2N³, against ≈ 20N³ for the rest of the assembly.
+    pub fn with_antialias(n: usize, lambda: f64, rate: usize) -> Self {
         let spectral = Spectral::new(n);
         let d_alpha = spectral.derivative_matrix();
         let m = 3 * n;
+        let d_alpha_mat = Mat::from_fn(n, n, |j, k| d_alpha[j * n + k]);
         let req = factor::lu_in_place_scratch::<usize, f64>(m, m, Par::Seq, Default::default())
             .or(solve::solve_in_place_scratch::<usize, f64>(m, 1, Par::Seq));
         Self {
@@ -85,6 +102,11 @@ impl Stepper {
             bending: Mat::zeros(n, n),
             tension_x: Mat::zeros(n, n),
             tension_y: Mat::zeros(n, n),
+            div_x: Mat::zeros(n, n),
+            div_y: Mat::zeros(n, n),
+            antialias: (rate > 1).then(|| AntiAlias::new(n, rate)),
+            d_alpha_mat,
+            mult: [Mat::zeros(n, n), Mat::zeros(n, n), Mat::zeros(n, n)],
             perm: vec![0; m],
             perm_inv: vec![0; m],
             buffer: MemBuffer::new(req),
@@ -122,9 +144,9 @@ impl Stepper {
     /// S·B, S·T, Div, P and the right-hand side. Cost ≈ 20N³ flops (matrix products).
     pub fn assemble_system(&mut self, star: &Geometry, hist: &[f64], vinf: &[f64], beta: f64) {
         let n = self.n;
-        membrane::arclength_derivative(star, &self.d_alpha, &mut self.ds);
+        self.geometry_operators(star);
         membrane::bending_matrix(&self.ds, &mut self.ds2, &mut self.bending);
-        let (ds, bending) = (&self.ds, &self.bending);
+        let bending = &self.bending;
         let mut a = self.system.as_mut();
         let s = self.single.as_ref();
         // Top-left: (κ/β) S·blockdiag(B, B), one N-column block at a time.
@@ -138,18 +160,6 @@ impl Stepper {
                 KAPPA / beta,
                 Par::Seq,
             );
-        }
-        // Top-right: −(1/β) S·T with T = [D_s diag(t_x); D_s diag(t_y)].
-        for k in 0..n {
-            let (tx, ty) = (star.tx[k], star.ty[k]);
-            let (cx, cy) = (
-                self.tension_x.col_as_slice_mut(k),
-                self.tension_y.col_as_slice_mut(k),
-            );
-            for (j, d) in ds.col_as_slice(k).iter().enumerate() {
-                cx[j] = d * tx;
-                cy[j] = d * ty;
-            }
         }
         let (tension_x, tension_y) = (&self.tension_x, &self.tension_y);
         let mut top_right = a.rb_mut().submatrix_mut(0, 2 * n, 2 * n, n);
@@ -170,10 +180,11 @@ impl Stepper {
             Par::Seq,
         );
         // Bottom: Div = [diag(t_x) D_s, diag(t_y) D_s, 0].
+        let (div_x, div_y) = (&self.div_x, &self.div_y);
         for j in 0..n {
             for k in 0..n {
-                a[(2 * n + j, k)] = star.tx[j] * ds[(j, k)];
-                a[(2 * n + j, n + k)] = star.ty[j] * ds[(j, k)];
+                a[(2 * n + j, k)] = div_x[(j, k)];
+                a[(2 * n + j, n + k)] = div_y[(j, k)];
                 a[(2 * n + j, 2 * n + k)] = 0.0;
             }
         }
@@ -198,10 +209,48 @@ impl Stepper {
         for j in 0..n {
             let mut div = 0.0;
             for k in 0..n {
-                div += ds[(j, k)] * (star.tx[j] * hist[k] + star.ty[j] * hist[n + k]);
+                div += div_x[(j, k)] * hist[k] + div_y[(j, k)] * hist[n + k];
             }
             self.rhs[(2 * n + j, 0)] = div;
         }
+    }
+
+    /// D_s, the tension blocks D_s diag(t) and the divergence blocks diag(t) D_s at X*, at the
+    /// nodes or anti-aliased ([`crate::antialias`]). Cost O(N²) at the nodes; anti-aliased
+    /// 3 products R diag(·) P (2N²M flops each) and 5 N × N products (2N³ each).
+    fn geometry_operators(&mut self, star: &Geometry) {
+        let n = self.n;
+        let Some(aa) = self.antialias.as_mut() else {
+            membrane::arclength_derivative(star, &self.d_alpha, &mut self.ds);
+            for k in 0..n {
+                for j in 0..n {
+                    let d = self.ds[(j, k)];
+                    self.tension_x[(j, k)] = d * star.tx[k];
+                    self.tension_y[(j, k)] = d * star.ty[k];
+                    self.div_x[(j, k)] = star.tx[j] * d;
+                    self.div_y[(j, k)] = star.ty[j] * d;
+                }
+            }
+            return;
+        };
+        // 1/|X_α| and t on the fine grid, from the interpolant of X_α.
+        let (xa, ya) = (aa.up(&star.xa), aa.up(&star.ya));
+        let w: Vec<f64> = xa.iter().zip(&ya).map(|(a, b)| a.hypot(*b)).collect();
+        let inv: Vec<f64> = w.iter().map(|w| 1.0 / w).collect();
+        let tx: Vec<f64> = xa.iter().zip(&w).map(|(a, w)| a / w).collect();
+        let ty: Vec<f64> = ya.iter().zip(&w).map(|(a, w)| a / w).collect();
+        let [m_inv, m_tx, m_ty] = &mut self.mult;
+        aa.multiplication(&inv, m_inv);
+        aa.multiplication(&tx, m_tx);
+        aa.multiplication(&ty, m_ty);
+        let mm = |dst: &mut Mat<f64>, l: &Mat<f64>, r: &Mat<f64>| {
+            matmul(dst.as_mut(), Accum::Replace, l.as_ref(), r.as_ref(), 1.0, Par::Seq)
+        };
+        mm(&mut self.ds, m_inv, &self.d_alpha_mat);
+        mm(&mut self.tension_x, &self.ds, m_tx);
+        mm(&mut self.tension_y, &self.ds, m_ty);
+        mm(&mut self.div_x, m_tx, &self.ds);
+        mm(&mut self.div_y, m_ty, &self.ds);
     }
 
     /// Factorises the assembled system (LU with partial pivoting, sequential) and solves it.

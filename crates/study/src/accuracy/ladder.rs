@@ -41,6 +41,7 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
                         redistribute: aids,
                         redistribute_density: Default::default(),
                         redistribute_filter: true,
+                        anti_alias: 1,
                     },
                 });
             }
