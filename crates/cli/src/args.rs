@@ -106,6 +106,20 @@ pub struct AccuracyArgs {
     /// Simulated time instead of the scene's duration.
     #[arg(long)]
     pub duration: Option<f64>,
+    /// Fixed-step rungs at these steps (time units), each at every N of --step-points and
+    /// every order of --orders (order 1: correction only; order 2: correction and
+    /// redistribution). None by default.
+    #[arg(long, value_delimiter = ',')]
+    pub fixed_dt: Vec<f64>,
+    /// Node counts of the fixed-step rungs.
+    #[arg(long, value_delimiter = ',', default_values_t = [32])]
+    pub step_points: Vec<usize>,
+    /// Orders of the fixed-step rungs (1, 2 or both).
+    #[arg(long, value_delimiter = ',', default_values_t = [1, 2])]
+    pub orders: Vec<u8>,
+    /// Leave out the N × tolerance × aids rungs (keep the presets and the fixed-step rungs).
+    #[arg(long)]
+    pub no_grid: bool,
     /// The reference rung (default: the `accurate` preset).
     #[arg(long, default_value = "accurate")]
     pub reference: String,

@@ -3,7 +3,7 @@
 use crate::args::{AccuracyArgs, Cli, Command};
 use crate::progress::{RunBar, SweepBars};
 use vesphase_study::accuracy::plot::Metric;
-use vesphase_study::accuracy::{self, RungResult, ladder, run_ladder, write_outputs};
+use vesphase_study::accuracy::{self, RungResult, ladder, run_ladder, step_rungs, write_outputs};
 use vesphase_study::paper::{self, FigureOptions};
 use vesphase_sweep::error::CliError;
 use vesphase_sweep::grid::{SweepArgs, run_sweep};
@@ -183,7 +183,12 @@ fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
         eprintln!("redrew {}/accuracy.csv, accuracy.svg", a.out.display());
         return Ok(());
     }
-    let rungs = ladder(&a.points, &a.tolerances, a.max_dt);
+    let mut rungs = if a.no_grid {
+        ladder(&[], &[], a.max_dt)
+    } else {
+        ladder(&a.points, &a.tolerances, a.max_dt)
+    };
+    rungs.extend(step_rungs(&a.step_points, &a.fixed_dt, &a.orders));
     // Every rung must be a valid scene: check them all before simulating any.
     for r in &rungs {
         let mut s = scene.clone();

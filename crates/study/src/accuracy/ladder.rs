@@ -50,6 +50,37 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
     rungs
 }
 
+/// Fixed-step rungs: every N of `points` × step of `dts` × order of `orders`, named
+/// `N32-dt1e-2-o2`. Order 2 runs with both aids (area/length correction and redistribution);
+/// order 1 with the correction only — the setting of the authors' code (libinVes2D: first
+/// order, fixed step, shape correction) whose step error the physics contract documents — so
+/// the trade of order 1 against SBDF2 is read at equal cost per step.
+pub fn step_rungs(points: &[usize], dts: &[f64], orders: &[u8]) -> Vec<Rung> {
+    let mut rungs = Vec::new();
+    for &n in points {
+        for &order in orders {
+            for &dt in dts {
+                rungs.push(Rung {
+                    name: format!("N{n}-dt{dt:e}-o{order}"),
+                    resolution: Resolution {
+                        preset: None,
+                        points: n,
+                        dt,
+                        tolerance: None,
+                        order,
+                        area_length_correction: true,
+                        redistribute: order == 2,
+                        redistribute_density: Default::default(),
+                        redistribute_filter: true,
+                        anti_alias: 1,
+                    },
+                });
+            }
+        }
+    }
+    rungs
+}
+
 /// What one rung measured.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct RungResult {
@@ -57,6 +88,9 @@ pub struct RungResult {
     pub points: usize,
     pub tolerance: Option<f64>,
     pub max_dt: f64,
+    /// Time-stepping order (1 or 2); 2 in results written before it was recorded.
+    #[serde(default = "two")]
+    pub order: u8,
     pub aids: bool,
     /// `completed` or `failed: why`.
     pub status: String,
@@ -73,6 +107,9 @@ pub struct RungResult {
     /// Distance from the flow's reference point at the end (R); `None` in shear.
     #[serde(default)]
     pub final_dispersion: Option<f64>,
+    /// θ at the end (degrees, wrapped to (−90°, 90°]); `None` where the frame is undefined.
+    #[serde(default)]
+    pub final_angle_deg: Option<f64>,
     pub migration: String,
     pub dynamics: String,
     /// The labels an early-stopped run ends with.
@@ -82,6 +119,10 @@ pub struct RungResult {
     pub tumbling_period: Option<f64>,
 }
 
+fn two() -> u8 {
+    2
+}
+
 /// Feeds an early-stop classifier (to find where a run would have stopped) and a plain one;
 /// never stops the run.
 struct Watch {
@@ -89,7 +130,7 @@ struct Watch {
     plain: ClassifyObserver,
     start: Instant,
     settled: Option<(f64, f64, Verdict)>,
-    last: Option<(f64, f64, f64, Option<f64>)>,
+    last: Option<(f64, f64, f64, Option<f64>, Option<f64>)>,
 }
 
 impl Observer for Watch {
@@ -99,7 +140,7 @@ impl Observer for Watch {
             let wall = self.start.elapsed().as_secs_f64();
             self.settled = Some((sample.t, wall, self.early.classifier.verdict()));
         }
-        self.last = Some((sample.t, sample.cx, sample.cy, sample.dispersion));
+        self.last = Some((sample.t, sample.cx, sample.cy, sample.dispersion, sample.theta));
         Ok(true)
     }
 }
@@ -114,6 +155,7 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
         points: r.points,
         tolerance: r.tolerance,
         max_dt: r.dt,
+        order: r.order,
         aids: r.area_length_correction && r.redistribute,
         status: String::new(),
         steps: 0,
@@ -126,6 +168,7 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
         final_time: 0.0,
         final_center: (f64::NAN, f64::NAN),
         final_dispersion: None,
+        final_angle_deg: None,
         migration: "undetermined".into(),
         dynamics: "undetermined".into(),
         early_migration: "undetermined".into(),
@@ -158,10 +201,11 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
     result.rejected_steps = state.rejected_steps;
     result.max_area_error = state.max_area_error;
     result.max_length_error = state.max_length_error;
-    if let Some((t, cx, cy, d)) = watch.last {
+    if let Some((t, cx, cy, d, theta)) = watch.last {
         result.final_time = t;
         result.final_center = (cx, cy);
         result.final_dispersion = d;
+        result.final_angle_deg = theta.map(f64::to_degrees);
     }
     let full = watch.plain.classifier.verdict();
     result.migration = full.migration.to_string();
@@ -191,6 +235,8 @@ pub struct Comparison {
     pub dispersion_error: Option<f64>,
     pub inclination_error_deg: Option<f64>,
     pub tumbling_period_error: Option<f64>,
+    /// |θ − θ_ref| at the common final time (degrees, modulo 180°: the axis has no head).
+    pub final_angle_error_deg: Option<f64>,
     /// Both labels of the full run equal the reference's.
     pub labels_match: bool,
     /// Both labels of the early-stopped run equal the reference's full-run labels.
@@ -212,6 +258,11 @@ pub fn compare(r: &RungResult, reference: &RungResult) -> Comparison {
         },
         inclination_error_deg: diff(r.inclination_deg, reference.inclination_deg),
         tumbling_period_error: diff(r.tumbling_period, reference.tumbling_period),
+        final_angle_error_deg: if ok(r) && ok(reference) {
+            diff(r.final_angle_deg, reference.final_angle_deg).map(|e| e.min(180.0 - e))
+        } else {
+            None
+        },
         labels_match: r.migration == reference.migration && r.dynamics == reference.dynamics,
         early_labels_match: r.early_migration == reference.migration
             && r.early_dynamics == reference.dynamics,
@@ -260,6 +311,7 @@ pub fn accuracy_csv(results: &[RungResult], reference: &RungResult) -> std::io::
         "points",
         "tolerance",
         "max_dt",
+        "order",
         "aids",
         "status",
         "steps",
@@ -273,6 +325,9 @@ pub fn accuracy_csv(results: &[RungResult], reference: &RungResult) -> std::io::
         "dispersion_error",
         "inclination_error_deg",
         "tumbling_period_error",
+        "final_dispersion",
+        "final_angle_deg",
+        "final_angle_error_deg",
         "migration",
         "dynamics",
         "labels_match",
@@ -285,6 +340,7 @@ pub fn accuracy_csv(results: &[RungResult], reference: &RungResult) -> std::io::
             r.points.to_string(),
             opt(r.tolerance),
             format!("{:e}", r.max_dt),
+            r.order.to_string(),
             if r.aids { "on" } else { "off" }.to_string(),
             r.status.clone(),
             r.steps.to_string(),
@@ -299,6 +355,9 @@ pub fn accuracy_csv(results: &[RungResult], reference: &RungResult) -> std::io::
             opt(c.dispersion_error),
             opt(c.inclination_error_deg),
             opt(c.tumbling_period_error),
+            opt(r.final_dispersion),
+            opt(r.final_angle_deg),
+            opt(c.final_angle_error_deg),
             r.migration.clone(),
             r.dynamics.clone(),
             c.labels_match.to_string(),
@@ -323,5 +382,11 @@ mod tests {
         assert!(l[3].resolution.area_length_correction && l[3].resolution.redistribute);
         assert!(!l[4].resolution.area_length_correction && !l[4].resolution.redistribute);
         assert_eq!(l[3].resolution.dt, 5e-3);
+        let s = step_rungs(&[32], &[1e-3, 1e-2], &[1, 2]);
+        assert_eq!(s.len(), 4);
+        assert_eq!(s[0].name, "N32-dt1e-3-o1");
+        assert!(s[0].resolution.tolerance.is_none() && s[0].resolution.order == 1);
+        assert!(s[0].resolution.area_length_correction && !s[0].resolution.redistribute);
+        assert!(s[3].resolution.redistribute && s[3].resolution.order == 2);
     }
 }

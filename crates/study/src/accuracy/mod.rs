@@ -13,12 +13,18 @@
 //! ([`plot`]); the rungs and their comparison with the
 //! reference are [`ladder`].
 //!
+//! `--fixed-dt` adds fixed-step rungs ([`step_rungs`]) at every N of `--step-points` and every
+//! order of `--orders` (order 1 with the correction only, order 2 with both aids), and
+//! `--no-grid` leaves out the N × tolerance rungs; the CSV's `final_dispersion`,
+//! `final_angle_deg` and `final_angle_error_deg` columns then give d(T) and θ(T) per step size
+//! (`--duration T`).
+//!
 //! Rungs run in parallel (`--jobs`), one core each; each rung's wall time is its own thread's.
 
 pub mod ladder;
 pub mod plot;
 
-pub use ladder::{Rung, RungResult, ladder, run_ladder, run_rung};
+pub use ladder::{Rung, RungResult, ladder, run_ladder, run_rung, step_rungs};
 
 use ladder::{accuracy_csv, compare};
 use serde::Deserialize;
