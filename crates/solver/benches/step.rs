@@ -16,16 +16,18 @@ fn median(mut v: Vec<f64>) -> f64 {
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     println!(
-        "| N | λ | step (ms) | layer kernels S, D (ms) | operators B, S·B, S·T (ms) | LU + solve (ms) |"
+        "| N | λ | anti_alias | step (ms) | layer kernels S, D (ms) | operators B, S·B, S·T (ms) | LU + solve (ms) |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|");
     for n in [32, 64, 96, 128] {
         let steps = if quick { 50 } else { (200_000 / n).min(2000) };
-        for lambda in [1.0, 10.0] {
+        // anti_alias 2 (the products of the geometry on 2N points) at λ = 10 only: it does not
+        // touch the layer kernels or the LU, so one λ shows its cost.
+        for (lambda, rate) in [(1.0, 1), (10.0, 1), (10.0, 2)] {
             let g = ellipse_geometry(0.6, (0.0, 0.0), 0.3, n);
             let hist: Vec<f64> = g.x.iter().chain(&g.y).copied().collect();
             let vinf: Vec<f64> = g.y.iter().copied().chain(vec![0.0; n]).collect();
-            let mut st = Stepper::new(n, lambda);
+            let mut st = Stepper::with_antialias(n, lambda, rate);
             let (mut layers, mut system, mut lu, mut total) = (vec![], vec![], vec![], vec![]);
             for _ in 0..steps {
                 let t0 = Instant::now();
@@ -42,7 +44,7 @@ fn main() {
             }
             let ms = |v: Vec<f64>| format!("{:.3}", median(v) * 1e3);
             println!(
-                "| {n} | {lambda} | {} | {} | {} | {} |",
+                "| {n} | {lambda} | {rate} | {} | {} | {} | {} |",
                 ms(total),
                 ms(layers),
                 ms(system),
