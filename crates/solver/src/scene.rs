@@ -116,16 +116,15 @@ pub struct Resolution {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {
-    /// N = 32, tolerance 1e-2, steps up to 1e-2: the cheapest setting that keeps the labels
-    /// (issue #12: same labels as the old `balanced` on ten ladder scenes).
+    /// N = 32, tolerance 1e-2, steps up to 5e-3: the cheapest setting that keeps the labels.
     Fast,
-    /// N = 48, tolerance 5e-2, steps up to 1e-2: the sweep default. Issue #12: SBDF2 at a
-    /// fixed Δt = 1e-2 stays within 2.5e-2 R in d and 13° in θ of `accurate` after 30 time
-    /// units on eight Taylor–Green scenes spanning the grid (2e-2 fails on three of them), and
-    /// this preset gives the old `balanced` (tolerance 1e-3, Δt ≤ 2e-3) labels on all ten
-    /// ladder scenes with 4.7–5.0 × fewer steps. The tolerance only bounds the per-step
-    /// area/length change, which the correction removes; at 1e-3 or 1e-2 it held the step
-    /// below the trajectory's need (mean Δt 6.7e-3 at 1e-2).
+    /// N = 48, tolerance 1e-3, steps up to 5e-3: the sweep default. Issue #12: SBDF2 at a
+    /// fixed Δt = 5e-3 stays within 5.5e-3 R in d and 2.9° in θ of `accurate` after 30 time
+    /// units on eight Taylor–Green scenes spanning the grid (1e-2: 2.5e-2 R and 13°; 2e-2 fails
+    /// on three); on ten label scenes and the sweep's seven completing hard points this preset
+    /// gives the labels of the old one (1e-3, Δt ≤ 2e-3) with 1.4–2.5 × fewer steps. A looser
+    /// tolerance (5e-2) let the step sit at the cap but lost the Ca = 22.2, λ = 3.73 point's
+    /// label (2 % length error), and Δt ≤ 1e-2 lost Ca = 80, λ = 13.9 (README notes).
     Balanced,
     /// N = 96, tolerance 1e-5, steps up to 1e-3 (the paper's driver: N = 96, Δt ≤ 1e-3).
     Accurate,
@@ -138,8 +137,8 @@ impl Preset {
     /// arclength redistribution.
     pub fn resolution(self) -> Resolution {
         let (points, dt, tolerance) = match self {
-            Preset::Fast => (32, 1e-2, 1e-2),
-            Preset::Balanced => (48, 1e-2, 5e-2),
+            Preset::Fast => (32, 5e-3, 1e-2),
+            Preset::Balanced => (48, 5e-3, 1e-3),
             Preset::Accurate => (96, 1e-3, 1e-5),
         };
         Resolution {

@@ -125,6 +125,8 @@ fn stiff_membrane_is_stable_far_beyond_the_explicit_bending_limit() {
             area < 1e-6 && length < 1e-6,
             "area {area:e}, length {length:e}"
         );
-        assert!((steps as f64) < 1.05 * at_largest, "{steps} steps");
+        // The start transient's extra steps: measured 175 of 5,000 with Δt ≤ 2e-3 (the
+        // `balanced` before issue #12), 160 of 2,000 at λ = 1 with Δt ≤ 5e-3.
+        assert!((steps as f64) < 1.1 * at_largest, "{steps} steps");
     }
 }
