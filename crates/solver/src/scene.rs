@@ -15,6 +15,7 @@
 //! `duration` and `dt` are in the flow's time unit ([`crate::flows::Flow::time_unit`]).
 
 use crate::flows::FlowSpec;
+use crate::redistribute::Density;
 use crate::shape::semi_major_axis;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -95,7 +96,20 @@ pub struct Resolution {
     /// ([`crate::redistribute`]); the material marker is tracked through it. On by default:
     /// without it tank-treading bunches the nodes and coarse runs blow up.
     pub redistribute: bool,
+    /// The node density redistribution moves to ([`crate::redistribute::Density`]):
+    /// `curvature` (default; nodes denser where the membrane is curved, as on the start
+    /// ellipse) or `arclength` (equal spacing, the behaviour before issue #12).
+    pub redistribute_density: Density,
+    /// After a redistribution, remove the Fourier modes above N/3 of the resampled nodes
+    /// ([`crate::redistribute::low_pass`]); on by default (`false`: the behaviour before
+    /// issue #12).
+    pub redistribute_filter: bool,
+    /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
+    /// points and truncate back ([`crate::antialias`]); 1 (default): at the nodes.
+    pub anti_alias: usize,
 }
+
+
 
 /// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
 /// measurements of `vesphase accuracy` (README, "Speed against accuracy").
@@ -104,7 +118,13 @@ pub struct Resolution {
 pub enum Preset {
     /// N = 32, tolerance 1e-2, steps up to 5e-3: the cheapest setting that keeps the labels.
     Fast,
-    /// N = 48, tolerance 1e-3, steps up to 2e-3: the sweep default.
+    /// N = 48, tolerance 1e-3, steps up to 5e-3: the sweep default. Issue #12: SBDF2 at a
+    /// fixed Δt = 5e-3 stays within 5.5e-3 R in d and 2.9° in θ of `accurate` after 30 time
+    /// units on eight Taylor–Green scenes spanning the grid (1e-2: 2.5e-2 R and 13°; 2e-2 fails
+    /// on three); on ten label scenes and the sweep's seven completing hard points this preset
+    /// gives the labels of the old one (1e-3, Δt ≤ 2e-3) with 1.4–2.5 × fewer steps. A looser
+    /// tolerance (5e-2) let the step sit at the cap but lost the Ca = 22.2, λ = 3.73 point's
+    /// label (2 % length error), and Δt ≤ 1e-2 lost Ca = 80, λ = 13.9 (README notes).
     Balanced,
     /// N = 96, tolerance 1e-5, steps up to 1e-3 (the paper's driver: N = 96, Δt ≤ 1e-3).
     Accurate,
@@ -118,7 +138,7 @@ impl Preset {
     pub fn resolution(self) -> Resolution {
         let (points, dt, tolerance) = match self {
             Preset::Fast => (32, 5e-3, 1e-2),
-            Preset::Balanced => (48, 2e-3, 1e-3),
+            Preset::Balanced => (48, 5e-3, 1e-3),
             Preset::Accurate => (96, 1e-3, 1e-5),
         };
         Resolution {
@@ -129,6 +149,9 @@ impl Preset {
             order: 2,
             area_length_correction: true,
             redistribute: true,
+            redistribute_density: Density::default(),
+            redistribute_filter: true,
+            anti_alias: 1,
         }
     }
 
@@ -157,6 +180,9 @@ struct ResolutionFile {
     order: Option<u8>,
     area_length_correction: Option<bool>,
     redistribute: Option<bool>,
+    redistribute_density: Option<Density>,
+    redistribute_filter: Option<bool>,
+    anti_alias: Option<usize>,
 }
 
 impl TryFrom<ResolutionFile> for Resolution {
@@ -184,6 +210,9 @@ impl TryFrom<ResolutionFile> for Resolution {
                     order: 1,
                     area_length_correction: false,
                     redistribute: true,
+                    redistribute_density: Density::default(),
+                    redistribute_filter: true,
+                    anti_alias: 1,
                 }
             }
         };
@@ -204,6 +233,18 @@ impl TryFrom<ResolutionFile> for Resolution {
         }
         if let Some(c) = f.redistribute {
             r.redistribute = c;
+        }
+        if let Some(d) = f.redistribute_density {
+            r.redistribute_density = d;
+        }
+        if let Some(b) = f.redistribute_filter {
+            r.redistribute_filter = b;
+        }
+        if let Some(a) = f.anti_alias {
+            if !(1..=4).contains(&a) {
+                return Err(format!("resolution.anti_alias: {a} is outside 1 … 4"));
+            }
+            r.anti_alias = a;
         }
         Ok(r)
     }
