@@ -43,7 +43,10 @@ fn main() {
     let redist: bool = a[5].parse().unwrap();
     let t_end: f64 = a.get(6).map(|s| s.parse().unwrap()).unwrap_or(10.0);
     let extra = a.get(7).cloned().unwrap_or_default();
-    let every: u64 = std::env::var("EVERY").ok().and_then(|s| s.parse().ok()).unwrap_or(500);
+    let every: u64 = std::env::var("EVERY")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(500);
     let scene = Scene::from_json(&format!(
         r#"{{"flow": {{"kind": "taylor_green", "vortex_size": 18}}, "capillary": {ca}, "viscosity_ratio": {lambda},
         "vesicle": {{"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90}}, "duration": {t_end},
@@ -70,22 +73,43 @@ fn main() {
         if redistributed || st.step % every == 0 || res.is_err() {
             println!(
                 "{} t={:.3} {} hi {:.2e}->{:.2e} top {:.2e}->{:.2e} ratio {:.2}->{:.2} area {:+.1e} length {:+.1e} refused {} maxc {:.1}",
-                st.step, st.t, if redistributed { "R" } else { " " }, before.0, hm.0, before.1, hm.1,
-                rb, ratio(&st.x, &st.y), ae, le, st.corrections_refused,
+                st.step,
+                st.t,
+                if redistributed { "R" } else { " " },
+                before.0,
+                hm.0,
+                before.1,
+                hm.1,
+                rb,
+                ratio(&st.x, &st.y),
+                ae,
+                le,
+                st.corrections_refused,
                 g.curvature.iter().fold(0.0f64, |m, c| m.max(c.abs()))
             );
         }
-        if std::env::var("SPEC").map(|v| v.split(',').any(|x| x.parse::<u64>().ok()==Some(st.step))).unwrap_or(false) {
+        if std::env::var("SPEC")
+            .map(|v| v.split(',').any(|x| x.parse::<u64>().ok() == Some(st.step)))
+            .unwrap_or(false)
+        {
             let (cx, cy) = (sp.coefficients(&st.x), sp.coefficients(&st.y));
             let mut line = String::new();
             for k in 12..=n / 2 {
-                let e = cx[k].norm_sqr() + cy[k].norm_sqr() + if k < n / 2 { cx[n - k].norm_sqr() + cy[n - k].norm_sqr() } else { 0.0 };
+                let e = cx[k].norm_sqr()
+                    + cy[k].norm_sqr()
+                    + if k < n / 2 {
+                        cx[n - k].norm_sqr() + cy[n - k].norm_sqr()
+                    } else {
+                        0.0
+                    };
                 line += &format!(" {k}:{:.1e}", e);
             }
             let w: Vec<f64> = (0..n).map(|j| g.speed[j]).collect();
             let cw = sp.coefficients(&w);
             let mut l2 = String::new();
-            for k in 16..=n / 2 { l2 += &format!(" {k}:{:.1e}", cw[k].norm()); }
+            for k in 16..=n / 2 {
+                l2 += &format!(" {k}:{:.1e}", cw[k].norm());
+            }
             println!("  spectrum step {}:{line}\n  speed spectrum:{l2}", st.step);
         }
         if let Err(e) = res {
@@ -94,5 +118,14 @@ fn main() {
         }
     }
     let st = sim.state();
-    println!("done t={:.3} steps {} redistributions {} refused {} max area {:.1e} length {:.1e} wall {:.1}s", st.t, st.step, st.redistributions, st.corrections_refused, st.max_area_error, st.max_length_error, t0.elapsed().as_secs_f64());
+    println!(
+        "done t={:.3} steps {} redistributions {} refused {} max area {:.1e} length {:.1e} wall {:.1}s",
+        st.t,
+        st.step,
+        st.redistributions,
+        st.corrections_refused,
+        st.max_area_error,
+        st.max_length_error,
+        t0.elapsed().as_secs_f64()
+    );
 }

@@ -56,7 +56,11 @@ impl AntiAlias {
             for j in 0..m {
                 let k = spm.wavenumber(j);
                 if k.abs() < (n / 2) as f64 {
-                    let idx = if k >= 0.0 { k as usize } else { (n as f64 + k) as usize };
+                    let idx = if k >= 0.0 {
+                        k as usize
+                    } else {
+                        (n as f64 + k) as usize
+                    };
                     d[idx] += c[j];
                 } else if k.abs() == (n / 2) as f64 {
                     d[n / 2] += c[j];

@@ -37,8 +37,8 @@
 //! resampling ([`low_pass`]) ran the same scene with errors ≤ 10⁻¹² (measured with
 //! `examples/corner_diag.rs`; README notes, issue #12). The area/length correction that follows
 //! restores what the filter changes of A and L.
-use crate::spectral::Spectral;
 use crate::geometry::Geometry;
+use crate::spectral::Spectral;
 use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -299,6 +299,9 @@ mod tests {
         let (daa, dla) = (ga.area() / g0.area() - 1.0, ga.length() / g0.length() - 1.0);
         eprintln!("area/length change: curvature {da:.1e}/{dl:.1e}, arclength {daa:.1e}/{dla:.1e}");
         // Measured: curvature −2.8e-11 / −1.3e-7, arclength +1.3e-6 / −6.2e-5.
-        assert!(da.abs() < 1e-9 && dl.abs() < 1e-6 && dl.abs() < 0.01 * dla.abs(), "{da:e} {dl:e}");
+        assert!(
+            da.abs() < 1e-9 && dl.abs() < 1e-6 && dl.abs() < 0.01 * dla.abs(),
+            "{da:e} {dl:e}"
+        );
     }
 }

@@ -109,8 +109,6 @@ pub struct Resolution {
     pub anti_alias: usize,
 }
 
-
-
 /// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
 /// measurements of `vesphase accuracy` (README, "Speed against accuracy").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -244,7 +244,14 @@ impl Stepper {
         aa.multiplication(&tx, m_tx);
         aa.multiplication(&ty, m_ty);
         let mm = |dst: &mut Mat<f64>, l: &Mat<f64>, r: &Mat<f64>| {
-            matmul(dst.as_mut(), Accum::Replace, l.as_ref(), r.as_ref(), 1.0, Par::Seq)
+            matmul(
+                dst.as_mut(),
+                Accum::Replace,
+                l.as_ref(),
+                r.as_ref(),
+                1.0,
+                Par::Seq,
+            )
         };
         mm(&mut self.ds, m_inv, &self.d_alpha_mat);
         mm(&mut self.tension_x, &self.ds, m_tx);

@@ -40,7 +40,13 @@ fn run(scene: &Scene) -> (Status, f64, f64, f64, u64) {
         st.redistributions,
         t0.elapsed().as_secs_f64()
     );
-    (out.status, out.t, st.max_area_error, st.max_length_error, st.redistributions)
+    (
+        out.status,
+        out.t,
+        st.max_area_error,
+        st.max_length_error,
+        st.redistributions,
+    )
 }
 
 #[test]
@@ -54,7 +60,10 @@ fn ca80_corner_at_n48_completes_with_the_default_redistribution() {
         // Measured: area and length errors ≤ 1.1e-12 at every λ (round-off after the
         // correction); the bound leaves room for other platforms' rounding and is 10⁸ below
         // the 5 % failure bound.
-        assert!(area < 1e-10 && length < 1e-10, "λ = {lambda}: {area:e} / {length:e}");
+        assert!(
+            area < 1e-10 && length < 1e-10,
+            "λ = {lambda}: {area:e} / {length:e}"
+        );
         // Measured: 11, 5, 1 and 0 redistributions: the test exercises them.
         if lambda < 30.0 {
             assert!(redistributions >= 1, "λ = {lambda}");

@@ -140,7 +140,13 @@ impl Observer for Watch {
             let wall = self.start.elapsed().as_secs_f64();
             self.settled = Some((sample.t, wall, self.early.classifier.verdict()));
         }
-        self.last = Some((sample.t, sample.cx, sample.cy, sample.dispersion, sample.theta));
+        self.last = Some((
+            sample.t,
+            sample.cx,
+            sample.cy,
+            sample.dispersion,
+            sample.theta,
+        ));
         Ok(true)
     }
 }

@@ -3,8 +3,8 @@
 //! decided values differ is one bracket `[low, high]` with the labels on its two sides (see
 //! [`super::refine`] for "decided"). After refinement these are the narrowest brackets.
 
+use super::point::Point;
 use super::refine::{Label, Outcome, RefineAxis, lines};
-use super::spec::Point;
 
 /// One bracket.
 #[derive(Clone, Debug, PartialEq)]

@@ -10,6 +10,7 @@
 pub mod boundary;
 pub mod claims;
 pub mod escalate;
+pub mod point;
 pub mod refine;
 pub mod report;
 pub mod spec;

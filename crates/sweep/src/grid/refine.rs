@@ -12,7 +12,7 @@
 //! A pair is a bracket only when both ends are finished, not failed, and decided in that label
 //! (not `undetermined`): a change from or to "could not tell" is no regime boundary.
 
-use super::spec::{Point, scene_key};
+use super::point::{Point, scene_key};
 use serde::{Deserialize, Serialize};
 use vesphase_solver::SceneError;
 

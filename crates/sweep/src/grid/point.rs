@@ -1,0 +1,30 @@
+//! One point of a sweep: its scene, keyed by a hash of the scene's JSON (as signac keys its
+//! jobs by state point), so a changed physics field makes a new point and a stale result is
+//! never reused.
+
+use vesphase_solver::Scene;
+
+/// One point of the grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// 16 hex digits of the FNV-1a hash of the scene's JSON.
+    pub key: String,
+    /// The full scene.
+    pub scene: Scene,
+    /// Index of the start in `starts` (0 without starts).
+    pub start_index: usize,
+    /// 0 for a point of the grid; r for one added by the r-th round of refinement.
+    pub round: usize,
+}
+
+/// FNV-1a (64 bit) of the scene's canonical JSON (fields in declaration order, shortest
+/// round-trip floats), as 16 hex digits.
+pub fn scene_key(scene: &Scene) -> String {
+    let text = serde_json::to_string(scene).expect("a scene always serialises");
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in text.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
