@@ -35,8 +35,11 @@ pub struct Numerics {
     pub redistribute_filter: bool,
     /// Fewest steps between two redistributions.
     pub redistribute_interval: u64,
-    /// Steps between samples sent to observers.
+    /// Steps between samples sent to observers (a fixed step's `output.interval` in steps).
     pub output_every: usize,
+    /// Adaptive stepping: samples at every multiple of this time, which the step is cut to
+    /// land on (`output.interval`); `None` samples every `output_every` steps.
+    pub output_interval: Option<f64>,
     /// A run whose relative area error exceeds this fails: the membrane no longer represents
     /// the vesicle it started as. 5 % is far above any resolved run (1e-3 and below).
     pub max_area_error: f64,
@@ -64,7 +67,14 @@ impl Numerics {
             redistribute_density: scene.resolution.redistribute_density,
             redistribute_filter: scene.resolution.redistribute_filter,
             redistribute_interval: 200,
-            output_every: scene.output.every,
+            output_every: match (scene.output.interval, scene.resolution.tolerance) {
+                (Some(i), None) => (i / scene.resolution.dt).round() as usize,
+                _ => scene.output.every,
+            },
+            output_interval: scene
+                .output
+                .interval
+                .filter(|_| scene.resolution.tolerance.is_some()),
             max_area_error: 0.05,
             max_length_error: 0.05,
             frame_threshold: 1e-2,

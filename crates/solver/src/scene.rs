@@ -252,13 +252,26 @@ impl TryFrom<ResolutionFile> for Resolution {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OutputSpec {
-    /// A trajectory row and a shape every this many steps (≥ 1).
+    /// A trajectory row and a shape every this many steps (≥ 1, default 100); ignored when
+    /// `interval` is given.
+    #[serde(default = "default_every")]
     pub every: usize,
+    /// A row at every multiple of this time (flow time units), whatever the step does: an
+    /// adaptive step is cut to land on each multiple; a fixed step must divide it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interval: Option<f64>,
+}
+
+fn default_every() -> usize {
+    100
 }
 
 impl Default for OutputSpec {
     fn default() -> Self {
-        Self { every: 100 }
+        Self {
+            every: 100,
+            interval: None,
+        }
     }
 }
 
@@ -460,6 +473,29 @@ impl Scene {
                 "output.every",
                 "must be >= 1 (steps between outputs), got 0".into(),
             );
+        }
+        if let Some(i) = self.output.interval {
+            if !(i > 0.0 && i.is_finite() && i <= self.duration) {
+                return bad(
+                    "output.interval",
+                    format!(
+                        "must be in (0, duration = {}] time units, got {i}",
+                        self.duration
+                    ),
+                );
+            }
+            if self.resolution.tolerance.is_none() {
+                let m = i / self.resolution.dt;
+                if m.round() < 1.0 || (m - m.round()).abs() > 1e-9 * m {
+                    return bad(
+                        "output.interval",
+                        format!(
+                            "with a fixed step it must be a whole multiple of resolution.dt = {}, got {i}",
+                            self.resolution.dt
+                        ),
+                    );
+                }
+            }
         }
         Ok(())
     }

@@ -181,8 +181,44 @@ impl Simulation {
                 } else {
                     c.initial_dt()
                 };
-                dt.min(self.scene.duration - self.state.t)
+                let dt = dt.min(self.scene.duration - self.state.t);
+                match self.next_output_time() {
+                    // Land on the next output time; two equal steps where one would leave a
+                    // sliver, so that the step ratio of variable-step SBDF2 stays within
+                    // [1/2, 2] (its zero-stability needs ω < 1 + √2).
+                    Some(next) => {
+                        let r = next - self.state.t;
+                        if r <= dt {
+                            r
+                        } else if r <= 2.0 * dt {
+                            0.5 * r
+                        } else {
+                            dt
+                        }
+                    }
+                    None => dt,
+                }
             }
+        }
+    }
+
+    /// Adaptive stepping with `output.interval`: the first multiple of it after t.
+    fn next_output_time(&self) -> Option<f64> {
+        let i = self.numerics.output_interval?;
+        Some(((self.state.t / i + 1e-9).floor() + 1.0) * i)
+    }
+
+    /// Whether the current step is one whose sample goes to the observers.
+    fn at_output(&self) -> bool {
+        if self.finished() {
+            return true;
+        }
+        match self.numerics.output_interval {
+            Some(i) => {
+                let k = (self.state.t / i).round();
+                k >= 1.0 && (self.state.t - k * i).abs() <= 1e-9 * i
+            }
+            None => self.state.step % self.numerics.output_every as u64 == 0,
         }
     }
 
@@ -416,6 +452,7 @@ impl Simulation {
             self.state.previous = Some((old_x, old_y));
         }
         self.state.tension = tension;
+        let next_output = self.next_output_time();
         self.state.step += 1;
         self.state.last_dt = dt;
         self.state.t = match self.numerics.adaptive {
@@ -423,6 +460,10 @@ impl Simulation {
             None => self.state.step as f64 * self.numerics.dt,
             // The last step was cut to land on the duration: land there exactly.
             Some(_) if dt == self.scene.duration - (self.state.t) => self.scene.duration,
+            // Likewise on an output time, so its row sits at an exact multiple.
+            Some(_) if next_output.is_some_and(|o| dt == o - self.state.t) => {
+                next_output.unwrap_or_default()
+            }
             Some(_) => self.state.t + dt,
         };
         let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
@@ -499,8 +540,7 @@ impl Simulation {
                 }
             };
             let angles = self.angles(&geom, failure.is_none());
-            let at_output =
-                self.state.step % self.numerics.output_every as u64 == 0 || self.finished();
+            let at_output = self.at_output();
             if failure.is_none() && at_output && geom.self_intersects() {
                 failure = Some(format!(
                     "membrane self-intersects at t = {:.4}",
