@@ -413,7 +413,14 @@ fn run_point(
         match result {
             Ok(_) => {}
             Err(e) if e.code == 130 => return PointRun::Stopped,
-            Err(e) => progress.log(&format!("{}: {}", label(current.points), e.message)),
+            Err(e) => {
+                progress.log(&format!("{}: {}", label(current.points), e.message));
+                // A failure that left no summary (an I/O error, a scene the solver refuses) is
+                // not a run's verdict: leave the point for a later sweep instead of retrying.
+                if !dir.join("summary.json").exists() {
+                    return PointRun::Stopped;
+                }
+            }
         }
         if interrupted() {
             return PointRun::Stopped;
