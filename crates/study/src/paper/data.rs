@@ -7,35 +7,9 @@ use vesphase_sweep::error::CliError;
 use vesphase_sweep::plot::svg::num;
 use vesphase_sweep::run::PointSummary;
 
-/// One row of a run's `trajectory.csv` (the columns the figures use).
-#[derive(Clone, Debug, serde::Deserialize)]
-pub struct TrajRow {
-    /// Time, flow units.
-    pub t: f64,
-    /// Area centroid.
-    pub cx: f64,
-    /// Area centroid.
-    pub cy: f64,
-    /// |c − reference| (R); empty in shear.
-    pub dispersion: Option<f64>,
-    /// Orientation angle, unwrapped (rad).
-    pub theta_unwrapped: Option<f64>,
-    /// Tank-treading angle of node 0, unwrapped (rad).
-    pub alpha_unwrapped: Option<f64>,
-    /// Signed flow-line curvature at the centre (1/R).
-    pub flow_curvature: Option<f64>,
-}
-
-/// The membrane at one output time (`shapes.csv`); node 0 is the material marker.
-#[derive(Clone, Debug)]
-pub struct Shape {
-    /// Time.
-    pub t: f64,
-    /// Node coordinates.
-    pub x: Vec<f64>,
-    /// Node coordinates.
-    pub y: Vec<f64>,
-}
+/// A `trajectory.csv` row and a `shapes.csv` snapshot: the types the run's page figure uses
+/// (read here strictly: a malformed file is an error, where the page skips bad rows).
+pub use vesphase_sweep::plot::point_figure::{Row as TrajRow, Shape};
 
 /// One stored run, as the figures need it.
 #[derive(Clone, Debug)]

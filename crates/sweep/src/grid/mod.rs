@@ -186,11 +186,7 @@ pub fn is_settled(c: &escalate::Current) -> bool {
 /// A settled point's outcome, as refinement and `boundary.csv` read it.
 fn outcome_of(c: &escalate::Current) -> Option<refine::Outcome> {
     match &c.stored {
-        stored::Stored::Finished(s) if is_settled(c) => Some(refine::Outcome {
-            migration: s.migration.clone(),
-            dynamics: s.dynamics.clone(),
-            failed: s.status == "failed",
-        }),
+        stored::Stored::Finished(s) if is_settled(c) => Some(refine::Outcome::of(s)),
         _ => None,
     }
 }
@@ -502,13 +498,9 @@ pub fn write_table(
         ),
     };
     let outcome = |p: &Point| {
-        rows.iter().find(|r| r.key == p.key).and_then(|r| {
-            Some(refine::Outcome {
-                migration: r.summary.migration.clone(),
-                dynamics: r.summary.dynamics.clone(),
-                failed: r.summary.status == "failed",
-            })
-        })
+        rows.iter()
+            .find(|r| r.key == p.key)
+            .map(|r| refine::Outcome::of(&r.summary))
     };
     write_bytes_atomic(
         &root.join("boundary.csv"),

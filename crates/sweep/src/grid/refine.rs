@@ -123,6 +123,15 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// The outcome a finished run's summary records.
+    pub fn of(s: &crate::run::PointSummary) -> Self {
+        Self {
+            migration: s.migration.clone(),
+            dynamics: s.dynamics.clone(),
+            failed: s.status == "failed",
+        }
+    }
+
     /// The decided value of `label`, if any.
     pub fn decided(&self, label: Label) -> Option<&str> {
         if self.failed {

@@ -43,23 +43,33 @@ const SNAPSHOT_INKS: [RGBColor; SNAPSHOTS] = [
     RGBColor(0xF0, 0x8A, 0x36),
 ];
 
-/// One row of `trajectory.csv` (the columns the figure uses).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// One row of a run's `trajectory.csv` (the columns the figures use: this one and the paper's).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
 pub struct Row {
+    /// Time, flow units.
     pub t: f64,
+    /// Area centroid.
     pub cx: f64,
+    /// Area centroid.
     pub cy: f64,
+    /// |c − reference| (R); empty in shear.
     pub dispersion: Option<f64>,
+    /// Orientation angle, unwrapped (rad).
     pub theta_unwrapped: Option<f64>,
+    /// Tank-treading angle of node 0, unwrapped (rad).
     pub alpha_unwrapped: Option<f64>,
+    /// Signed flow-line curvature at the centre (1/R).
     pub flow_curvature: Option<f64>,
 }
 
-/// One stored shape: node coordinates at time `t`.
+/// The membrane at one output time (`shapes.csv`); node 0 is the material marker.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Shape {
+    /// Time.
     pub t: f64,
+    /// Node coordinates.
     pub x: Vec<f64>,
+    /// Node coordinates.
     pub y: Vec<f64>,
 }
 
