@@ -52,7 +52,9 @@ fn brackets(root: &Path) -> Vec<(f64, f64, String, String)> {
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
-        Some("axis,fixed_axis,fixed_value,label,low,high,label_low,label_high,start")
+        Some(
+            "axis,fixed_axis,fixed_value,label,low,high,label_low,label_high,start,undecided_between"
+        )
     );
     lines
         .map(|l| {
@@ -62,6 +64,7 @@ fn brackets(root: &Path) -> Vec<(f64, f64, String, String)> {
                 ["viscosity_ratio", "capillary", "2", "dynamics"],
                 "{l}"
             );
+            assert_eq!(f[9], "0", "no undecided point inside a shear bracket: {l}");
             (
                 f[4].parse().unwrap(),
                 f[5].parse().unwrap(),

@@ -10,7 +10,12 @@
 //! points: a killed refining sweep resumes to the same set.
 //!
 //! A pair is a bracket only when both ends are finished, not failed, and decided in that label
-//! (not `undetermined`): a change from or to "could not tell" is no regime boundary.
+//! (not `undetermined`): a change from or to "could not tell" is no regime boundary. Points
+//! between two decided neighbours that are not decided themselves (a run that failed at the top
+//! of its escalation ladder) are stepped over: the change still lies between the decided ends,
+//! and `boundary.csv` counts what it stepped over. Such a bracket's midpoint is often the
+//! undecided point itself; it is not added again (a point is new only if no point of its line
+//! sits within a relative 10⁻⁹ of it), so a failed point ends the refinement of its bracket.
 
 use super::point::{Point, scene_key};
 use serde::{Deserialize, Serialize};
@@ -150,7 +155,7 @@ impl Outcome {
 pub fn lines<'a>(points: &'a [Point], axis: RefineAxis) -> Vec<Vec<&'a Point>> {
     let mut groups: Vec<((u64, usize), Vec<&Point>)> = Vec::new();
     for p in points {
-        let id = (axis.other().value(p).to_bits(), p.start_index);
+        let id = axis_line_id(axis, p);
         match groups.iter_mut().find(|(g, _)| *g == id) {
             Some((_, v)) => v.push(p),
             None => groups.push((id, vec![p])),
@@ -163,6 +168,30 @@ pub fn lines<'a>(points: &'a [Point], axis: RefineAxis) -> Vec<Vec<&'a Point>> {
             v
         })
         .collect()
+}
+
+/// The brackets of one line in one label: `values[k]` is the decided value of the line's k-th
+/// point (`None`: undecided, failed or unfinished). Returns (i, j, stepped over) for each pair of
+/// consecutive decided points i < j whose values differ, with the count of undecided points
+/// between them. Cost O(len).
+pub fn changes(values: &[Option<&str>]) -> Vec<(usize, usize, usize)> {
+    let mut out = Vec::new();
+    let mut last: Option<(usize, &str)> = None;
+    for (j, v) in values.iter().enumerate() {
+        let Some(v) = *v else { continue };
+        if let Some((i, u)) = last {
+            if u != v {
+                out.push((i, j, j - i - 1));
+            }
+        }
+        last = Some((j, v));
+    }
+    out
+}
+
+/// Which line a point belongs to (the other axis's value and the start).
+fn axis_line_id(axis: RefineAxis, p: &Point) -> (u64, usize) {
+    (axis.other().value(p).to_bits(), p.start_index)
 }
 
 /// The points round `round` adds to `points`, given each point's outcome (`None`: not
@@ -185,15 +214,26 @@ pub fn next_round(
     };
     let mut new: Vec<Point> = Vec::new();
     for line in lines(points, refine.axis) {
-        for w in line.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            let differs = refine.labels.iter().any(
-                |&l| matches!((of(a).decided(l), of(b).decided(l)), (Some(x), Some(y)) if x != y),
-            );
-            if !differs {
+        // Every label's brackets, in line order (adjacent pairs first where nothing is
+        // stepped over, as before undecided points were stepped over).
+        let mut pairs: Vec<(usize, usize)> = refine
+            .labels
+            .iter()
+            .flat_map(|&l| {
+                let values: Vec<Option<&str>> = line.iter().map(|p| of(p).decided(l)).collect();
+                changes(&values).into_iter().map(|(i, j, _)| (i, j))
+            })
+            .collect();
+        pairs.sort_unstable();
+        pairs.dedup();
+        for (i, j) in pairs {
+            let (a, b) = (line[i], line[j]);
+            let mid = (refine.axis.value(a) * refine.axis.value(b)).sqrt();
+            let at_mid = |q: &Point| (refine.axis.value(q) / mid - 1.0).abs() < 1e-9;
+            let on_line = |q: &&Point| axis_line_id(refine.axis, q) == axis_line_id(refine.axis, a);
+            if line.iter().any(|q| at_mid(q)) || new.iter().filter(on_line).any(at_mid) {
                 continue;
             }
-            let mid = (refine.axis.value(a) * refine.axis.value(b)).sqrt();
             let mut scene = a.scene.clone();
             match refine.axis {
                 RefineAxis::Capillary => scene.capillary = Some(mid),
@@ -311,5 +351,53 @@ mod tests {
                 .unwrap()
                 .is_empty()
         );
+    }
+
+    #[test]
+    fn changes_step_over_undecided_points() {
+        let (tt, tu) = (Some("tank_treading"), Some("tumbling"));
+        assert_eq!(changes(&[tt, tt, tu]), vec![(1, 2, 0)]);
+        assert_eq!(changes(&[tt, None, None, tu, tu]), vec![(0, 3, 2)]);
+        assert_eq!(changes(&[None, tt, None, tt]), vec![]);
+        assert_eq!(changes(&[tu, tt, None, tu]), vec![(0, 1, 0), (1, 3, 1)]);
+    }
+
+    #[test]
+    fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
+        let refine = Refine {
+            axis: RefineAxis::ViscosityRatio,
+            levels: 3,
+            labels: vec![Label::Dynamics],
+        };
+        // Tank-treading below 5, tumbling above; the point at `failed` failed.
+        let with_failure = |failed: f64| {
+            move |p: &Point| {
+                let mut o = outcome(5.0)(p)?;
+                o.failed = p.scene.viscosity_ratio == failed;
+                Some(o)
+            }
+        };
+        // The failed point is the bracket's geometric midpoint (√(2·8) = 4): nothing to add,
+        // and boundary.csv keeps the bracket [2, 8] with one undecided point inside.
+        let points = grid(&[2.0, 4.0, 8.0]);
+        let of = with_failure(4.0);
+        assert!(next_round(&refine, &points, &of, 1).unwrap().is_empty());
+        let b = super::super::boundary::brackets(
+            &points,
+            RefineAxis::ViscosityRatio,
+            &[Label::Dynamics],
+            &of,
+        );
+        assert_eq!(b.len(), 1);
+        assert_eq!((b[0].low.0, b[0].high.0, b[0].undecided_between), (2.0, 8.0, 1));
+        assert_eq!(
+            (b[0].low.1.as_str(), b[0].high.1.as_str()),
+            ("tank_treading", "tumbling")
+        );
+        // Elsewhere in the bracket the midpoint is new, and is added.
+        let points = grid(&[2.0, 3.0, 8.0]);
+        let new = next_round(&refine, &points, &with_failure(3.0), 1).unwrap();
+        assert_eq!(new.len(), 1);
+        assert!((new[0].scene.viscosity_ratio - 4.0).abs() < 1e-12);
     }
 }

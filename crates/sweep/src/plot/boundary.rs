@@ -6,8 +6,11 @@ use std::path::Path;
 
 /// The columns of `boundary.csv`, in order: along `axis` at `fixed_axis` = `fixed_value`,
 /// `label` changes from `label_low` (at `low`) to `label_high` (at `high`); `start` is the
-/// index of the start the line of points belongs to.
-pub const BOUNDARY_COLUMNS: [&str; 9] = [
+/// index of the start the line of points belongs to; `undecided_between` counts the points
+/// between `low` and `high` whose label is not decided (a run failed at the top of its
+/// escalation ladder): the change lies in the bracket, but no point inside tells where. The
+/// readers need the first eight (files written before the last two columns still draw).
+pub const BOUNDARY_COLUMNS: [&str; 10] = [
     "axis",
     "fixed_axis",
     "fixed_value",
@@ -17,6 +20,7 @@ pub const BOUNDARY_COLUMNS: [&str; 9] = [
     "label_low",
     "label_high",
     "start",
+    "undecided_between",
 ];
 
 /// One row of `boundary.csv`: along `axis` at `fixed_axis` = `fixed_value`, `label` changes
