@@ -107,7 +107,10 @@ fn check_ladder(name: &str) {
     for preset in [Preset::Fast, Preset::Balanced] {
         let got = run_rung(&scene, &rung(preset));
         let c = compare(&got, &reference);
-        let (d, theta) = (c.dispersion_error.unwrap(), c.final_angle_error_deg.unwrap());
+        let (d, theta) = (
+            c.dispersion_error.unwrap(),
+            c.final_angle_error_deg.unwrap(),
+        );
         eprintln!(
             "[{name}] {}: {} steps ({} for accurate), |Δd| = {d:.2e} R, |Δθ| = {theta:.3}°, \
              labels {} / {} (accurate {} / {})",
@@ -119,9 +122,21 @@ fn check_ladder(name: &str) {
             reference.migration,
             reference.dynamics
         );
-        assert!(d <= LADDER_DISPERSION_ERROR, "[{name}] {}: |Δd| = {d:e} R", preset.name());
-        assert!(theta <= LADDER_ANGLE_ERROR_DEG, "[{name}] {}: |Δθ| = {theta}°", preset.name());
-        assert!(c.labels_match, "[{name}] {}: labels differ from accurate", preset.name());
+        assert!(
+            d <= LADDER_DISPERSION_ERROR,
+            "[{name}] {}: |Δd| = {d:e} R",
+            preset.name()
+        );
+        assert!(
+            theta <= LADDER_ANGLE_ERROR_DEG,
+            "[{name}] {}: |Δθ| = {theta}°",
+            preset.name()
+        );
+        assert!(
+            c.labels_match,
+            "[{name}] {}: labels differ from accurate",
+            preset.name()
+        );
     }
 }
 

@@ -214,8 +214,8 @@ pub fn next_round(
     };
     let mut new: Vec<Point> = Vec::new();
     for line in lines(points, refine.axis) {
-        // Every label's brackets, in line order (adjacent pairs first where nothing is
-        // stepped over, as before undecided points were stepped over).
+        // Every label's brackets, sorted by their ends: where no point is stepped over, the
+        // order of the adjacent pairs along the line.
         let mut pairs: Vec<(usize, usize)> = refine
             .labels
             .iter()
@@ -389,7 +389,10 @@ mod tests {
             &of,
         );
         assert_eq!(b.len(), 1);
-        assert_eq!((b[0].low.0, b[0].high.0, b[0].undecided_between), (2.0, 8.0, 1));
+        assert_eq!(
+            (b[0].low.0, b[0].high.0, b[0].undecided_between),
+            (2.0, 8.0, 1)
+        );
         assert_eq!(
             (b[0].low.1.as_str(), b[0].high.1.as_str()),
             ("tank_treading", "tumbling")

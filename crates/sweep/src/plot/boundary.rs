@@ -9,7 +9,7 @@ use std::path::Path;
 /// index of the start the line of points belongs to; `undecided_between` counts the points
 /// between `low` and `high` whose label is not decided (a run failed at the top of its
 /// escalation ladder): the change lies in the bracket, but no point inside tells where. The
-/// readers need the first eight (files written before the last two columns still draw).
+/// readers need the first eight (a file without the last two still draws).
 pub const BOUNDARY_COLUMNS: [&str; 10] = [
     "axis",
     "fixed_axis",
