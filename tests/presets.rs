@@ -2,8 +2,8 @@
 //! Taylor–Green cases (Fig. 1c: λ = 1 near the cell edge; Fig. 1d: λ = 10 near the centre) and
 //! on the shear pair λ = 2 (tank-treads) / λ = 6 (tumbles) at Ca = 2. Every run is what
 //! `vesphase run` does: early stop on, so a preset is judged by the labels its user gets.
-//! Release mode; 311 s in a clean `.ci/run` on the project's 2-core machine, dominated by
-//! `accurate` (N = 96).
+//! Release mode; 399 s in a clean `.ci/run` on the project's 2-core machine (with the ladder
+//! scenes below), dominated by `accurate` (N = 96).
 //!
 //! Issue #12 set `balanced`'s largest step (5e-3) from the step-size ladder
 //! (`results/accuracy/ladder-30.sh`): 30 time units of eight Taylor–Green scenes spanning the
