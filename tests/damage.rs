@@ -6,49 +6,19 @@
 //! it has been seen unchanged for the timeout. Last, a fault-injection run: 20 random SIGKILLs,
 //! each followed by damage of the kind a crash leaves, then a resume to the reference's bytes.
 //!
-//! The grid is the one of `sweep_command.rs`: 2 × 2 shear points of 16 nodes, ~1.5 s each.
+//! The grid is `common::TINY_SWEEP`, as in `sweep_command.rs`: 2 × 2 shear points of 16 nodes,
+//! ~1.5 s each.
 
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::process::Output;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-const SPEC: &str = r#"{ "name": "tiny",
-  "base": { "flow": {"kind": "shear"}, "vesicle": {"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45},
-    "duration": 60, "resolution": {"points": 16, "dt": 0.002, "order": 2}, "output": {"every": 20} },
-  "capillary": [1, 2], "viscosity_ratio": [1, 5], "checkpoint_every": 100, "early_stop": false }"#;
-const NAME: &str = "tiny";
-const POINTS: usize = 4;
-
 mod common;
-use common::{assert_same_results, copy_tree, point_dirs, read, scratch, vesphase, write_spec};
-
-fn sweep(spec: &str, results: &Path) -> Output {
-    vesphase(&[
-        "sweep",
-        spec,
-        "--results",
-        results.to_str().unwrap(),
-        "--jobs",
-        "2",
-    ])
-}
-
-fn spawn_sweep(spec: &str, results: &Path) -> Child {
-    Command::new(env!("CARGO_BIN_EXE_vesphase"))
-        .args([
-            "sweep",
-            spec,
-            "--results",
-            results.to_str().unwrap(),
-            "--jobs",
-            "2",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("spawn vesphase sweep")
-}
+use common::{
+    TINY_NAME as NAME, TINY_POINTS as POINTS, TINY_SWEEP as SPEC, assert_same_results, copy_tree,
+    point_dirs, read, scratch, spawn_sweep, sweep, vesphase, write_spec,
+};
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
@@ -64,7 +34,7 @@ fn reference() -> &'static Path {
     REF.get_or_init(|| {
         let dir = scratch("damage-reference");
         let spec = write_spec(&dir, SPEC);
-        let o = sweep(&spec, &dir.join("results"));
+        let o = sweep(&spec, &dir.join("results"), 2);
         assert_exit(&o, 0, "reference sweep");
         let root = dir.join("results").join(NAME);
         assert_eq!(point_dirs(&root).len(), POINTS);
@@ -92,7 +62,7 @@ fn checkpoint_step(dir: &Path) -> Option<u64> {
 /// step 300; returns that point's folder.
 fn killed_mid_run(spec: &str, results: &Path) -> PathBuf {
     let root = results.join(NAME);
-    let mut child = spawn_sweep(spec, results);
+    let mut child = spawn_sweep(spec, results, 2, None);
     let start = Instant::now();
     let dir = loop {
         let found = point_dirs(&root).into_values().find(|d| {
@@ -143,7 +113,7 @@ fn csv_cut_short_of_its_checkpoint_is_rerun_not_padded() {
         )),
         "{report}"
     );
-    let o = sweep(&spec, &results);
+    let o = sweep(&spec, &results, 2);
     assert_exit(&o, 0, "resume");
     let err = stderr(&o);
     let traj = point.join("trajectory.csv");
@@ -173,7 +143,7 @@ fn corrupt_summary_is_not_counted_done() {
         "{report}"
     );
     assert!(report.contains("3 done"), "{report}");
-    let o = sweep(&spec, &results);
+    let o = sweep(&spec, &results, 2);
     assert_exit(&o, 0, "rerun");
     let err = stderr(&o);
     assert!(
@@ -188,7 +158,7 @@ fn corrupt_summary_is_not_counted_done() {
     let last = bytes.len() - 2;
     bytes[last] = if bytes[last] == b'1' { b'2' } else { b'1' };
     std::fs::write(&traj, &bytes).unwrap();
-    let o = sweep(&spec, &results);
+    let o = sweep(&spec, &results, 2);
     assert_exit(&o, 0, "rerun after an edit");
     assert!(stderr(&o).contains("checksum mismatch"), "{}", stderr(&o));
     assert_same_results(&root, reference());
@@ -209,7 +179,7 @@ fn unusable_checkpoints_are_named_and_rerun_from_the_start() {
         } else {
             std::fs::write(point.join(damage), "{\"state\": {\"step\": 3").unwrap();
         }
-        let o = sweep(&spec, &results);
+        let o = sweep(&spec, &results, 2);
         assert_exit(&o, 0, case);
         let err = stderr(&o);
         let named = point.join(damage);
@@ -217,7 +187,7 @@ fn unusable_checkpoints_are_named_and_rerun_from_the_start() {
         assert!(err.contains("run again from its start"), "{case}: {err}");
         assert_same_results(&results.join(NAME), reference());
         // Nothing is skipped later: the next launch finds all done and runs nothing.
-        let again = sweep(&spec, &results);
+        let again = sweep(&spec, &results, 2);
         assert_exit(&again, 0, case);
         assert!(
             stderr(&again).contains("4 already done, 0 run now"),
@@ -291,7 +261,7 @@ fn bad_specs_name_their_field_and_write_nothing() {
     for (what, from, to, expect) in cases {
         assert!(SPEC.contains(from), "{what}");
         let spec = write_spec(&dir, &SPEC.replace(from, to));
-        let o = sweep(&spec, &results);
+        let o = sweep(&spec, &results, 2);
         assert_exit(&o, 2, what);
         let first = stderr(&o).lines().next().unwrap_or_default().to_string();
         assert!(first.contains(expect), "{what}: {first}");
@@ -347,7 +317,7 @@ fn a_changed_spec_under_the_same_name_is_refused() {
         ),
     ] {
         std::fs::write(&spec, SPEC.replace(from, to)).unwrap();
-        let o = sweep(&spec, &results);
+        let o = sweep(&spec, &results, 2);
         assert_exit(&o, 2, what);
         let err = stderr(&o);
         assert!(
@@ -372,7 +342,7 @@ fn a_changed_spec_under_the_same_name_is_refused() {
         SPEC.replace(r#""capillary": [1, 2]"#, r#""capillary": [1, 2, 3]"#),
     )
     .unwrap();
-    let o = sweep(&spec, &results);
+    let o = sweep(&spec, &results, 2);
     assert_exit(&o, 0, "grown grid");
     assert!(
         stderr(&o).contains("6 points, 4 already done, 2 run now"),
@@ -421,7 +391,7 @@ fn a_claim_from_the_future_is_taken_over_once_seen_unchanged() {
         "{report}"
     );
     let t = Instant::now();
-    let o = sweep(&spec, &results);
+    let o = sweep(&spec, &results, 2);
     let waited = t.elapsed().as_secs_f64();
     assert_exit(&o, 0, "sweep over the future claim");
     let err = stderr(&o);
@@ -467,7 +437,7 @@ fn twenty_kills_with_crash_damage_resume_to_the_reference_bytes() {
     let mut damaged = Vec::new();
     let start = Instant::now();
     for round in 0..20 {
-        let mut child = spawn_sweep(&spec, &results);
+        let mut child = spawn_sweep(&spec, &results, 2, None);
         std::thread::sleep(Duration::from_millis(150 + rng.below(1200)));
         child.kill().unwrap();
         child.wait().unwrap();
@@ -499,7 +469,7 @@ fn twenty_kills_with_crash_damage_resume_to_the_reference_bytes() {
             damaged.push(format!("{round}: removed {}/checkpoint.json", d.display()));
         }
     }
-    let o = sweep(&spec, &results);
+    let o = sweep(&spec, &results, 2);
     assert_exit(&o, 0, "final resume");
     eprintln!(
         "fault injection: 20 kills, {} damages, {:.1} s in all",

@@ -5,12 +5,12 @@
 //! `boundary.csv` are byte-identical to the uninterrupted run's.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 mod common;
-use common::{assert_same_results, read, scratch, vesphase};
+use common::{assert_same_results, read, scratch, spawn_sweep, sweep};
 
 fn spec() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -26,14 +26,7 @@ fn reference() -> &'static Path {
     REF.get_or_init(|| {
         let dir = scratch("refine-reference");
         let t = Instant::now();
-        let o = vesphase(&[
-            "sweep",
-            &spec(),
-            "--results",
-            dir.to_str().unwrap(),
-            "--jobs",
-            "2",
-        ]);
+        let o = sweep(&spec(), &dir, 2);
         let err = String::from_utf8_lossy(&o.stderr).into_owned();
         assert_eq!(o.status.code(), Some(0), "{err}");
         eprintln!("refining shear sweep: {:.1} s", t.elapsed().as_secs_f64());
@@ -111,19 +104,7 @@ fn a_refining_sweep_killed_mid_refinement_resumes_to_the_same_points() {
     let reference = reference();
     let dir = scratch("refine-killed");
     let root = dir.join("shear-refine");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_vesphase"))
-        .args([
-            "sweep",
-            &spec(),
-            "--results",
-            dir.to_str().unwrap(),
-            "--jobs",
-            "2",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = spawn_sweep(&spec(), &dir, 2, None);
     // Kill once the first refinement rounds have run (6 of the 8 points in the table).
     let start = Instant::now();
     loop {
@@ -145,14 +126,7 @@ fn a_refining_sweep_killed_mid_refinement_resumes_to_the_same_points() {
     }
     child.kill().unwrap();
     child.wait().unwrap();
-    let o = vesphase(&[
-        "sweep",
-        &spec(),
-        "--results",
-        dir.to_str().unwrap(),
-        "--jobs",
-        "1",
-    ]);
+    let o = sweep(&spec(), &dir, 1);
     assert_eq!(
         o.status.code(),
         Some(0),

@@ -6,51 +6,18 @@
 //! takes a few seconds and a SIGKILL reliably lands while points are mid-simulation.
 
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitStatus, Output, Stdio};
+use std::process::{Child, Command, ExitStatus, Output};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-/// The grid: 2 Ca × 2 λ in shear; λ = 1 tank-treads, λ = 5 tumbles at ν = 0.6.
-const SPEC: &str = r#"{ "name": "tiny",
-  "base": { "flow": {"kind": "shear"}, "vesicle": {"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45},
-    "duration": 60, "resolution": {"points": 16, "dt": 0.002, "order": 2}, "output": {"every": 20} },
-  "capillary": [1, 2], "viscosity_ratio": [1, 5], "checkpoint_every": 100, "early_stop": false }"#;
-const NAME: &str = "tiny";
-const POINTS: usize = 4;
-/// duration / dt.
+/// The tiny grid's steps a point: duration / dt.
 const TOTAL_STEPS: u64 = 30_000;
 
 mod common;
-use common::{assert_same_results, copy_tree, point_dirs, read, scratch, vesphase, write_spec};
-
-/// `vesphase sweep SPEC --results RESULTS --jobs N` run to completion.
-fn sweep(spec: &str, results: &Path, jobs: usize) -> Output {
-    vesphase(&[
-        "sweep",
-        spec,
-        "--results",
-        results.to_str().unwrap(),
-        "--jobs",
-        &jobs.to_string(),
-    ])
-}
-
-/// The same, as a child process whose stderr goes to `log`.
-fn spawn_sweep(spec: &str, results: &Path, jobs: usize, log: &Path) -> Child {
-    Command::new(env!("CARGO_BIN_EXE_vesphase"))
-        .args([
-            "sweep",
-            spec,
-            "--results",
-            results.to_str().unwrap(),
-            "--jobs",
-            &jobs.to_string(),
-        ])
-        .stdout(Stdio::null())
-        .stderr(std::fs::File::create(log).unwrap())
-        .spawn()
-        .expect("spawn vesphase sweep")
-}
+use common::{
+    TINY_NAME as NAME, TINY_POINTS as POINTS, TINY_SWEEP as SPEC, assert_same_results, copy_tree,
+    point_dirs, read, scratch, spawn_sweep, sweep, vesphase, write_spec,
+};
 
 /// Waits for `child`, killing it and failing the test after `limit`.
 fn wait_timeout(child: &mut Child, limit: Duration, what: &str) -> ExitStatus {
@@ -191,7 +158,7 @@ fn resume_after_sigkill_gives_identical_summary() {
     let results = dir.join("results");
     let root = results.join(NAME);
 
-    let mut child = spawn_sweep(&spec, &results, 2, &dir.join("killed.log"));
+    let mut child = spawn_sweep(&spec, &results, 2, Some(&dir.join("killed.log")));
     let t = Instant::now();
     // Kill once a point has finished and another is at most half-way with a checkpoint: the
     // resume then has finished points to skip and a point with most of its run ahead.
@@ -326,8 +293,8 @@ fn two_concurrent_launches_share_the_grid() {
     let root = results.join(NAME);
     let t = Instant::now();
     let logs = [dir.join("a.log"), dir.join("b.log")];
-    let mut a = spawn_sweep(&spec, &results, 1, &logs[0]);
-    let mut b = spawn_sweep(&spec, &results, 1, &logs[1]);
+    let mut a = spawn_sweep(&spec, &results, 1, Some(&logs[0]));
+    let mut b = spawn_sweep(&spec, &results, 1, Some(&logs[1]));
     let limit = Duration::from_secs(90);
     let sa = wait_timeout(&mut a, limit, "first sweep");
     let sb = wait_timeout(&mut b, limit, "second sweep");
@@ -374,7 +341,7 @@ fn stale_claim_is_taken_over() {
     let root = results.join(NAME);
     let point = root.join("points").join(&keys[0]);
     write_claim(&point, 4_194_304 + 7);
-    let mut child = spawn_sweep(&spec, &results, 2, &dir.join("stale.log"));
+    let mut child = spawn_sweep(&spec, &results, 2, Some(&dir.join("stale.log")));
     let t = Instant::now();
     let status = wait_timeout(
         &mut child,
@@ -404,7 +371,7 @@ fn stale_claim_is_taken_over() {
     let point = root.join("points").join(&keys[0]);
     let mut holder = Command::new("sleep").arg("120").spawn().unwrap();
     write_claim(&point, holder.id());
-    let mut child = spawn_sweep(&spec, &results, 2, &dir.join("live.log"));
+    let mut child = spawn_sweep(&spec, &results, 2, Some(&dir.join("live.log")));
     let t = Instant::now();
     let others_done = |root: &Path| {
         point_dirs(root)

@@ -3,7 +3,18 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Child, Command, Output, Stdio};
+
+/// The tiny grid of `sweep_command.rs` and `damage.rs`: 2 Ca × 2 λ in shear, 16 nodes, 30 000
+/// steps a point (~1.5 s each); λ = 1 tank-treads, λ = 5 tumbles at ν = 0.6.
+pub const TINY_SWEEP: &str = r#"{ "name": "tiny",
+  "base": { "flow": {"kind": "shear"}, "vesicle": {"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45},
+    "duration": 60, "resolution": {"points": 16, "dt": 0.002, "order": 2}, "output": {"every": 20} },
+  "capillary": [1, 2], "viscosity_ratio": [1, 5], "checkpoint_every": 100, "early_stop": false }"#;
+/// Its `name`.
+pub const TINY_NAME: &str = "tiny";
+/// Its number of points.
+pub const TINY_POINTS: usize = 4;
 
 /// Runs the `vesphase` binary with `args` and waits for it.
 pub fn vesphase(args: &[&str]) -> Output {
@@ -11,6 +22,39 @@ pub fn vesphase(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("run vesphase")
+}
+
+/// `vesphase sweep SPEC --results RESULTS --jobs N` run to completion.
+pub fn sweep(spec: &str, results: &Path, jobs: usize) -> Output {
+    vesphase(&[
+        "sweep",
+        spec,
+        "--results",
+        results.to_str().unwrap(),
+        "--jobs",
+        &jobs.to_string(),
+    ])
+}
+
+/// The same, as a child process; its stderr goes to `log` (`None`: discarded).
+pub fn spawn_sweep(spec: &str, results: &Path, jobs: usize, log: Option<&Path>) -> Child {
+    let stderr = match log {
+        Some(log) => Stdio::from(std::fs::File::create(log).unwrap()),
+        None => Stdio::null(),
+    };
+    Command::new(env!("CARGO_BIN_EXE_vesphase"))
+        .args([
+            "sweep",
+            spec,
+            "--results",
+            results.to_str().unwrap(),
+            "--jobs",
+            &jobs.to_string(),
+        ])
+        .stdout(Stdio::null())
+        .stderr(stderr)
+        .spawn()
+        .expect("spawn vesphase sweep")
 }
 
 /// A fresh, empty scratch folder named after the test process and `name`.
