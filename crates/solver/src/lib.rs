@@ -24,6 +24,7 @@
 //! - layer potentials: [`single_layer`] (with the log-singular rule in [`log_quadrature`]) and
 //!   [`double_layer`]; membrane forces and inextensibility: [`membrane`];
 //!   area and length correction: [`correction`]; arclength redistribution: [`redistribute`];
+//!   the 2/3 cut after it and the smooth filter after every step: [`filter`];
 //! - imposed flows: [`flows`]; one time step: [`stepper`]; the run: [`simulation`];
 //! - what is measured: [`measure`]; who listens: [`observer`], and what it is given: [`state`]; numerical knobs: [`params`];
 //!   the scene file: [`scene`].
@@ -32,6 +33,7 @@ pub mod adaptive;
 pub mod antialias;
 pub mod correction;
 pub mod double_layer;
+pub mod filter;
 pub mod flows;
 pub mod geometry;
 pub mod log_quadrature;

@@ -31,8 +31,10 @@ pub struct Numerics {
     /// measured ([`crate::redistribute::Density`]).
     pub redistribute_density: crate::redistribute::Density,
     /// Low-pass filter every resampled field after a redistribution
-    /// ([`crate::redistribute::low_pass`]).
+    /// ([`crate::filter::low_pass`]).
     pub redistribute_filter: bool,
+    /// Damp the top modes of the nodes after every step ([`crate::filter::smooth`]).
+    pub shape_filter: bool,
     /// Fewest steps between two redistributions.
     pub redistribute_interval: u64,
     /// Steps between samples sent to observers (a fixed step's `output.interval` in steps).
@@ -66,6 +68,7 @@ impl Numerics {
             redistribute_ratio: 2.0,
             redistribute_density: scene.resolution.redistribute_density,
             redistribute_filter: scene.resolution.redistribute_filter,
+            shape_filter: scene.resolution.shape_filter,
             redistribute_interval: 200,
             output_every: match (scene.output.interval, scene.resolution.tolerance) {
                 (Some(i), None) => (i / scene.resolution.dt).round() as usize,

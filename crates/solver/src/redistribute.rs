@@ -37,6 +37,7 @@
 //! resampling ([`low_pass`]) ran the same scene with errors ≤ 10⁻¹² (measured with
 //! `examples/corner_diag.rs`; README notes, issue #12). The area/length correction that follows
 //! restores what the filter changes of A and L.
+use crate::filter::low_pass;
 use crate::geometry::Geometry;
 use crate::spectral::Spectral;
 use rustfft::num_complex::Complex64;
@@ -140,25 +141,6 @@ impl Interpolant {
     }
 }
 
-/// Fraction of the N/2 resolved wavenumbers a redistribution's [`low_pass`] keeps: the
-/// "2/3 rule" (Orszag), the modes a quadratic product does not alias into.
-pub const FILTER_FRACTION: f64 = 2.0 / 3.0;
-
-/// The nodal values with every Fourier mode |k| > [`FILTER_FRACTION`]·N/2 removed (N = 48:
-/// modes 17…24). Cost O(N log N).
-pub fn low_pass(f: &[f64], sp: &Spectral) -> Vec<f64> {
-    let n = f.len();
-    let cut = FILTER_FRACTION * (n / 2) as f64;
-    let mut c = sp.coefficients(f);
-    for (j, cj) in c.iter_mut().enumerate() {
-        if sp.wavenumber(j).abs() > cut {
-            *cj = Complex64::new(0.0, 0.0);
-        }
-    }
-    // The inverse transform of the kept modes is real up to rounding: the filter is symmetric.
-    sp.synthesize(&c)
-}
-
 /// Result of a redistribution.
 pub struct Redistributed {
     /// New node coordinates.
@@ -170,7 +152,7 @@ pub struct Redistributed {
 }
 
 /// Redistributes `x, y` to the node density `density` (module docs), then, with `filter`,
-/// removes the modes above [`FILTER_FRACTION`]·N/2 of every resampled field; `fields` (the previous
+/// removes the modes above [`crate::filter::FILTER_FRACTION`]·N/2 of every resampled field; `fields` (the previous
 /// step of a two-step scheme, the tension) are re-evaluated at the same parameters so nodal
 /// histories stay consistent. Node 0 is kept in place. The new parameters solve
 /// M(α_k) = k M(2π)/N with M(α) = ∫₀^α ρ|X_α| dα by Newton's method on the interpolant of

@@ -101,9 +101,13 @@ pub struct Resolution {
     /// ellipse) or `arclength` (equal spacing, the behaviour before issue #12).
     pub redistribute_density: Density,
     /// After a redistribution, remove the Fourier modes above N/3 of the resampled nodes
-    /// ([`crate::redistribute::low_pass`]); on by default (`false`: the behaviour before
+    /// ([`crate::filter::low_pass`]); on by default (`false`: the behaviour before
     /// issue #12).
     pub redistribute_filter: bool,
+    /// After every step, damp the top Fourier modes of the nodes with the exponential filter
+    /// of Hou & Li ([`crate::filter::smooth`]): grid-scale zig-zags are not physics, and at high
+    /// Ca nothing else damps them. On by default (`false`: the behaviour before issue #12).
+    pub shape_filter: bool,
     /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
     /// points and truncate back ([`crate::antialias`]); 1 (default): at the nodes.
     pub anti_alias: usize,
@@ -149,6 +153,7 @@ impl Preset {
             redistribute: true,
             redistribute_density: Density::default(),
             redistribute_filter: true,
+            shape_filter: true,
             anti_alias: 1,
         }
     }
@@ -180,6 +185,7 @@ struct ResolutionFile {
     redistribute: Option<bool>,
     redistribute_density: Option<Density>,
     redistribute_filter: Option<bool>,
+    shape_filter: Option<bool>,
     anti_alias: Option<usize>,
 }
 
@@ -210,6 +216,7 @@ impl TryFrom<ResolutionFile> for Resolution {
                     redistribute: true,
                     redistribute_density: Density::default(),
                     redistribute_filter: true,
+                    shape_filter: true,
                     anti_alias: 1,
                 }
             }
@@ -237,6 +244,9 @@ impl TryFrom<ResolutionFile> for Resolution {
         }
         if let Some(b) = f.redistribute_filter {
             r.redistribute_filter = b;
+        }
+        if let Some(b) = f.shape_filter {
+            r.shape_filter = b;
         }
         if let Some(a) = f.anti_alias {
             if !(1..=4).contains(&a) {

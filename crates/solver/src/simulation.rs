@@ -6,6 +6,7 @@
 
 use crate::adaptive;
 use crate::correction;
+use crate::filter;
 use crate::flows::Flow;
 use crate::geometry::Geometry;
 use crate::measure::{self, Angles, Monitor, Sample};
@@ -414,37 +415,73 @@ impl Simulation {
         let due =
             self.state.step >= self.state.last_redistribution + self.numerics.redistribute_interval;
         let density = self.numerics.redistribute_density;
+        // After the step (and a redistribution): the shape filter, then the correction, which
+        // restores what the filter changes of A and L (`filter` module docs).
+        let (a0, l0) = (self.state.area0, self.state.length0);
+        let (sp, numerics) = (self.stepper.spectral(), &self.numerics);
+        let finish = |x: Vec<f64>, y: Vec<f64>| -> (Vec<f64>, Vec<f64>, bool) {
+            let (x, y) = if numerics.shape_filter {
+                (filter::smooth(&x, dt, sp), filter::smooth(&y, dt, sp))
+            } else {
+                (x, y)
+            };
+            if !numerics.area_length_correction {
+                return (x, y, true);
+            }
+            match correction::restore_area_and_length(&x, &y, sp, a0, l0) {
+                Some((cx, cy, _)) => (cx, cy, true),
+                None => (x, y, false),
+            }
+        };
+        let mut finished = None;
         if self.numerics.redistribute
             && due
-            && density.spacing_ratio(&Geometry::new(&nx, &ny, self.stepper.spectral()))
-                > self.numerics.redistribute_ratio
+            && density.spacing_ratio(&Geometry::new(&nx, &ny, sp)) > self.numerics.redistribute_ratio
         {
             // The new nodes define the new parameter; the previous step (for SBDF2) and the
-            // tension are carried to it so every nodal history stays consistent.
-            let r = redistribute::redistribute(
-                &nx,
-                &ny,
-                &[&old_x, &old_y, &tension],
-                self.stepper.spectral(),
-                density,
-                self.numerics.redistribute_filter,
-            );
-            (nx, ny) = (r.x, r.y);
-            let mut f = r.fields.into_iter();
-            (old_x, old_y, tension) = (f.next().unwrap(), f.next().unwrap(), f.next().unwrap());
-            self.state.redistributions += 1;
+            // tension are carried to it so every nodal history stays consistent. A
+            // redistribution must not change the curve: where its cut removes a fold the nodes
+            // resolve (Ca = 80, λ = 7.2, N = 48: a 0.8 % length change the correction cannot
+            // restore, after which every correction was refused and the run stalled), it is
+            // redone without the cut, and where even that cannot be corrected the nodes are
+            // left where they are.
+            let cuts: &[bool] = if self.numerics.redistribute_filter {
+                &[true, false]
+            } else {
+                &[false]
+            };
+            for &cut in cuts {
+                let r = redistribute::redistribute(
+                    &nx,
+                    &ny,
+                    &[&old_x, &old_y, &tension],
+                    sp,
+                    density,
+                    cut,
+                );
+                let (x, y, corrected) = finish(r.x, r.y);
+                if !corrected {
+                    continue;
+                }
+                finished = Some((x, y));
+                let mut f = r.fields.into_iter();
+                (old_x, old_y, tension) = (f.next().unwrap(), f.next().unwrap(), f.next().unwrap());
+                self.state.redistributions += 1;
+                break;
+            }
+            // Counted from the attempt, so a refused one is not retried at every step.
             self.state.last_redistribution = self.state.step;
         }
-        // The correction after the redistribution, so the state carried to the next step holds
-        // A0 and L0 even on a redistribution step (a resampling changes the length by up to
-        // ~1e-6 at N = 48, ν = 0.6).
-        if self.numerics.area_length_correction {
-            let (a0, l0) = (self.state.area0, self.state.length0);
-            match correction::restore_area_and_length(&nx, &ny, self.stepper.spectral(), a0, l0) {
-                Some((cx, cy, _)) => (nx, ny) = (cx, cy),
-                None => self.state.corrections_refused += 1,
+        (nx, ny) = match finished {
+            Some(xy) => xy,
+            None => {
+                let (x, y, corrected) = finish(nx, ny);
+                if !corrected {
+                    self.state.corrections_refused += 1;
+                }
+                (x, y)
             }
-        }
+        };
         self.state.x = nx;
         self.state.y = ny;
         self.geometry = None; // the nodes moved; the caller gets the new geometry

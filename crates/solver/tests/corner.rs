@@ -7,7 +7,9 @@
 use vesphase_solver::redistribute::Density;
 use vesphase_solver::{Scene, Simulation, Status};
 
-fn corner(lambda: f64, density: Density, filter: bool) -> Scene {
+/// The corner scene; `shape_filter` off gives the behaviour these fixes were measured in
+/// (before the per-step filter, `corner_fold_*` below).
+fn corner(lambda: f64, density: Density, filter: bool, shape_filter: bool) -> Scene {
     let d = match density {
         Density::Arclength => "arclength",
         Density::Curvature => "curvature",
@@ -18,7 +20,8 @@ fn corner(lambda: f64, density: Density, filter: bool) -> Scene {
             "vesicle": {{"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90}},
             "duration": 10, "resolution": {{"points": 48, "dt": 0.001, "order": 2,
             "area_length_correction": true, "redistribute": true,
-            "redistribute_density": "{d}", "redistribute_filter": {filter}}}, "output": {{"every": 1000}}}}"#
+            "redistribute_density": "{d}", "redistribute_filter": {filter},
+            "shape_filter": {shape_filter}}}, "output": {{"every": 1000}}}}"#
     ))
     .unwrap()
 }
@@ -55,7 +58,7 @@ fn ca80_corner_at_n48_completes_with_the_default_redistribution() {
     // sweep's failing column and the issue's scene), 100 (the extremes test's hard corner).
     for lambda in [1.0, 3.73, 26.8, 100.0] {
         let (status, t, area, length, redistributions) =
-            run(&corner(lambda, Density::Curvature, true));
+            run(&corner(lambda, Density::Curvature, true, true));
         assert_eq!(status, Status::Completed, "λ = {lambda} stopped at t = {t}");
         // Measured: area and length errors ≤ 1.1e-12 at every λ (round-off after the
         // correction); the bound leaves room for other platforms' rounding and is 10⁸ below
@@ -76,14 +79,62 @@ fn the_two_halves_of_the_fix_are_each_needed() {
     // Equal arclength without the filter (the code before issue #12): the issue's failure,
     // measured t = 3.427 (area error 6.4; 3.491 and a 19 % length error when the correction ran
     // before the redistribution).
-    let (status, t, _, _, _) = run(&corner(26.8, Density::Arclength, false));
+    let (status, t, _, _, _) = run(&corner(26.8, Density::Arclength, false, false));
     assert!(matches!(status, Status::Failed(_)), "{status:?}");
     assert!(t > 3.0 && t < 4.0, "failed at t = {t}");
-    // The curvature density without the filter: λ = 1 completes, but the folds of 14
-    // resamplings make the correction refuse and the length drifts (measured 2.5 %).
-    let (status, _, _, length, _) = run(&corner(1.0, Density::Curvature, false));
+    // The curvature density without the filter, at λ = 1: before the redistribution guard its
+    // 14 resamplings left folds the correction refused, and the length drifted 2.5 %. The guard
+    // (a resampling the correction cannot restore is not taken) keeps it at round-off, at the
+    // price of fewer resamplings (measured 5, against 11 with the filter), so the filter is what
+    // keeps the nodes where the density wants them.
+    let (status, _, _, length, unfiltered) = run(&corner(1.0, Density::Curvature, false, false));
+    assert_eq!(status, Status::Completed);
+    assert!(length < 1e-10, "length error {length:e}");
+    let (_, _, _, _, filtered) = run(&corner(1.0, Density::Curvature, true, false));
     assert!(
-        length > 1e-3 || matches!(status, Status::Failed(_)),
-        "{status:?}, length error {length:e}"
+        unfiltered < filtered,
+        "{unfiltered} against {filtered} redistributions"
     );
+}
+
+/// The sweep's point Ca = 80, λ = 7.2 at `balanced` (N = 48, adaptive), run until t = `until`
+/// (the duration stays the sweep's 500, on which the step controller's budget depends).
+fn fold(shape_filter: bool, until: f64) -> (Status, f64, u64) {
+    let scene = Scene::from_json(&format!(
+        r#"{{"flow": {{"kind": "taylor_green", "vortex_size": 18}}, "capillary": 80,
+            "viscosity_ratio": 7.196856730011521,
+            "vesicle": {{"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90}},
+            "duration": 500, "resolution": {{"preset": "balanced", "shape_filter": {shape_filter}}},
+            "output": {{"every": 100}}}}"#
+    ))
+    .unwrap();
+    let mut sim = Simulation::new(&scene).unwrap();
+    let out =
+        sim.run(&mut |s: &vesphase_solver::Sample, _: &vesphase_solver::State| Ok(s.t < until));
+    eprintln!(
+        "shape filter {shape_filter}: {:?} at t = {:.3}, {} corrections refused",
+        out.status,
+        out.t,
+        sim.state().corrections_refused
+    );
+    (out.status, out.t, sim.state().corrections_refused)
+}
+
+#[test]
+fn corner_fold_runs_past_its_zig_zag_with_the_shape_filter() {
+    // Without the per-step filter the folding membrane grows an odd–even zig-zag and the step
+    // is driven to its smallest: measured failure at t = 10.02 (with the redistribution guard;
+    // at 11.6 before it, in the sweep).
+    let (status, t, _) = fold(false, 30.0);
+    assert!(matches!(status, Status::Failed(_)), "{status:?}");
+    assert!(t > 8.0 && t < 13.0, "failed at t = {t}");
+    // With it the same point runs on (it completes its 500 time units: README, "The shape
+    // filter"); 30 time units are three times past the failure, with no correction refused.
+    let (status, t, refused) = fold(true, 30.0);
+    assert!(
+        matches!(status, Status::Stopped(_)),
+        "{status:?} at t = {t}"
+    );
+    assert!(t >= 30.0, "stopped at t = {t}");
+    assert_eq!(refused, 0);
 }

@@ -168,35 +168,47 @@ fn relaxing_ellipse_loses_bending_energy_monotonically_and_settles() {
 }
 
 /// Final nodes of a sheared ν = 0.6 vesicle after 1 time unit at N = 32.
-fn sheared_shape(dt: f64, order: u8) -> Vec<f64> {
+fn sheared_shape(dt: f64, order: u8, shape_filter: bool) -> Vec<f64> {
     let s = scene(&format!(
         r#"{{"flow": {{"kind": "shear"}}, "capillary": 2.0, "vesicle": {{"reduced_area": 0.6, "center": [0.0, 0.0], "angle_deg": 60}},
-            "duration": 1, "resolution": {{"points": 32, "dt": {dt}, "order": {order}, "redistribute": false}}, "output": {{"every": 100000}}}}"#
+            "duration": 1, "resolution": {{"points": 32, "dt": {dt}, "order": {order}, "redistribute": false,
+            "shape_filter": {shape_filter}}}, "output": {{"every": 100000}}}}"#
     ));
     let (_, state) = run(&s);
     state.x.iter().chain(&state.y).copied().collect()
 }
 
+/// Observed orders log2(e(Δt)/e(Δt/2)) of the self-convergence errors
+/// e(Δt) = max|X_Δt − X_{Δt/2}| over Δt = 10⁻³ … 1.25·10⁻⁴.
+fn observed_orders(order: u8, shape_filter: bool) -> (f64, f64) {
+    let dts = [1e-3, 5e-4, 2.5e-4, 1.25e-4];
+    let shapes: Vec<Vec<f64>> = dts
+        .iter()
+        .map(|&dt| sheared_shape(dt, order, shape_filter))
+        .collect();
+    let diff = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| (p - q).abs())
+            .fold(0.0, f64::max)
+    };
+    let e1 = diff(&shapes[0], &shapes[1]);
+    let e2 = diff(&shapes[1], &shapes[2]);
+    let e3 = diff(&shapes[2], &shapes[3]);
+    let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
+    eprintln!(
+        "order {order}, shape filter {shape_filter}: self-convergence errors {e1:.3e} {e2:.3e} {e3:.3e}, observed orders {p1:.3} {p2:.3}"
+    );
+    (p1, p2)
+}
+
 #[test]
 fn observed_temporal_orders_are_one_and_two() {
-    // Self-convergence: e(Δt) = max|X_Δt − X_{Δt/2}|; the order is log2(e(Δt)/e(Δt/2)).
-    // Redistribution is off: it is triggered by a threshold, at different steps for each Δt.
+    // Self-convergence of the time steppers alone. Redistribution is off: it is triggered by
+    // a threshold, at different steps for each Δt. So is the shape filter, a split step that
+    // is first order in the modes it damps (tested below).
     for (order, expected) in [(1u8, 1.0), (2u8, 2.0)] {
-        let dts = [1e-3, 5e-4, 2.5e-4, 1.25e-4];
-        let shapes: Vec<Vec<f64>> = dts.iter().map(|&dt| sheared_shape(dt, order)).collect();
-        let diff = |a: &[f64], b: &[f64]| {
-            a.iter()
-                .zip(b)
-                .map(|(p, q)| (p - q).abs())
-                .fold(0.0, f64::max)
-        };
-        let e1 = diff(&shapes[0], &shapes[1]);
-        let e2 = diff(&shapes[1], &shapes[2]);
-        let e3 = diff(&shapes[2], &shapes[3]);
-        let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
-        eprintln!(
-            "order {order}: self-convergence errors {e1:.3e} {e2:.3e} {e3:.3e}, observed orders {p1:.3} {p2:.3}"
-        );
+        let (p1, p2) = observed_orders(order, false);
         // Measured: order 1 gives 0.99, 0.99; order 2 gives 1.66, 1.81, still rising towards 2
         // (the first step is first order and the early shape transient is stiff).
         let tolerance = if order == 1 { 0.05 } else { 0.25 };
@@ -209,6 +221,16 @@ fn observed_temporal_orders_are_one_and_two() {
             "order 2 is not approaching its asymptote: {p1}, {p2}"
         );
     }
+}
+
+#[test]
+fn the_shape_filter_keeps_sbdf2_converging_faster_than_first_order() {
+    // The filter is scaled with Δt (`filter::smooth`), so the run converges as Δt → 0. Its
+    // split step is first order in the damped modes, which at N = 32 hold part of the shape:
+    // measured 1.63, 1.73 (against 1.66, 1.81 without it). A filter of fixed strength per step
+    // does not converge at all (measured 0.41, 0.11).
+    let (p1, p2) = observed_orders(2, true);
+    assert!(p2 > 1.5 && p2 > p1, "observed {p1}, {p2}");
 }
 
 /// Mean inclination θ (degrees) over the last third of a 30-unit shear run, its spread there,

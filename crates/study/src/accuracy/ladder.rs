@@ -41,6 +41,7 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
                         redistribute: aids,
                         redistribute_density: Default::default(),
                         redistribute_filter: true,
+                        shape_filter: aids,
                         anti_alias: 1,
                     },
                 });
@@ -51,7 +52,7 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
 }
 
 /// Fixed-step rungs: every N of `points` × step of `dts` × order of `orders`, named
-/// `N32-dt1e-2-o2`. Order 2 runs with both aids (area/length correction and redistribution);
+/// `N32-dt1e-2-o2`. Order 2 runs with all aids (area/length correction, redistribution, shape filter);
 /// order 1 with the correction only — the setting of the authors' code (libinVes2D: first
 /// order, fixed step, shape correction) whose step error the physics contract documents — so
 /// the trade of order 1 against SBDF2 is read at equal cost per step.
@@ -72,6 +73,7 @@ pub fn step_rungs(points: &[usize], dts: &[f64], orders: &[u8]) -> Vec<Rung> {
                         redistribute: order == 2,
                         redistribute_density: Default::default(),
                         redistribute_filter: true,
+                        shape_filter: order == 2,
                         anti_alias: 1,
                     },
                 });
