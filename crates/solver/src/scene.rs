@@ -135,8 +135,8 @@ pub enum Preset {
 impl Preset {
     pub const ALL: [Preset; 3] = [Preset::Fast, Preset::Balanced, Preset::Accurate];
 
-    /// The preset's resolution. All three use SBDF2 with the area/length correction and
-    /// arclength redistribution.
+    /// The preset's resolution. All three use SBDF2 with the area/length correction,
+    /// redistribution to the curvature density and the shape filter.
     pub fn resolution(self) -> Resolution {
         let (points, dt, tolerance) = match self {
             Preset::Fast => (32, 5e-3, 1e-2),
