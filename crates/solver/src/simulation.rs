@@ -436,7 +436,8 @@ impl Simulation {
         let mut finished = None;
         if self.numerics.redistribute
             && due
-            && density.spacing_ratio(&Geometry::new(&nx, &ny, sp)) > self.numerics.redistribute_ratio
+            && density.spacing_ratio(&Geometry::new(&nx, &ny, sp))
+                > self.numerics.redistribute_ratio
         {
             // The new nodes define the new parameter; the previous step (for SBDF2) and the
             // tension are carried to it so every nodal history stays consistent. A
