@@ -29,7 +29,8 @@
 //!   A point that ended at the vortex centre, co-rotating there ([`PhasePoint::centred`]), has
 //!   a ring around its marker.
 //! * **Boundary** ([`PhaseDiagram::boundary`], from `boundary.csv`): each bracket in which a
-//!   label changes is a bar between its two points (orange for migration, blue for dynamics),
+//!   label changes is a bar between its two points (orange for migration, blue for dynamics;
+//!   the orange twice as wide, so both show where they coincide),
 //!   and the brackets of one label are joined by a line through their geometric midpoints.
 //! * **Legend**, in a strip right of the axes, with the entries [`LEGEND_ENTRIES`] in order,
 //!   then one entry per label with a boundary.
@@ -364,7 +365,9 @@ fn boundary_paths(brackets: &[Bracket]) -> (Vec<(RGBColor, u32, Vec<(f64, f64)>)
             if !(plottable(a.0) && plottable(a.1) && plottable(z.0) && plottable(z.1)) {
                 continue;
             }
-            paths.push((BOUNDARY_INKS[k], 4, vec![a, z]));
+            // Migration bars (drawn first) are twice as wide as dynamics bars, so where both
+            // labels change between the same two points the orange shows round the blue.
+            paths.push((BOUNDARY_INKS[k], if k == 0 { 8 } else { 4 }, vec![a, z]));
             mids.push((b.fixed_value, ((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt())));
             drawn[k] = true;
         }
