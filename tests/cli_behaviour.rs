@@ -14,11 +14,14 @@ fn stderr(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// At N = 16 and Δt = 0.05 (SBDF2 with area/length correction), Ca = 80 with λ = 1 completes
-/// its 3 time units and λ = 100 fails (area error above 5 % at t ≈ 1.35).
+/// At N = 16 and Δt = 0.05 (SBDF2 with area/length correction, the shape filter off), Ca = 80
+/// with λ = 1 completes its 3 time units and λ = 100 fails (area error above 5 % at t ≈ 1.35).
+/// The filter off, because with it this point runs on (issue #12), and the test needs a point
+/// that fails at every N of the ladder.
 const FAILING: &str = r#"{ "name": "mixed",
   "base": {"flow": {"kind": "taylor_green"}, "vesicle": {"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90},
-    "duration": 3, "resolution": {"points": 16, "dt": 0.05, "order": 2, "area_length_correction": true}, "output": {"every": 1}},
+    "duration": 3, "resolution": {"points": 16, "dt": 0.05, "order": 2, "area_length_correction": true,
+    "shape_filter": false}, "output": {"every": 1}},
   "capillary": [80], "viscosity_ratio": [1, 100], "early_stop": false }"#;
 
 #[test]

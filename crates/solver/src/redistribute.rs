@@ -7,8 +7,9 @@
 //! α′ = 2π M(α)/M(2π), M(α) = ∫₀^α ρ ds, ρ the target node density: the curve's trigonometric
 //! interpolant is evaluated at the old parameters α_k where M(α_k) = k M(2π)/N, counted from
 //! node 0, which stays where it is: node 0 is the material marker of the tank-treading angle,
-//! and since it is neither moved here nor by anything but the membrane velocity, it stays one
-//! material point.
+//! and since it is not moved here, only by the membrane velocity, the correction's normal
+//! displacement and the shape filter's removal of grid-scale modes ([`crate::filter`]), it
+//! stays one material point.
 //!
 //! **Which density** ([`Density`]). Equal arclength (ρ = 1) is the textbook target, but it is
 //! the wrong one for a deflated vesicle at low N. Measured (issue #12) on a ν = 0.6 vesicle in
