@@ -24,16 +24,25 @@ pub fn vesphase(args: &[&str]) -> Output {
         .expect("run vesphase")
 }
 
-/// `vesphase sweep SPEC --results RESULTS --jobs N` run to completion.
-pub fn sweep(spec: &str, results: &Path, jobs: usize) -> Output {
-    vesphase(&[
+/// The arguments of `vesphase sweep SPEC --results RESULTS --jobs N`.
+fn sweep_args(spec: &str, results: &Path, jobs: usize) -> Vec<String> {
+    let results = results.to_str().unwrap();
+    [
         "sweep",
         spec,
         "--results",
-        results.to_str().unwrap(),
+        results,
         "--jobs",
         &jobs.to_string(),
-    ])
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// `vesphase sweep SPEC --results RESULTS --jobs N` run to completion.
+pub fn sweep(spec: &str, results: &Path, jobs: usize) -> Output {
+    let args = sweep_args(spec, results, jobs);
+    vesphase(&args.iter().map(String::as_str).collect::<Vec<_>>())
 }
 
 /// The same, as a child process; its stderr goes to `log` (`None`: discarded).
@@ -43,14 +52,7 @@ pub fn spawn_sweep(spec: &str, results: &Path, jobs: usize, log: Option<&Path>) 
         None => Stdio::null(),
     };
     Command::new(env!("CARGO_BIN_EXE_vesphase"))
-        .args([
-            "sweep",
-            spec,
-            "--results",
-            results.to_str().unwrap(),
-            "--jobs",
-            &jobs.to_string(),
-        ])
+        .args(sweep_args(spec, results, jobs))
         .stdout(Stdio::null())
         .stderr(stderr)
         .spawn()

@@ -155,7 +155,7 @@ impl Outcome {
 pub fn lines<'a>(points: &'a [Point], axis: RefineAxis) -> Vec<Vec<&'a Point>> {
     let mut groups: Vec<((u64, usize), Vec<&Point>)> = Vec::new();
     for p in points {
-        let id = axis_line_id(axis, p);
+        let id = (axis.other().value(p).to_bits(), p.start_index);
         match groups.iter_mut().find(|(g, _)| *g == id) {
             Some((_, v)) => v.push(p),
             None => groups.push((id, vec![p])),
@@ -189,11 +189,6 @@ pub fn changes(values: &[Option<&str>]) -> Vec<(usize, usize, usize)> {
     out
 }
 
-/// Which line a point belongs to (the other axis's value and the start).
-fn axis_line_id(axis: RefineAxis, p: &Point) -> (u64, usize) {
-    (axis.other().value(p).to_bits(), p.start_index)
-}
-
 /// The points round `round` adds to `points`, given each point's outcome (`None`: not
 /// finished). `None` when some point is not finished yet (the round cannot be computed);
 /// an empty list when no bracket is left to halve. New points are in line order, each at the
@@ -214,6 +209,8 @@ pub fn next_round(
     };
     let mut new: Vec<Point> = Vec::new();
     for line in lines(points, refine.axis) {
+        // The points this line adds start here in `new`.
+        let added = new.len();
         // Every label's brackets, sorted by their ends: where no point is stepped over, the
         // order of the adjacent pairs along the line.
         let mut pairs: Vec<(usize, usize)> = refine
@@ -230,8 +227,7 @@ pub fn next_round(
             let (a, b) = (line[i], line[j]);
             let mid = (refine.axis.value(a) * refine.axis.value(b)).sqrt();
             let at_mid = |q: &Point| (refine.axis.value(q) / mid - 1.0).abs() < 1e-9;
-            let on_line = |q: &&Point| axis_line_id(refine.axis, q) == axis_line_id(refine.axis, a);
-            if line.iter().any(|q| at_mid(q)) || new.iter().filter(on_line).any(at_mid) {
+            if line.iter().any(|q| at_mid(q)) || new[added..].iter().any(at_mid) {
                 continue;
             }
             let mut scene = a.scene.clone();
