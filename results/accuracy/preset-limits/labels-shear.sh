@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Full-duration label check (early stop) on the shear pair, Ca = 2, lambda = 2 and 6 (the lambda = 6
+# scene is shear-lambda6-ca2.json here: shear-lambda2-ca2 with viscosity_ratio 6): the old balanced
+# against two candidates, N 48 and N 32 at tolerance 1e-2, dt <= 1e-2.
+# Usage (from the checkout): results/accuracy/preset-limits/labels-shear.sh [OUT]
+# OUT (default /tmp/labels) receives the scenes, runs and logs, and a "NAME-TAG rc= wall=" line per
+# run in OUT/results.txt; `results/accuracy/preset-limits/summary.py OUT` prints the per-run table
+# (runs.md) from them. One call of scripts/rerun-points.sh.
+# "old" is the balanced preset as it was then (N 48, tolerance 1e-3, dt <= 2e-3), written out:
+# `{"preset": "balanced"}` now means the new one.
+# The runs recorded here predate the shape filter (on by default now): add "shape_filter": false to
+# a resolution to repeat them as they were.
+exec scripts/rerun-points.sh --force --out "${1:-/tmp/labels}" --res 'old={"points": 48, "tolerance": 1e-3, "dt": 2e-3, "order": 2, "area_length_correction": true}' --res 'b1e-2={"points": 48, "tolerance": 1e-2, "dt": 1e-2, "order": 2, "area_length_correction": true}' --res 'f1e-2={"points": 32, "tolerance": 1e-2, "dt": 1e-2, "order": 2, "area_length_correction": true}' sweeps/scenes/shear-lambda2-ca2.json results/accuracy/preset-limits/shear-lambda6-ca2.json
