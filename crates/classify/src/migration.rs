@@ -2,7 +2,7 @@
 //! centre) and the trend of the cycle-averaged dispersion.
 
 use crate::sample::{Context, FlowKind, Sample, Thresholds};
-use crate::stats::{Primitive, fit_line, quadratic_residuals, upward_crossings};
+use crate::stats::{Primitive, TrendFit, fit_trend, quadratic_residuals, upward_crossings};
 use serde::Serialize;
 
 /// Migration label.
@@ -13,9 +13,9 @@ pub enum Migration {
     Inward,
     /// Cycle-averaged d trends up, or the vesicle left its starting cell.
     Outward,
-    /// No net migration: the drift of cycle-averaged d is bounded below
-    /// [`Thresholds::no_drift_rate`] (with its confidence, over at least
-    /// [`Thresholds::no_drift_duration`]); the bound is [`MigrationReport::drift_bound`].
+    /// No net migration: over at least [`Thresholds::no_drift_duration`] the drift of
+    /// cycle-averaged d is not significant, or not faster than the rate threshold (the drift
+    /// floor, or the user's negligible rate); the bound is [`MigrationReport::drift_bound`].
     None,
     /// Not enough evidence either way.
     Undetermined,
@@ -40,17 +40,31 @@ pub struct MigrationReport {
     /// First and last dispersion of the analysed samples (R, raw).
     pub start_dispersion: Option<f64>,
     pub end_dispersion: Option<f64>,
-    /// Least-squares slope of the cycle-averaged d (R per time unit) and its standard error.
+    /// Least-squares slope of the cycle-averaged d (R per time unit): the drift rate.
     pub drift_rate: Option<f64>,
+    /// Its standard error, corrected for serially correlated cycle averages (lag-1
+    /// autocorrelation; see the crate documentation).
     pub drift_rate_stderr: Option<f64>,
+    /// The standard error as if the cycle averages were independent (for comparison).
+    pub drift_rate_stderr_iid: Option<f64>,
+    /// |drift_rate| / drift_rate_stderr: how many corrected standard errors from zero.
+    pub drift_sigmas: Option<f64>,
     /// Slope times the span the averages cover (R).
     pub total_drift: Option<f64>,
-    /// Upper confidence bound on the drift's size, |slope| + `significance` × its standard
-    /// error (R per time unit): the label is [`Migration::None`] when it is below
-    /// `no_drift_rate` over a long enough span.
+    /// Upper confidence bound on the size of the drift the label rests on (the whole window's,
+    /// or the later half's for a relaxing one), |slope| + `significance` × its corrected
+    /// standard error (R per time unit): what a `none` states.
     pub drift_bound: Option<f64>,
     /// Slope over the later half of the averages (R per time unit): the persistence check.
     pub late_drift_rate: Option<f64>,
+    /// Its corrected standard error.
+    pub late_drift_rate_stderr: Option<f64>,
+    /// The whole window drifts significantly but the later half keeps less than
+    /// `persistence` of its rate: a relaxation (onto an orbit), judged on the later half.
+    pub relaxing: bool,
+    /// The rate below which a drift is `none` whatever its significance: the larger of
+    /// `drift_floor` and `negligible_rate` (R per time unit), the threshold in force.
+    pub rate_threshold: f64,
     /// Mean length of the oscillation cycles of d that were averaged over (time units);
     /// `None` where d does not oscillate (block averages) or no trend was fitted.
     pub oscillation_period: Option<f64>,
@@ -144,9 +158,14 @@ pub(crate) fn analyse(
         end_dispersion: d.last().copied(),
         drift_rate: None,
         drift_rate_stderr: None,
+        drift_rate_stderr_iid: None,
+        drift_sigmas: None,
         total_drift: None,
         drift_bound: None,
         late_drift_rate: None,
+        late_drift_rate_stderr: None,
+        relaxing: false,
+        rate_threshold: ctx.thresholds.rate_threshold(),
         oscillation_period: None,
         averaged_points: 0,
         left_start_cell: false,
@@ -162,11 +181,15 @@ pub(crate) fn analyse(
         };
     }
     let trend = trend(&t, &d, &ctx.thresholds);
-    report.drift_rate = trend.slope;
-    report.drift_rate_stderr = trend.stderr;
+    report.drift_rate = trend.whole.map(|f| f.slope);
+    report.drift_rate_stderr = trend.whole.map(|f| f.slope_stderr);
+    report.drift_rate_stderr_iid = trend.whole.map(|f| f.slope_stderr_iid);
+    report.drift_sigmas = trend.whole.map(|f| f.slope.abs() / f.slope_stderr);
     report.total_drift = trend.total;
     report.drift_bound = trend.bound;
-    report.late_drift_rate = trend.late_slope;
+    report.late_drift_rate = trend.late.map(|f| f.slope);
+    report.late_drift_rate_stderr = trend.late.map(|f| f.slope_stderr);
+    report.relaxing = trend.relaxing;
     report.oscillation_period = trend.period;
     report.averaged_points = trend.points;
     match decisive {
@@ -208,11 +231,11 @@ struct Trend {
     label: Migration,
     settled: bool,
     reason: String,
-    slope: Option<f64>,
-    stderr: Option<f64>,
+    whole: Option<TrendFit>,
+    late: Option<TrendFit>,
     total: Option<f64>,
     bound: Option<f64>,
-    late_slope: Option<f64>,
+    relaxing: bool,
     period: Option<f64>,
     points: usize,
 }
@@ -223,11 +246,11 @@ impl Trend {
             label: Migration::Undetermined,
             settled: false,
             reason,
-            slope: None,
-            stderr: None,
+            whole: None,
+            late: None,
             total: None,
             bound: None,
-            late_slope: None,
+            relaxing: false,
             period: None,
             points: 0,
         }
@@ -243,6 +266,7 @@ struct Averages {
     period: Option<f64>,
 }
 
+/// The trend rules of the crate documentation ("Migration", steps 3–4) on one series of d.
 fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
     let n = t.len();
     if n < 8 {
@@ -255,10 +279,24 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
             th.min_cycles
         ));
     };
-    let Some(fit) = fit_line(&avg.mid, &avg.mean) else {
+    let Some(fit) = fit_trend(&avg.mid, &avg.mean) else {
         return Trend::undetermined("cycle averages could not be fitted".into());
     };
+    // The later half of the averages, by time: persistence, and the rate of a relaxation.
+    let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
+    let k = avg.mid.partition_point(|&m| m < half);
+    let late = fit_trend(&avg.mid[k..], &avg.mean[k..]).filter(|_| avg.mid.len() - k >= 3);
+    let floor = th.rate_threshold();
+    let z = th.significance;
     let total = fit.slope * avg.span;
+    let sense = fit.slope.signum();
+    let significant = |f: &TrendFit| f.slope.abs() > z * f.slope_stderr;
+    // Resolved: significant and faster than the floor (or the user's negligible rate).
+    let resolved = |f: &TrendFit| significant(f) && f.slope.abs() > floor;
+    let persistent = late.is_some_and(|l| sense * l.slope >= th.persistence * fit.slope.abs());
+    let relaxing = resolved(&fit) && !persistent;
+    // The fit a `none` rests on: the whole window, or for a relaxation its later half.
+    let judged = if relaxing { late } else { Some(fit) };
     let what = match avg.period {
         Some(p) => format!("{} cycles of period {p:.2}", avg.mid.len()),
         None => format!("{} block means (d does not oscillate)", avg.mid.len()),
@@ -267,75 +305,90 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
         label: Migration::Undetermined,
         settled: false,
         reason: String::new(),
-        slope: Some(fit.slope),
-        stderr: Some(fit.slope_stderr),
+        whole: Some(fit),
+        late,
         total: Some(total),
-        bound: Some(fit.slope.abs() + th.significance * fit.slope_stderr),
-        late_slope: None,
+        bound: judged.map(|f| f.slope.abs() + z * f.slope_stderr),
+        relaxing,
         period: avg.period,
         points: avg.mid.len(),
     };
     let numbers = format!(
-        "drift {:.4} ± {:.4} R per time unit over {what}, total {total:.3} R",
-        fit.slope, fit.slope_stderr
+        "drift {:.3e} ± {:.1e} R per time unit ({:.1}σ, autocorrelation-corrected; {:.1e} if independent) over {what}; later half {}",
+        fit.slope,
+        fit.slope_stderr,
+        fit.slope.abs() / fit.slope_stderr,
+        fit.slope_stderr_iid,
+        late.map_or("–".to_string(), |l| format!(
+            "{:.3e} ± {:.1e}",
+            l.slope, l.slope_stderr
+        )),
     );
-    let significant = fit.slope.abs() > th.significance * fit.slope_stderr;
-    // Persistence: the drift over the later half of the averages, in the same sense.
-    let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
-    let k = avg.mid.partition_point(|&m| m < half);
-    let late = fit_line(&avg.mid[k..], &avg.mean[k..]);
-    out.late_slope = late.map(|f| f.slope);
-    let sense = fit.slope.signum();
-    let persistent = late.is_some_and(|f| sense * f.slope >= th.persistence * fit.slope.abs());
-    // No net migration: the 3σ interval of the drift within ±ε over a long span.
-    let bound = fit.slope.abs() + th.significance * fit.slope_stderr;
-    let bounded = avg.span >= th.no_drift_duration
-        && avg.mid.len() >= 2 * th.min_cycles
-        && bound < th.no_drift_rate;
     if duration < th.min_trend_duration {
         out.reason = format!(
             "{numbers}; series covers {duration:.1} < {} time units",
             th.min_trend_duration
         );
-    } else if significant && total.abs() >= th.min_drift && persistent {
+    } else if resolved(&fit) && persistent {
         out.label = if fit.slope < 0.0 {
             Migration::Inward
         } else {
             Migration::Outward
         };
-        out.settled = fit.slope.abs() > th.settle_significance * fit.slope_stderr
-            && total.abs() >= 2.0 * th.min_drift
+        // Final: beyond the settling confidence and clear of the floor at it, over enough
+        // cycles and time, and the later half significant on its own in the same sense.
+        let zs = th.settle_significance;
+        out.settled = fit.slope.abs() > zs * fit.slope_stderr
+            && fit.slope.abs() - z * fit.slope_stderr > floor
             && avg.mid.len() >= 2 * th.min_cycles
-            && late.is_some_and(|f| sense * f.slope > th.significance * f.slope_stderr);
+            && (avg.span >= th.min_settle_duration || total.abs() >= th.settle_drift)
+            && late.is_some_and(|l| sense * l.slope > z * l.slope_stderr);
         out.reason = format!(
-            "{numbers}; significant{}",
-            if out.settled { " and settled" } else { "" }
-        );
-    } else if bounded {
-        out.label = Migration::None;
-        // Final once the bound holds at the settling confidence over twice the span.
-        out.settled = avg.span >= 2.0 * th.no_drift_duration
-            && fit.slope.abs() + th.settle_significance * fit.slope_stderr < th.no_drift_rate;
-        out.reason = format!(
-            "{numbers}; no net migration: |drift| + {}σ = {bound:.5} < {} R per time unit over {:.1} time units{}",
-            th.significance,
-            th.no_drift_rate,
-            avg.span,
+            "{numbers}; significant, persistent and above {floor:.1e}{}",
             if out.settled { ", settled" } else { "" }
         );
-    } else if !significant {
-        out.reason = format!(
-            "{numbers}; not significant (< {}σ), drift bound {bound:.5} not below {} R per time unit over {:.1} (≥ {} needed)",
-            th.significance, th.no_drift_rate, avg.span, th.no_drift_duration
-        );
-    } else if total.abs() < th.min_drift {
-        out.reason = format!("{numbers}; below the {} R threshold", th.min_drift);
+    } else if let Some(j) = judged {
+        // Not a migration: bounded near zero if the judged fit is not significant or not
+        // faster than the floor, over a long enough span.
+        let span = if relaxing {
+            avg.mid[avg.mid.len() - 1] - avg.mid[k]
+        } else {
+            avg.span
+        };
+        let bound = j.slope.abs() + z * j.slope_stderr;
+        let what = if relaxing {
+            "relaxing (the later half keeps less than the persistence fraction); the later half"
+        } else {
+            "the drift"
+        };
+        if !resolved(&j) && avg.span >= th.no_drift_duration && avg.mid.len() >= 2 * th.min_cycles {
+            out.label = Migration::None;
+            // Final once the window spans twice the `none` span and its later half shows no
+            // resolved drift either (a drift building up late would).
+            out.settled =
+                avg.span >= 2.0 * th.no_drift_duration && late.is_some_and(|l| !resolved(&l));
+            out.reason = format!(
+                "{numbers}; no net migration: {what} is {} over {span:.1} time units, bound {bound:.2e} R per time unit{}",
+                if significant(&j) {
+                    format!("below the rate threshold {floor:.1e}")
+                } else {
+                    format!("not significant (< {z}σ)")
+                },
+                if out.settled { ", settled" } else { "" }
+            );
+        } else if !resolved(&j) {
+            out.reason = format!(
+                "{numbers}; {what} is not resolved (bound {bound:.2e}) but the averages span {:.1} < {} time units",
+                avg.span, th.no_drift_duration
+            );
+        } else {
+            out.reason = format!(
+                "{numbers}; {what} still drifts at {:.3e} ± {:.1e}: neither a persistent migration nor bounded yet",
+                j.slope, j.slope_stderr
+            );
+        }
     } else {
-        out.reason = format!(
-            "{numbers}; not persistent: the later half drifts {} R per time unit, less than {:.2} of the whole",
-            late.map_or("?".to_string(), |f| format!("{:.4}", f.slope)),
-            th.persistence
-        );
+        out.reason = format!("{numbers}; relaxing, too few later averages to judge");
     }
     out
 }

@@ -58,20 +58,29 @@ pub struct Thresholds {
     pub min_cycles: usize,
     /// A trend is significant when |slope| exceeds this many standard errors.
     pub significance: f64,
-    /// A trend settles the migration when |slope| exceeds this many standard errors (and the
-    /// drift is twice `min_drift`, over twice `min_cycles` cycles).
+    /// A trend settles the migration when |slope| exceeds this many standard errors (over
+    /// twice `min_cycles` cycles and `min_settle_duration`).
     pub settle_significance: f64,
     /// A trend counts only if the later half of the averages drifts, in the same sense, by at
     /// least this fraction of the whole window's rate (a relaxation onto a steady orbit
     /// does not).
     pub persistence: f64,
-    /// Smallest total drift of cycle-averaged d (R) that counts as migration.
-    pub min_drift: f64,
-    /// No net migration: the drift's upper confidence bound (|slope| + `significance` standard
-    /// errors) must be below this (R per time unit).
-    pub no_drift_rate: f64,
+    /// The resolution's drift floor (R per time unit): the largest difference between a drift
+    /// rate measured at the `balanced` preset and at a finer resolution on the slow points of
+    /// the paper's grid. A rate at or below it is not resolved: `none`.
+    pub drift_floor: f64,
+    /// A drift slower than this (R per time unit) is negligible to the user: `none`, however
+    /// significant. 0 (the default) leaves only the floor; a sweep or scene may set it (e.g.
+    /// ℓ / (2 · 10⁵): half a cell in 10⁵ time units).
+    pub negligible_rate: f64,
+    /// A migration settles (the run may stop) only once the cycle averages span this long
+    /// (time units), or have drifted `settle_drift` in all.
+    pub min_settle_duration: f64,
+    /// Total drift of the cycle averages (R) that settles a migration before
+    /// `min_settle_duration`.
+    pub settle_drift: f64,
     /// No net migration: the cycle averages must span at least this long (time units);
-    /// the label settles over twice this at `settle_significance`.
+    /// the label settles over twice this.
     pub no_drift_duration: f64,
     /// Below this RMS (R) about a quadratic, d is treated as not oscillating at all.
     pub oscillation_floor: f64,
@@ -92,6 +101,10 @@ pub struct Thresholds {
     pub max_area_error: f64,
 }
 
+/// The `balanced` preset's measured drift floor (R per time unit), the default of
+/// [`Thresholds::drift_floor`]; how it was measured is in the crate documentation.
+pub const DRIFT_FLOOR: f64 = 2e-6;
+
 impl Default for Thresholds {
     fn default() -> Self {
         Self {
@@ -101,9 +114,11 @@ impl Default for Thresholds {
             min_cycles: 4,
             significance: 3.0,
             settle_significance: 5.0,
-            persistence: 1.0 / 3.0,
-            min_drift: 0.5,
-            no_drift_rate: 1e-3,
+            persistence: 0.5,
+            drift_floor: DRIFT_FLOOR,
+            negligible_rate: 0.0,
+            min_settle_duration: 200.0,
+            settle_drift: 1.0,
             no_drift_duration: 200.0,
             oscillation_floor: 0.02,
             center_radius: 0.5,
@@ -134,6 +149,14 @@ impl Thresholds {
             th.long_duration = 30.0;
         }
         th
+    }
+}
+
+impl Thresholds {
+    /// The rate at or below which a drift is `none` however significant: the larger of
+    /// `drift_floor` and `negligible_rate` (R per time unit).
+    pub fn rate_threshold(&self) -> f64 {
+        self.drift_floor.max(self.negligible_rate)
     }
 }
 

@@ -64,6 +64,62 @@ pub(crate) fn fit_line(t: &[f64], y: &[f64]) -> Option<LineFit> {
     })
 }
 
+/// A least-squares line through a series whose residuals may be serially correlated (cycle
+/// averages of d: a slow modulation spanning several cycles, or a relaxing transient, makes
+/// neighbouring averages err alike, and the i.i.d. standard error then overstates the
+/// evidence).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct TrendFit {
+    pub slope: f64,
+    /// Standard error of the slope corrected for lag-1 autocorrelation of the residuals:
+    /// s² = Σ e² / (n_eff − 2) with n_eff = n (1 − r₁)/(1 + r₁), σ = √(s² / Sxx) (Santer et al.
+    /// 2000, J. Geophys. Res. 105(D6) 7337, eqs. 4–6). Infinite when n_eff ≤ 2.
+    pub slope_stderr: f64,
+    /// The same without the correction (independent residuals, n − 2 degrees of freedom).
+    pub slope_stderr_iid: f64,
+    /// Lag-1 autocorrelation r₁ of the residuals, clamped to [0, 1): a negative r₁ (cycle
+    /// averages alternating about the line) is not taken as extra evidence.
+    pub lag1: f64,
+    /// n_eff, the effective number of independent points.
+    pub effective_points: f64,
+}
+
+/// [`TrendFit`] of y against t. `None` with fewer than two points or all t equal.
+///
+/// Cost O(n).
+pub(crate) fn fit_trend(t: &[f64], y: &[f64]) -> Option<TrendFit> {
+    let line = fit_line(t, y)?;
+    let n = t.len();
+    let mean_t = t.iter().sum::<f64>() / n as f64;
+    let mean_y = y.iter().sum::<f64>() / n as f64;
+    let sxx: f64 = t.iter().map(|&ti| (ti - mean_t) * (ti - mean_t)).sum();
+    let e: Vec<f64> = t
+        .iter()
+        .zip(y)
+        .map(|(&ti, &yi)| yi - mean_y - line.slope * (ti - mean_t))
+        .collect();
+    let ss: f64 = e.iter().map(|x| x * x).sum();
+    let lag: f64 = e.windows(2).map(|w| w[0] * w[1]).sum();
+    let lag1 = if ss > 0.0 {
+        (lag / ss).clamp(0.0, 1.0 - 1e-12)
+    } else {
+        0.0
+    };
+    let effective_points = n as f64 * (1.0 - lag1) / (1.0 + lag1);
+    let slope_stderr = if effective_points > 2.0 {
+        (ss / (effective_points - 2.0) / sxx).sqrt()
+    } else {
+        f64::INFINITY
+    };
+    Some(TrendFit {
+        slope: line.slope,
+        slope_stderr,
+        slope_stderr_iid: line.slope_stderr,
+        lag1,
+        effective_points,
+    })
+}
+
 /// Residuals of a least-squares quadratic in t (t centred and scaled to [−1, 1] for
 /// conditioning). `None` with fewer than four points.
 pub(crate) fn quadratic_residuals(t: &[f64], y: &[f64]) -> Option<Vec<f64>> {

@@ -85,23 +85,134 @@ fn slow_outward_drift_under_large_oscillation() {
 fn relaxation_onto_a_steady_orbit_is_not_migration() {
     // d falls by 1.5 R in the first ~50 time units (the start transient), then orbits steadily.
     let d = |t: f64| 6.0 + 1.5 * (-t / 20.0).exp() + 0.7 * (2.0 * PI * t / 12.5).sin();
-    let s = tg_series(400.0, 0.1, d, 0.1, 47);
     let ctx = tg();
+    // 400 time units: the whole window drifts inward far beyond 3σ, the later half does not:
+    // relaxing, judged on the later half, which is bounded near zero: `none`.
+    let s = tg_series(400.0, 0.1, d, 0.1, 47);
     let v = classify(&ctx, &s);
     let m = &v.migration_report;
-    eprintln!(
-        "relaxation: {} drift {:.5} ± {:.5} late {:.5} total {:.3}; {}",
-        v.migration,
-        m.drift_rate.unwrap(),
-        m.drift_rate_stderr.unwrap(),
-        m.late_drift_rate.unwrap(),
-        m.total_drift.unwrap(),
-        m.reason
+    eprintln!("relaxation, 400: {} {}", v.migration, m.reason);
+    // A line through a relaxation leaves systematic residuals (ρ₁ near 1): counted as
+    // independent the averages would make the inward slope significant (> 3σ); corrected,
+    // it is not. Either way the later half is bounded near zero: `none`, never a migration.
+    let (rate, z) = (m.drift_rate.unwrap(), ctx.thresholds.significance);
+    assert!(rate < 0.0 && rate.abs() > z * m.drift_rate_stderr_iid.unwrap());
+    assert!(m.drift_rate_stderr.unwrap() > 1.5 * m.drift_rate_stderr_iid.unwrap());
+    assert!(m.drift_sigmas.unwrap() < z);
+    assert_eq!(v.migration, Migration::None);
+    let late = m.late_drift_rate.unwrap();
+    assert!(late.abs() < z * m.late_drift_rate_stderr.unwrap(), "{late}");
+    assert!(late.abs() < 0.05 * rate.abs());
+    assert!(!v.settled, "{}", v.reason);
+    // At no time along the way is it a migration, nor does it stop early.
+    let mut c = Classifier::new(ctx);
+    for (i, x) in s.iter().enumerate() {
+        c.push(*x);
+        if i % 50 == 0 {
+            let v = c.verdict();
+            assert!(
+                matches!(v.migration, Migration::None | Migration::Undetermined),
+                "t = {}: {}",
+                x.t,
+                v.reason
+            );
+            assert!(!v.settled, "t = {}", x.t);
+        }
+    }
+    // Twice as long: `none` settles.
+    let s = tg_series(900.0, 0.1, d, 0.1, 47);
+    let (stop, _, full) = early_stop(&ctx, &s);
+    eprintln!("relaxation, 900: stop {stop:?}; {}", full.migration_report.reason);
+    assert_eq!(full.migration, Migration::None);
+    assert!(stop.is_some_and(|t| t >= 2.0 * ctx.thresholds.no_drift_duration));
+}
+
+#[test]
+fn significant_slow_drift_is_migration() {
+    // 2e-4 R per time unit, 7000 times slower than the oscillation's own speed, and 0.1 R over
+    // the window: far below any total the eye would call migration, yet many standard errors
+    // from zero and the same over the later half: outward, with its rate.
+    let ctx = tg();
+    let rate = 2e-4;
+    let d = |t: f64| 5.0 + rate * t + 0.7 * (2.0 * PI * t / 12.5).sin();
+    let s = tg_series(500.0, 0.1, d, 0.1, 41);
+    let (stop, early, v) = early_stop(&ctx, &s);
+    let m = &v.migration_report;
+    eprintln!("slow drift: {}; stop {stop:?}", m.reason);
+    assert_eq!(v.migration, Migration::Outward);
+    assert!((m.drift_rate.unwrap() - rate).abs() < 0.1 * rate);
+    assert!(m.drift_rate_stderr.unwrap() < 0.1 * rate);
+    assert!(m.drift_rate_stderr.unwrap() >= m.drift_rate_stderr_iid.unwrap());
+    assert!(m.total_drift.unwrap() < 0.15);
+    assert!(!m.relaxing);
+    // It settles once the averages span `min_settle_duration`, well before the end.
+    let stop = stop.expect("settles");
+    assert!(
+        (ctx.thresholds.min_settle_duration..300.0).contains(&stop),
+        "{stop}"
     );
-    assert_eq!(v.migration, Migration::Undetermined);
-    assert!(m.late_drift_rate.unwrap().abs() < 0.001);
-    let (stop, _, _) = early_stop(&ctx, &s);
-    assert_eq!(stop, None);
+    assert_eq!(early.migration, Migration::Outward);
+    // The same drift below a user's negligible rate is `none`, stating that threshold.
+    let mut slow = ctx;
+    slow.thresholds.negligible_rate = 5e-4;
+    let v = classify(&slow, &s);
+    eprintln!("negligible: {}", v.migration_report.reason);
+    assert_eq!(v.migration, Migration::None);
+    assert_eq!(v.migration_report.rate_threshold, 5e-4);
+    assert!(v.migration_report.reason.contains("below the rate threshold"));
+}
+
+#[test]
+fn correlated_cycle_averages_widen_the_standard_error() {
+    // d: a steady drift plus a slow wander, an AR(1) process with one value per oscillation
+    // cycle (ρ = 0.8, linearly interpolated), under the oscillation. Neighbouring cycle
+    // averages then err alike: the i.i.d. slope error understates the scatter by about
+    // √((1 + ρ)/(1 − ρ)) = 3; the corrected one must match the slope's true scatter, known
+    // here from the model (σ_b² ≈ σ_e² (1 + ρ)/(1 − ρ) / Sxx).
+    let ctx = tg();
+    let (period, rho, innovation): (f64, f64, f64) = (12.5, 0.8, 0.02);
+    let (duration, rate) = (2000.0, -3e-4);
+    let cycles = (duration / period) as usize + 2;
+    let mut slopes = Vec::new();
+    let (mut corrected, mut iid) = (Vec::new(), Vec::new());
+    for seed in 0..40u64 {
+        let mut noise = Noise(0x9e37_79b9_7f4a_7c15 ^ (seed + 1));
+        let mut wander = vec![0.0f64; cycles + 1];
+        let sd = innovation / (1.0 - rho * rho).sqrt();
+        wander[0] = sd * 3f64.sqrt() * noise.next();
+        for k in 1..=cycles {
+            wander[k] = rho * wander[k - 1] + innovation * 3f64.sqrt() * noise.next();
+        }
+        let w = move |t: f64| {
+            let x = t / period;
+            let k = x.floor() as usize;
+            wander[k] + (x - k as f64) * (wander[k + 1] - wander[k])
+        };
+        let d = move |t: f64| 7.5 + rate * t + 0.7 * (2.0 * PI * t / period).sin() + w(t);
+        let v = classify(&ctx, &tg_series(duration, 0.25, d, 0.0, seed));
+        let m = &v.migration_report;
+        slopes.push(m.drift_rate.unwrap());
+        corrected.push(m.drift_rate_stderr.unwrap());
+        iid.push(m.drift_rate_stderr_iid.unwrap());
+    }
+    let n = slopes.len() as f64;
+    let mean = slopes.iter().sum::<f64>() / n;
+    let scatter = (slopes.iter().map(|b| (b - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    // The model's value: cycle averages at spacing `period`, Sxx = Σ (t − t̄)² over them.
+    let m = (duration / period) as f64;
+    let sxx = period * period * m * (m * m - 1.0) / 12.0;
+    let var_e = innovation * innovation / (1.0 - rho * rho);
+    let model = (var_e * (1.0 + rho) / (1.0 - rho) / sxx).sqrt();
+    eprintln!(
+        "slope {mean:.3e} (true {rate:.1e}); scatter {scatter:.2e}, model {model:.2e}; corrected {:.2e}, iid {:.2e}",
+        rms(&corrected),
+        rms(&iid)
+    );
+    assert!((mean - rate).abs() < 3.0 * scatter / n.sqrt() + 1e-6);
+    assert!((0.5..2.0).contains(&(scatter / model)), "scatter/model");
+    assert!((0.6..1.6).contains(&(rms(&corrected) / scatter)), "corrected/scatter");
+    assert!(rms(&iid) < 0.5 * scatter, "iid/scatter");
 }
 
 #[test]
@@ -165,8 +276,9 @@ fn no_drift_with_large_oscillation() {
         );
         assert_eq!(v.migration, Migration::None);
         assert!(m.drift_rate.unwrap().abs() < 0.001);
+        assert!(m.drift_sigmas.unwrap() < th.significance);
         let bound = m.drift_bound.unwrap();
-        assert!(bound < th.no_drift_rate, "bound {bound}");
+        assert!(bound < 1e-3, "bound {bound}");
         assert!(
             (bound - m.drift_rate.unwrap().abs() - th.significance * m.drift_rate_stderr.unwrap())
                 .abs()
@@ -190,25 +302,6 @@ fn no_drift_with_large_oscillation() {
             "stop {stop}"
         );
     }
-}
-
-#[test]
-fn slow_drift_is_neither_migration_nor_none() {
-    // 0.002 R per time unit over 200 time units: 0.4 R, below `min_drift`, but the drift
-    // bound is above `no_drift_rate`: undetermined, the bound says why.
-    let ctx = tg();
-    let d = |t: f64| 6.0 - 0.002 * t + 0.7 * (2.0 * PI * t / 12.5).sin();
-    let s = tg_series(220.0, 0.1, d, 0.1, 41);
-    let v = classify(&ctx, &s);
-    let m = &v.migration_report;
-    eprintln!(
-        "slow drift: {} bound {:?}; {}",
-        v.migration, m.drift_bound, m.reason
-    );
-    assert_eq!(v.migration, Migration::Undetermined);
-    assert!(m.total_drift.unwrap().abs() < ctx.thresholds.min_drift);
-    assert!(m.drift_bound.unwrap() > ctx.thresholds.no_drift_rate);
-    assert!(!v.settled);
 }
 
 #[test]

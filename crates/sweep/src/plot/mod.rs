@@ -30,6 +30,7 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
     };
     // Written by newer sweeps only: a point that ended at the vortex centre has its time.
     let centred = headers.iter().position(|h| h == "centred_time");
+    let drift = headers.iter().position(|h| h == "drift_rate");
     let (ca, lam, mig, dyn_, status) = (
         col("capillary")?,
         col("viscosity_ratio")?,
@@ -60,6 +61,7 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
             },
             centred: centred.is_some_and(|i| !r[i].is_empty()),
             failed: &r[status] == "failed",
+            drift_rate: drift.and_then(|i| r[i].parse::<f64>().ok()),
         });
     }
     Ok(points)

@@ -65,14 +65,24 @@ pub struct PointSummary {
     pub tumbling_period: Option<f64>,
     /// Turns of α per time unit, tank-treading only.
     pub tank_treading_frequency: Option<f64>,
-    /// Trend of cycle-averaged dispersion (R per time unit) and its standard error.
+    /// Trend of cycle-averaged dispersion (R per time unit): the drift rate.
     pub drift_rate: Option<f64>,
-    /// Standard error of `drift_rate`.
+    /// Standard error of `drift_rate`, corrected for correlated cycle averages.
     pub drift_rate_stderr: Option<f64>,
-    /// Upper bound on the drift, |drift_rate| + 3 standard errors (R per time unit): what
-    /// `none` is judged by.
+    /// |drift_rate| / drift_rate_stderr: the drift's significance in standard errors.
+    #[serde(default)]
+    pub drift_sigmas: Option<f64>,
+    /// The drift rate over the later half of the cycle averages (persistence).
+    #[serde(default)]
+    pub late_drift_rate: Option<f64>,
+    /// Upper bound on the drift a `none` rests on, |rate| + 3 standard errors (R per time
+    /// unit).
     #[serde(default)]
     pub drift_bound: Option<f64>,
+    /// The rate threshold in force (R per time unit): a drift not faster is `none` however
+    /// significant (the resolution's drift floor, or the user's negligible rate).
+    #[serde(default)]
+    pub rate_threshold: Option<f64>,
     /// Whether the classifier stopped the run before its duration.
     pub stopped_early: bool,
     /// Length and checksum of `trajectory.csv` and `shapes.csv` as the run left them: a

@@ -120,12 +120,31 @@ impl PagePoint {
             ("migration", "migration", label("migration")),
             ("dynamics", "dynamics", label("dynamics")),
         ];
-        let drift = match (opt("drift_rate"), opt("drift_rate_stderr")) {
-            (Some(d), Some(e)) => format!("{d} ± {e} R per time unit"),
-            (Some(d), None) => format!("{d} R per time unit"),
-            _ => dash(),
-        };
-        rows.push(("drift", "drift", drift));
+        // The migration's evidence: the rate, its corrected standard error and significance,
+        // the later half's rate (persistence) and the threshold in force.
+        let per = |v: String| format!("{v} R per time unit");
+        rows.push((
+            "drift_rate",
+            "drift rate",
+            opt("drift_rate").map(per).unwrap_or_else(dash),
+        ));
+        if let Some(e) = opt("drift_rate_stderr") {
+            rows.push(("drift_rate_stderr", "standard error", per(e)));
+        }
+        if let Some(z) = opt("drift_sigmas") {
+            rows.push(("drift_sigmas", "significance", format!("{z} σ")));
+        }
+        if let Some(l) = opt("late_drift_rate") {
+            rows.push(("late_drift_rate", "later half", per(l)));
+        }
+        if self.get("migration") == "none" {
+            if let Some(b) = opt("drift_bound") {
+                rows.push(("drift_bound", "bound", per(b)));
+            }
+        }
+        if let Some(t) = opt("rate_threshold") {
+            rows.push(("rate_threshold", "rate threshold", per(t)));
+        }
         let dynamics = self.get("dynamics");
         let incl = opt("mean_inclination_deg").map(|v| format!("{v}°"));
         let period = opt("tumbling_period");

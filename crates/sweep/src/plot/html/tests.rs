@@ -45,6 +45,7 @@ fn point(
             },
             centred: false,
             failed: status == "failed",
+            drift_rate: None,
         },
         row,
         reason: Some("area error <b>5%</b> & \"worse\"".into()),

@@ -51,6 +51,7 @@ use std::io;
 use std::path::Path;
 
 mod marks;
+pub mod rate_scale;
 
 use super::boundary::Bracket;
 use super::svg::FONT;
@@ -99,6 +100,9 @@ pub struct PhasePoint {
     /// The run did not finish (or could not be classified at all): red `×`, grey region.
     /// Overrides `migration` and `dynamics`.
     pub failed: bool,
+    /// Signed drift rate of the cycle-averaged dispersion (R per time unit): the colour of the
+    /// chip under the marker ([`rate_scale`]); `None` draws no chip.
+    pub drift_rate: Option<f64>,
 }
 
 /// Everything the figure shows.
@@ -114,13 +118,13 @@ pub struct PhaseDiagram<'a> {
 }
 
 /// Figure size in pixels.
-pub const SIZE: (u32, u32) = (800, 600);
+pub const SIZE: (u32, u32) = (820, 760);
 /// Region cells per axis (uniform in log10 of each axis).
 pub const GRID_CELLS: usize = 120;
 /// Multiplicative padding on each side of the data range.
 const PAD_FACTOR: f64 = 1.3;
 /// Width of the legend strip on the right.
-const LEGEND_WIDTH: u32 = 228;
+const LEGEND_WIDTH: u32 = 236;
 
 /// Legend labels, in order.
 pub const LEGEND_ENTRIES: [&str; 8] = [
@@ -249,6 +253,7 @@ struct Placed {
     region: Region,
     marker: Marker,
     centred: bool,
+    rate: Option<f64>,
 }
 
 fn plottable(v: f64) -> bool {
@@ -282,6 +287,7 @@ fn place(points: &[PhasePoint]) -> Vec<Placed> {
                 region,
                 marker,
                 centred: p.centred && !p.failed,
+                rate: p.drift_rate.filter(|r| r.is_finite() && !p.failed),
             }
         })
         .collect()
@@ -449,6 +455,14 @@ fn draw<DB: DrawingBackend>(
         BLACK.stroke_width(1),
     )])?;
 
+    // Rate chips under the markers (a chip per point with a drift rate).
+    for p in points.iter() {
+        if let Some(r) = p.rate {
+            let (fill, edge, disc) = rate_scale::chip(r);
+            let chip = EmptyElement::at((p.ca, p.lambda)) + fill + edge + disc;
+            chart.draw_series(std::iter::once(chip))?;
+        }
+    }
     let at = |m: Marker| {
         points
             .iter()
@@ -545,7 +559,7 @@ fn draw_legend<DB: DrawingBackend>(
             font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center)),
         ))?;
     }
-    Ok(())
+    rate_scale::draw_colour_bar(area, x0 + 2, y0 + h + 24)
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ fn pt(ca: f64, lambda: f64, m: PlotMigration, d: PlotDynamics) -> PhasePoint {
         dynamics: d,
         centred: false,
         failed: false,
+        drift_rate: None,
     }
 }
 
