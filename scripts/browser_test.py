@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The phase-diagram page in headless Chromium, by WebDriver (Debian's python3-selenium).
 
-Usage: browser_test.py RESULTS_DIR... [--screenshot PNG]
+Usage: browser_test.py RESULTS_DIR... [--screenshot PNG] [--rates DIR [--rates-screenshot PNG]]
 
 Each RESULTS_DIR is a sweep's results folder on which `vesphase plot` has run
 (phase-diagram.html, points/<key>/trajectory.svg); its page is opened from the file system.
@@ -9,7 +9,10 @@ The screenshot is of the last folder's page. Checks: every point of
 summary.csv has a marker; hovering two chosen points and focusing a third shows their numbers
 as summary.csv and summary.json have them; clicking shows that point's figure (loaded); the
 filters hide what they should; the boundary from boundary.csv (when the folder has one) is
-drawn; the browser logged no error. Prints `browser test: N passed, M failed`; exit 1 on any
+drawn; the browser logged no error. With --rates, DIR is a sweep folder holding only its
+summary.csv and spec.json (the committed paper sweep): every point has a marker, and one point of
+each migration label shows its drift rate, corrected standard error, significance and rate
+threshold as summary.csv has them. Prints `browser test: N passed, M failed`; exit 1 on any
 failure.
 """
 
@@ -35,6 +38,15 @@ SHOT = None
 if "--screenshot" in argv:
     i = argv.index("--screenshot")
     SHOT = os.path.abspath(argv[i + 1])
+    del argv[i : i + 2]
+RATES = RATES_SHOT = None
+if "--rates-screenshot" in argv:
+    i = argv.index("--rates-screenshot")
+    RATES_SHOT = os.path.abspath(argv[i + 1])
+    del argv[i : i + 2]
+if "--rates" in argv:
+    i = argv.index("--rates")
+    RATES = os.path.abspath(argv[i + 1])
     del argv[i : i + 2]
 FOLDERS = [os.path.abspath(a) for a in argv]
 assert FOLDERS, __doc__
@@ -159,10 +171,14 @@ def run_folder(shot):
         assert tip_field("migration") == row["migration"].replace("_", "-")
         assert tip_field("dynamics") == row["dynamics"].replace("_", "-")
         if row["drift_rate"]:
-            d = numbers(tip_field("drift"))
-            close(d[0], float(row["drift_rate"]))
-            close(d[1], float(row["drift_rate_stderr"]))
-            assert "±" in tip_field("drift")
+            # The rate and its corrected standard error and significance, as summary.csv has them.
+            close(numbers(tip_field("drift_rate"))[0], float(row["drift_rate"]))
+            close(numbers(tip_field("drift_rate_stderr"))[0], float(row["drift_rate_stderr"]))
+            if row.get("drift_sigmas"):
+                close(numbers(tip_field("drift_sigmas"))[0], float(row["drift_sigmas"]))
+                assert tip_field("drift_sigmas").endswith("σ"), tip_field("drift_sigmas")
+            if row.get("rate_threshold"):
+                close(numbers(tip_field("rate_threshold"))[0], float(row["rate_threshold"]))
         if row["tumbling_period"]:
             close(numbers(tip_field("tumbling_period"))[0], float(row["tumbling_period"]))
         if row["mean_inclination_deg"]:
@@ -302,10 +318,51 @@ def run_folder(shot):
         check(f"screenshot {shot}", screenshot)
 
 
+def rates_folder(shot):
+    load()
+
+    def every_point_present():
+        got = sorted(g.get_attribute("data-key") for g in driver.find_elements(By.CSS_SELECTOR, "#points .pt"))
+        assert got == sorted(KEYS), f"{len(got)} markers vs {len(KEYS)} rows"
+
+    check("every point of summary.csv has one marker", every_point_present)
+
+    def shows_rate(row):
+        park_mouse()
+        ActionChains(driver).move_to_element(marker(row["key"])).perform()
+        wait.until(lambda d: d.find_element(By.ID, "tip").get_attribute("data-i") == str(KEYS.index(row["key"])))
+        assert tip_field("migration") == row["migration"].replace("_", "-")
+        for col in ["drift_rate", "drift_rate_stderr", "drift_sigmas", "rate_threshold"]:
+            close(numbers(tip_field(col))[0], float(row[col]))
+        if row["migration"] == "none":
+            close(numbers(tip_field("drift_bound"))[0], float(row["drift_bound"]))
+
+    for label in ["inward", "outward", "none"]:
+        row = next((r for r in ROWS if r["migration"] == label and r["drift_rate"]), None)
+        if row:
+            check(f"{label} point {row['key']} shows its rate, σ and significance",
+                  lambda row=row: shows_rate(row))
+
+    if shot:
+        def screenshot():
+            far = max(ROWS, key=lambda r: (float(r["capillary"]), float(r["viscosity_ratio"])))
+            driver.set_window_size(1800, 1250)
+            ActionChains(driver).move_to_element(marker(far["key"])).perform()
+            wait.until(lambda d: d.find_element(By.ID, "tip").is_displayed())
+            time.sleep(0.3)
+            driver.save_screenshot(shot)
+            assert os.path.getsize(shot) > 10000
+
+        check(f"screenshot {shot}", screenshot)
+
+
 try:
     for n, folder in enumerate(FOLDERS):
         use_folder(folder)
         run_folder(SHOT if n == len(FOLDERS) - 1 else None)
+    if RATES:
+        use_folder(RATES)
+        rates_folder(RATES_SHOT)
 finally:
     driver.quit()
 

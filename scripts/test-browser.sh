@@ -9,7 +9,8 @@
 # scripts/browser_test.py opens both pages from file:// and checks every point, the hover /
 # focus numbers against summary.csv and summary.json, the click's figure, the filters, the
 # boundary and the browser log. SCREENSHOT=path also saves a picture of the page with a point
-# selected (results/figures/phase-diagram-page.png is made so). Fails rather than hangs: every
+# selected; RATES_SCREENSHOT=path one of the paper sweep's page (results/figures/phase-diagram-page.png
+# is made so). Fails rather than hangs: every
 # long step has a time limit. VESPHASE=path uses that binary instead of building one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -59,7 +60,14 @@ for d in plain boundary; do
 done
 say "vesphase plot wrote $(stat -c %s "$tmp/plain/phase-diagram.html") bytes of page and $(ls "$tmp"/plain/points/*/trajectory.svg | wc -l) trajectory.svg"
 
-args=("$tmp/plain" "$tmp/boundary")
+# The committed converged paper sweep (summary.csv, boundary.csv, spec.json only): its page must
+# show each point's drift rate, standard error and significance.
+mkdir -p "$tmp/paper"
+cp results/paper/fig4-sweep/{summary.csv,boundary.csv,spec.json} "$tmp/paper/"
+timeout 60 "$bin" plot "$tmp/paper" 2>"$tmp/paper.log" || { cat "$tmp/paper.log"; say "FAIL: vesphase plot paper"; echo "browser test: 0 passed, 1 failed"; exit 1; }
+
+args=("$tmp/plain" "$tmp/boundary" --rates "$tmp/paper")
 [[ -n ${SCREENSHOT:-} ]] && args+=(--screenshot "$SCREENSHOT")
+[[ -n ${RATES_SCREENSHOT:-} ]] && args+=(--rates-screenshot "$RATES_SCREENSHOT")
 timeout 300 "$py" -B scripts/browser_test.py "${args[@]}"
 say "done"

@@ -578,14 +578,16 @@ fn taylor_green_fig1c_lambda1_near_edge() {
 }
 
 /// A point of the Taylor–Green phase-diagram grid (`sweeps/tg-phase-paper.json`: start a quarter
-/// cell from the vortex centre, balanced preset N = 48) at λ = 100, Ca = 0.1304, over the
-/// paper's 500 time units: the vesicle tumbles (≈ 45 half-turns, one per ≈ 11.2 time units) on
-/// an orbit whose cycle-averaged d does not move: drift 1.1e-4 R per time unit (0.055 R over
-/// the run), its 3σ bound 1.1e-4, an order below `no_drift_rate` (1e-3): migration `none`,
-/// the label from t ≈ 208 (when the averages first span `no_drift_duration`) on, settled at
-/// t ≈ 410 (5σ over twice that span), so the early-stopped run ends there with the same labels.
+/// cell from the vortex centre, balanced preset N = 48) at λ = 100, Ca = 0.1304: the vesicle
+/// tumbles (one half-turn per ≈ 11.2 time units) on an orbit whose cycle-averaged d creeps
+/// outward at 1.2e-4 R per time unit, 55 corrected standard errors from zero and twelve times the
+/// drift floor, the same over the later half: a slow outward migration (0.06 R over 500 time
+/// units, under the earlier 0.5 R threshold it was `none`). It settles at 5σ once its cycle
+/// averages span `min_settle_duration` (t ≈ 210), so the early-stopped run ends there with the
+/// same labels. docs/rates.md: the neighbouring λ = 26.8 point keeps this rate over 3000 time
+/// units and at `accurate`.
 #[test]
-fn taylor_green_grid_lambda100_tumbles_without_migrating() {
+fn taylor_green_grid_lambda100_tumbles_and_creeps_outward() {
     let c = run_case(
         "Taylor–Green grid λ=100 Ca=0.13",
         r#"{
@@ -599,16 +601,20 @@ fn taylor_green_grid_lambda100_tumbles_without_migrating() {
     let v = &c.verdict_full;
     let m = &v.migration_report;
     assert_eq!(c.status, Status::Completed);
-    assert_eq!(v.migration, Migration::None, "{}", v.reason);
+    assert_eq!(v.migration, Migration::Outward, "{}", v.reason);
     assert_eq!(v.dynamics, Dynamics::Tumbling, "{}", v.reason);
     assert_eq!(v.centred, None);
-    let bound = m.drift_bound.expect("bound");
-    // Measured 1.1e-4 (drift 1.1e-4 ± 1e-6).
-    assert!(bound < 0.5 * 1e-3, "drift bound {bound}");
+    // Measured 1.18e-4 ± 2e-6 (55σ) at t ≈ 210; over the whole 500, 1.18e-4.
+    let rate = m.drift_rate.expect("rate");
+    assert!((0.9e-4..1.5e-4).contains(&rate), "drift rate {rate}");
+    assert!(m.drift_sigmas.unwrap() > 10.0, "{}", v.reason);
+    assert!(rate > 5.0 * m.rate_threshold, "{}", v.reason);
+    let late = m.late_drift_rate.unwrap();
+    assert!((0.5 * rate..2.0 * rate).contains(&late), "later half {late}");
     assert!(m.total_drift.unwrap().abs() < 0.2, "{}", v.reason);
     let h = v.dynamics_report.theta_half_turns;
     assert!((40.0..50.0).contains(&h), "θ half-turns {h}");
     let t = c.settled_at.expect("settles before the end");
-    assert!((400.0..450.0).contains(&t), "settled at {t}");
+    assert!((200.0..260.0).contains(&t), "settled at {t}");
     assert_early_stop_agrees(&c);
 }

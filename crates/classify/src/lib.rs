@@ -79,18 +79,28 @@
 //!    oscillation; if d does not oscillate at all (RMS about the quadratic below
 //!    `oscillation_floor`, or d monotone) it is averaged over 2 `min_cycles` equal blocks
 //!    instead;
-//! 3. a least-squares line through the averages gives the drift rate and its standard error;
-//!    the label is inward / outward when |slope| > `significance` standard errors, the total
-//!    drift (slope × the span the averages cover) is at least `min_drift`, the series covers
-//!    at least `min_trend_duration`, and the drift persists: a line through the later half of
-//!    the averages drifts the same way at no less than `persistence` times the whole rate (a
-//!    start transient relaxing onto a steady orbit is not migration);
-//! 4. otherwise **none** when the drift is bounded: |slope| + `significance` × stderr (the
-//!    report's `drift_bound`, the far end of the slope's 3σ interval) is below
-//!    `no_drift_rate`, over at least 2 `min_cycles` averages that span at least
-//!    `no_drift_duration`; otherwise undetermined (the reason gives the bound and the span).
-//!    A significant drift too small to be migration (total below `min_drift`) is `none` when
-//!    it is also below `no_drift_rate`: `none` says "slower than ε", not "exactly zero".
+//! 3. a least-squares line through the averages gives the **drift rate** b (R per time unit)
+//!    and its standard error σ, corrected for serially correlated averages: neighbouring
+//!    cycle averages err alike (a modulation spanning several cycles, a relaxing transient,
+//!    the orbit's own unevenness), and counted as independent they overstate the evidence
+//!    (measured on synthetic AR(1) wander with ρ = 0.8: the independent σ is 3.3 × too small).
+//!    The residuals' lag-1 autocorrelation r₁ shrinks the n averages to
+//!    n_eff = n (1 − r₁)/(1 + r₁) independent ones, and σ² = Σe²/(n_eff − 2)/Sxx (Santer et al.
+//!    2000, *J. Geophys. Res.* 105, 7337: the standard correction for trend significance in an
+//!    autocorrelated series; it needs no bandwidth choice, which a few dozen averages cannot
+//!    support). The report keeps the uncorrected σ beside it;
+//! 4. the label is **inward / outward** when the drift is *significant* (|b| > `significance`
+//!    σ), *faster than the rate threshold* (the resolution's `drift_floor`, or the user's
+//!    `negligible_rate` if larger) and *persistent* (a line through the later half of the
+//!    averages drifts the same way at no less than `persistence` × |b|), over a series of at
+//!    least `min_trend_duration`; however slow: a migration of 10⁻⁴ R per time unit is a
+//!    migration, and the rate says how slow;
+//! 5. a significant drift that is not persistent is a **relaxation** (onto an orbit), judged on
+//!    its later half; otherwise the whole window is judged. The label is **none** when the
+//!    judged drift is not significant, or not faster than the rate threshold, over averages
+//!    spanning at least `no_drift_duration`: `none` states its bound |b| + `significance` σ
+//!    ([`MigrationReport::drift_bound`]), never "exactly zero"; otherwise undetermined (a
+//!    relaxation still drifting, or too short a span), the reason says which.
 //!
 //! Shear has no reference point: migration is always undetermined there.
 //!
@@ -125,11 +135,12 @@
 //! scene). A slow inward drift still orbiting (λ = 7.2, Ca = 6.1 on the grid: −0.0022 R per time
 //! unit at d ≈ 4 R) settles on its trend, and so does a tank-treader whose trend and
 //! `long_duration` both hold before its orbit ends: those early-stopped runs end before any
-//! centring. Final labels: migration final in shear (always undetermined) or when the trend is beyond
-//! `settle_significance` standard errors with a total drift ≥ 2 `min_drift` over
-//! ≥ 2 `min_cycles` averages and the later half's own slope beyond `significance` standard
-//! errors, or when `none` holds at `settle_significance` (|slope| + 5 stderr < `no_drift_rate`)
-//! over averages spanning ≥ 2 `no_drift_duration`; dynamics final when θ has wound through
+//! centring. Final labels: migration final in shear (always undetermined), or for a migration
+//! when |b| > `settle_significance` σ, |b| − `significance` σ is still above the rate
+//! threshold, the later half's own slope is beyond `significance` of its σ in the same sense,
+//! over ≥ 2 `min_cycles` averages spanning `min_settle_duration` (or sooner once the averages
+//! have drifted `settle_drift`); or for `none` when it holds over averages spanning
+//! ≥ 2 `no_drift_duration` and the later half shows no resolved drift either; dynamics final when θ has wound through
 //! ≥ 3 half-turns (H only grows, and H ≥ 2 is tumbling), when tank-treading holds over
 //! T ≥ `long_duration`, or (Taylor–Green) when the orbit has ended, whatever the label then.
 //! The tank-treading, trend and `none` rules are the heuristic part: they assume that a state
@@ -146,11 +157,13 @@
 //! | `min_cycles` | 4 | four d-oscillations make one orbit near the edge (spec); four averages leave two degrees of freedom for the slope's error; settling needs 8 (two orbits) |
 //! | `significance` | 3 | 3σ: a false call about once in 370 judgements if the averages scatter normally (more often with few averages: Student's t) |
 //! | `settle_significance` | 5 | stopping the run is irreversible, so it needs a margin on the label's 3σ |
-//! | `persistence` | 1/3 | a steady drift passes easily (its later half matches the whole), as does an accelerating one; an exponential approach passes until it has covered ~96 % of its way (window ≈ 3.2 decay times); a relaxation that has stopped fails |
-//! | `min_drift` | 0.5 | half a vesicle radius: above what an uneven orbit leaves in cycle means (the spec's λ = 1 edge case swings 0.7 R peak to peak with no resolvable drift), small against the 9 R half-cell; settling needs 1 R |
-//! | `no_drift_rate` | 1e-3 | ε: a drift below it moves the vesicle less than `min_drift` (0.5 R) in 500 time units, the paper's horizon: migration the paper's own runs could not have shown; 1/18000 of the cell side per time unit |
-//! | `no_drift_duration` | 200 | twice `min_trend_duration` (four orbits near the cell edge): the bound must cover more than the shortest window a trend is called on, or a drift that `min_trend_duration` would not yet resolve could be called `none`; settling needs 400, more than the 300 of today's sweeps, so the label is only final on a long run |
-//! | `oscillation_floor` | 0.02 | an oscillation of d this small (1/25 of `min_drift`) cannot bias averages; below it d is its own cycle average |
+//! | `persistence` | 1/2 | a steady drift passes easily (its later half matches the whole), as does an accelerating one; an exponential relaxation passes only while the window is under 2.2 decay times (later half / whole = 0.56 at 2, 0.40 at 3), and a relaxation that has stopped fails |
+//! | `drift_floor` | 1e-5 | the `balanced` preset's measured floor: the largest difference between the rate at `balanced` and at a finer resolution over the same window on the slow points of the paper's grid (docs/rates.md); a rate not above it is not resolved |
+//! | `negligible_rate` | 0 | off: a user who calls slower drifts negligible sets it (a vesicle at 10⁻⁴ R per time unit takes 45,000 time units to cross the 4.5 R to a cell edge); the threshold in force is reported with every label |
+//! | `min_settle_duration` | 200 | a slow migration may stop the run only after four orbits near the cell edge (the long runs of docs/rates.md: no slow drift changed sign after t = 200) |
+//! | `settle_drift` | 1 | or sooner once the cycle averages have moved a vesicle radius: a drift that large is no orbit's unevenness |
+//! | `no_drift_duration` | 200 | twice `min_trend_duration` (four orbits near the cell edge): a `none` must cover more than the shortest window a trend is called on; it settles over 400 |
+//! | `oscillation_floor` | 0.02 | an oscillation of d this small (1/25 of half a radius) cannot bias averages; below it d is its own cycle average |
 //! | `center_radius` | 0.5 | a quarter of the vesicle's own half-length (≈ 1.9 R at ν = 0.6), so the vesicle covers the centre; there v∞ ≈ γ̇ d is small and its direction, the frame of θ, turns with the centroid's position about the centre (those samples are left out of the dynamics); arrival is required from d ≥ 1 R so that a vesicle slowly leaving an unstable centre is not called inward |
 //! | `orbit_radius` | 2 | the vesicle's half-length at ν = 0.6 (≈ 1.9 R): inside it the vesicle covers the vortex centre and turns with the core instead of orbiting it (α stops winding: measured on λ = 1, Ca = 6.1 from 4.5 R, |dα/dt| falls from 0.1–0.2 rad per time unit at d = 2.8–4.5 R to 0.04 at 1.9–2.8 R, 0.011 at 1.5–1.9 R and 0.003 at 1.2–1.5 R, while θ stays within 0.03 rad); the hysteresis (an arrival from 2 `orbit_radius`) keeps a vesicle started near the centre and oscillating about 2 R orbiting |
 //! | `min_membrane_turns` | 0.5 | α − θ stays constant under a rigid rotation, so a tumbling or rigidly turning body keeps it within noise (the Fig. 1d vesicle, locked after its flip: 0.04 turns); half a turn has carried every material point half way round the membrane relative to the axis, membrane motion no noise makes. A full turn was the standard when only the last half of T was looked at; on a Taylor–Green orbit that spirals in from a quarter cell (λ ≤ 1.93), the orbit lasts 47–74 time units and the membrane turns 0.58–0.83 times on it, with θ bounded |
@@ -170,8 +183,8 @@
 //! `min_dynamics_duration` = 10) is over. The windows only need to cover that transient with a
 //! margin: a trend over 20 (twice the transient) and a tank-treading state held for 30 (its
 //! last half, 15, free of the transient, while α must still wind a full turn in it). The other
-//! guards are unchanged: a 5σ slope over 8 block means, a total drift of 1 R, a later half
-//! drifting the same way (which an exponential relaxation onto a steady radius fails).
+//! guards are unchanged: a 5σ slope over 8 block means, a later half drifting the same way
+//! (which an exponential relaxation onto a steady radius fails).
 //! `none` keeps its Taylor–Green span (200, settling over 400): no Taylor–Couette case has
 //! been measured that runs that long without reaching the core.
 //! Measured on the paper's Fig. 2 case (λ = 1, a = −40, start at 10 R; `tests/labels.rs`):
@@ -194,36 +207,8 @@
 //! Early stop saves 28.5 % / 25.3 % of the Fig. 1c case's 200 time units (it waits for the
 //! centring), 55 % on the Fig. 1d case, 51 % on the Fig. 2 case.
 //!
-//! # On the phase-diagram grid (`sweeps/tg-phase-paper.json` at 500 time units, measured)
-//!
-//! Start a quarter cell (4.5 R) from the vortex centre, balanced preset (N = 48), no early
-//! stop, relabelled and replayed with the `replay` example ("decided": the label at every
-//! later check equals the final one; "settles": where an early-stopped run ends; its labels
-//! equal the full run's on every point):
-//!
-//! | λ | Ca | migration (decided at t) | dynamics | centred at t | settles at t |
-//! |---|---|---|---|---|---|
-//! | 1 | 0.1304 | inward (101) | tank-treading (20.2°): orbit ended 47.3, membrane 0.58 turns | 101.7 | 113 |
-//! | 1 | 6.13 | inward (102) | tank-treading (19.0°): orbit ended 47.2, 0.62 turns | 99.2 | 110 |
-//! | 1 | 80 | inward (102) | tank-treading (18.7°): orbit ended 55.3, 0.65 turns | 111.5 | 122 |
-//! | 1.931 | 0.1304 | inward (101) | tank-treading (13.3°): orbit ended 70.2, 0.73 turns | 139.8 | 151 |
-//! | 1.931 | 6.13 | inward (101) | tank-treading (12.0°): orbit ended 73.8, 0.83 turns | 141.0 | 151 |
-//! | 3.728 | 0.1304 | none (223; bound 5e-5) | tumbling (26.9 per half-turn; decided 55) | – | 413 |
-//! | 7.197 | 6.13 | inward (278; −0.0022 ± 0.00004) | tumbling (20.1) | – | 482 |
-//! | 13.89 | 0.1304 | none (207; bound 8e-5) | tumbling (12.6) | – | 409 |
-//! | 13.89 | 6.13 | outward (152; +0.0041 ± 0.00003) | tumbling (9.8) | – | 286 |
-//! | 26.83 | 6.13 | outward (264; +0.0018 ± 0.00004, total 0.88 R) | tumbling (10.4) | – | never (total < 1 R) |
-//! | 100 | 0.1304 | none (208; bound 1.1e-4) | tumbling (11.2) | – | 410 |
-//! | 100 | 6.13 | none (214; bound 2.6e-4) | tumbling (11.3) | – | 414 |
-//!
-//! Tumbling is decided within 24–55 time units everywhere. Truncated to 300 time units every
-//! point has the labels of its 500-unit run. The solver did not finish λ = 3.728,
-//! Ca = 6.13 (its step fell to 2e-7 at t = 51), nor λ ≥ 3.728 at Ca = 80 (tolerance not
-//! reachable at N = 48, at t = 3–40): no labels there. From a quarter cell, λ ≤ 1.93 vesicles
-//! orbit only 47–74 time units before they cover the centre, and the membrane turns 0.58–0.83
-//! times on that orbit with θ bounded: tank-treading by the half-turn standard
-//! (`min_membrane_turns`; under the earlier one-turn standard they were `undetermined`); started
-//! near the cell edge (Fig. 1c) the same vesicle orbits 83 time units with 2.3 turns.
+//! What the labels are on the paper's phase-diagram grid, and what its slow tumbling vesicles do
+//! over ten times its horizon, is measured in the manual (`docs/labels.md`, `docs/rates.md`).
 
 mod classifier;
 mod dynamics;

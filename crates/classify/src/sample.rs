@@ -103,7 +103,7 @@ pub struct Thresholds {
 
 /// The `balanced` preset's measured drift floor (R per time unit), the default of
 /// [`Thresholds::drift_floor`]; how it was measured is in the crate documentation.
-pub const DRIFT_FLOOR: f64 = 2e-6;
+pub const DRIFT_FLOOR: f64 = 1e-5;
 
 impl Default for Thresholds {
     fn default() -> Self {
