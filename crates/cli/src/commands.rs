@@ -1,11 +1,11 @@
 //! Each subcommand as a call into `vesphase-sweep` or `vesphase-study`; what is printed.
 
 use crate::args::{AccuracyArgs, Cli, Command};
+use crate::error::{CliError, EXIT_INTERRUPTED};
 use crate::progress::{RunBar, SweepBars};
 use vesphase_study::accuracy::plot::Metric;
 use vesphase_study::accuracy::{self, RungResult, ladder, run_ladder, step_rungs, write_outputs};
 use vesphase_study::paper::{self, FigureOptions};
-use vesphase_sweep::error::CliError;
 use vesphase_sweep::grid::{SweepArgs, run_sweep};
 use vesphase_sweep::run::{
     PointSummary, RunOptions, classifier_context, execute, install_interrupt_handler, load_scene,
@@ -115,7 +115,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
                         "interrupted; run the same command again to resume (results so far in {})",
                         r.root.display()
                     ),
-                    code: 130,
+                    code: EXIT_INTERRUPTED,
                 });
             }
             let figure = r
@@ -280,7 +280,7 @@ fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
             r.name, r.steps, r.wall_seconds, r.status, r.migration, r.dynamics
         )
     };
-    let results = run_ladder(&scene, &rungs, a.jobs, &report).map_err(CliError::failed)?;
+    let results = run_ladder(&scene, &rungs, a.jobs, &report)?;
     let reference = results
         .iter()
         .find(|r| r.name == a.reference)

@@ -3,6 +3,7 @@
 
 mod args;
 mod commands;
+mod error;
 mod progress;
 
 use clap::Parser;

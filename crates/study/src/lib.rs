@@ -26,4 +26,7 @@
 //! ```
 
 pub mod accuracy;
+pub mod error;
 pub mod paper;
+
+pub use error::StudyError;

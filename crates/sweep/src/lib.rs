@@ -37,4 +37,4 @@ pub mod json;
 pub mod plot;
 pub mod run;
 
-pub use error::CliError;
+pub use error::SweepError;

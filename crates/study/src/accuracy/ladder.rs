@@ -1,6 +1,7 @@
 //! The ladder of resolutions, one rung's run, and its comparison with the reference rung
 //! (`accuracy.csv`). Nothing here draws.
 
+use crate::error::StudyError;
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 use vesphase_classify::Verdict;
@@ -284,12 +285,12 @@ pub fn run_ladder(
     rungs: &[Rung],
     jobs: usize,
     on_done: &(dyn Fn(&RungResult) + Sync),
-) -> Result<Vec<RungResult>, String> {
+) -> Result<Vec<RungResult>, StudyError> {
     use rayon::prelude::*;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| format!("thread pool: {e}"))?;
+        .map_err(StudyError::Threads)?;
     // Most expensive first (N³ per step), so the pool ends together.
     let mut order: Vec<usize> = (0..rungs.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(rungs[i].resolution.points));

@@ -2,8 +2,8 @@
 //! `shapes.csv` snapshots; and the numbers the figures derive from runs (Fig. 5's window, the
 //! critical-λ bracket). Nothing here draws.
 
+use crate::error::StudyError;
 use std::path::Path;
-use vesphase_sweep::error::CliError;
 use vesphase_sweep::plot::svg::num;
 use vesphase_sweep::run::PointSummary;
 
@@ -74,26 +74,36 @@ impl RunData {
 }
 
 /// Reads a stored run's three files.
-pub fn load_run(name: &str, dir: &Path) -> Result<RunData, CliError> {
-    let bad =
-        |p: &Path, e: &dyn std::fmt::Display| CliError::input(format!("{}: {e}", p.display()));
+pub fn load_run(name: &str, dir: &Path) -> Result<RunData, StudyError> {
+    fn bad<E: Into<Box<dyn std::error::Error + Send + Sync>>>(p: &Path, e: E) -> StudyError {
+        StudyError::StoredRun {
+            path: p.to_path_buf(),
+            source: e.into(),
+        }
+    }
     let sp = dir.join("summary.json");
-    let text = std::fs::read_to_string(&sp).map_err(|e| bad(&sp, &e))?;
-    let summary: PointSummary = serde_json::from_str(&text).map_err(|e| bad(&sp, &e))?;
+    let text = std::fs::read_to_string(&sp).map_err(|e| bad(&sp, e))?;
+    let summary: PointSummary = serde_json::from_str(&text).map_err(|e| bad(&sp, e))?;
     let tp = dir.join("trajectory.csv");
-    let mut reader = csv::Reader::from_path(&tp).map_err(|e| bad(&tp, &e))?;
+    let mut reader = csv::Reader::from_path(&tp).map_err(|e| bad(&tp, e))?;
     let rows: Vec<TrajRow> = reader
         .deserialize()
         .collect::<Result<_, _>>()
-        .map_err(|e| bad(&tp, &e))?;
+        .map_err(|e| bad(&tp, e))?;
     if rows.is_empty() {
-        return Err(CliError::input(format!("{}: no rows", tp.display())));
+        return Err(StudyError::Empty {
+            path: tp,
+            what: "rows",
+        });
     }
     let shp = dir.join("shapes.csv");
-    let text = std::fs::read_to_string(&shp).map_err(|e| bad(&shp, &e))?;
-    let shapes = parse_shapes(&text).map_err(|e| bad(&shp, &e))?;
+    let text = std::fs::read_to_string(&shp).map_err(|e| bad(&shp, e))?;
+    let shapes = parse_shapes(&text).map_err(|e| bad(&shp, e))?;
     if shapes.is_empty() {
-        return Err(CliError::input(format!("{}: no shapes", shp.display())));
+        return Err(StudyError::Empty {
+            path: shp,
+            what: "shapes",
+        });
     }
     Ok(RunData {
         name: name.to_string(),

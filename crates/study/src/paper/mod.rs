@@ -19,14 +19,15 @@ pub mod runs;
 
 pub use runs::{FigureName, RUNS, RunDef, scene_path};
 
+use crate::error::StudyError;
 use data::{RunData, load_run};
 use record::{PaperSummary, one_line, record};
 use runs::run_def;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use vesphase_solver::Scene;
+use vesphase_sweep::SweepError;
 use vesphase_sweep::atomic::{write_bytes_atomic, write_json_atomic};
-use vesphase_sweep::error::CliError;
 use vesphase_sweep::run::{
     PointSummary, ProgressFactory, RunOptions, execute, load_scene, prepare_output_dir,
 };
@@ -77,7 +78,7 @@ fn simulate(
     scene: &Scene,
     dir: &Path,
     progress: Option<ProgressFactory>,
-) -> Result<(), CliError> {
+) -> Result<(), StudyError> {
     let scene_json = dir.join("scene.json");
     let same_scene = std::fs::read_to_string(&scene_json)
         .ok()
@@ -89,8 +90,10 @@ fn simulate(
         prepare_output_dir(dir, true)?;
         let _ = std::fs::remove_file(dir.join("checkpoint.json"));
         let text = serde_json::to_string_pretty(scene).unwrap_or_default() + "\n";
-        write_bytes_atomic(&scene_json, text.as_bytes())
-            .map_err(|e| CliError::failed(format!("{}: {e}", scene_json.display())))?;
+        write_bytes_atomic(&scene_json, text.as_bytes()).map_err(|source| StudyError::Write {
+            path: scene_json.clone(),
+            source,
+        })?;
     }
     let mut bar = progress.map(|p| p(scene.duration));
     let mut extra: Vec<&mut dyn vesphase_solver::Observer> = Vec::new();
@@ -112,12 +115,12 @@ fn simulate(
     }
     match result {
         Ok(_) => Ok(()),
-        // Failed with its summary written (exit code 1): plotted like any other run.
-        Err(e) if e.code == 1 && dir.join("summary.json").exists() => {
-            eprintln!("  {}: {}", def.name, e.message);
+        // Failed with its summary written: plotted like any other run.
+        Err(e @ SweepError::RunFailed { .. }) if dir.join("summary.json").exists() => {
+            eprintln!("  {}: {e}", def.name);
             Ok(())
         }
-        Err(e) => Err(e),
+        Err(e) => Err(e.into()),
     }
 }
 
@@ -126,10 +129,12 @@ fn write_svg(
     file: &str,
     svg: &str,
     written: &mut Vec<PathBuf>,
-) -> Result<(), CliError> {
+) -> Result<(), StudyError> {
     let p = out.join(file);
-    write_bytes_atomic(&p, svg.as_bytes())
-        .map_err(|e| CliError::failed(format!("{}: {e}", p.display())))?;
+    write_bytes_atomic(&p, svg.as_bytes()).map_err(|source| StudyError::Write {
+        path: p.clone(),
+        source,
+    })?;
     written.push(p);
     Ok(())
 }
@@ -143,7 +148,7 @@ fn draw(
     loaded: &[RunData],
     out: &Path,
     written: &mut Vec<PathBuf>,
-) -> Result<(), CliError> {
+) -> Result<(), StudyError> {
     let get = |n: &str| -> &RunData {
         loaded
             .iter()
@@ -206,9 +211,9 @@ fn draw(
 }
 
 /// `vesphase figure`: simulate what is missing, draw, write `summary.json`.
-pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
+pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
     if opts.jobs == 0 {
-        return Err(CliError::input("--jobs: must be >= 1, got 0"));
+        return Err(StudyError::NoJobs);
     }
     let runs_dir = opts.out.join("runs");
     let names = opts.name.runs();
@@ -225,10 +230,11 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
         };
         if let Some(why) = needs_run(&def, &dir, scene.as_ref(), opts.rerun) {
             let Some(scene) = scene else {
-                return Err(CliError::input(format!(
-                    "{}: cannot read the scene of run {name} ({why}); pass --scenes DIR",
-                    path.display()
-                )));
+                return Err(StudyError::MissingScene {
+                    path,
+                    run: name.to_string(),
+                    why,
+                });
             };
             for w in scene.warnings() {
                 eprintln!("warning: {}: {w}", path.display());
@@ -243,8 +249,10 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
     }
     if !todo.is_empty() {
         vesphase_sweep::run::install_interrupt_handler();
-        std::fs::create_dir_all(&runs_dir)
-            .map_err(|e| CliError::input(format!("{}: cannot create: {e}", runs_dir.display())))?;
+        std::fs::create_dir_all(&runs_dir).map_err(|source| StudyError::Create {
+            path: runs_dir.clone(),
+            source,
+        })?;
         let jobs = opts.jobs.min(todo.len());
         eprintln!(
             "figure {}: simulating {} run(s), {} at a time",
@@ -253,7 +261,7 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
             jobs
         );
         let queue = Mutex::new(todo.iter().collect::<std::collections::VecDeque<_>>());
-        let first_error: Mutex<Option<CliError>> = Mutex::new(None);
+        let first_error: Mutex<Option<StudyError>> = Mutex::new(None);
         std::thread::scope(|s| {
             for _ in 0..jobs {
                 s.spawn(|| {
@@ -309,7 +317,7 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
             match load_run(def.name, &dir) {
                 Ok(r) => r,
                 Err(e) => {
-                    eprintln!("note: left out of summary.json: {}", e.message);
+                    eprintln!("note: left out of summary.json: {e}");
                     continue;
                 }
             }
@@ -345,7 +353,10 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, CliError> {
             figures,
         },
     )
-    .map_err(|e| CliError::failed(format!("{}: {e}", summary_path.display())))?;
+    .map_err(|source| StudyError::Write {
+        path: summary_path.clone(),
+        source,
+    })?;
     let lines = records
         .iter()
         .filter(|r| names.contains(&r.name.as_str()))

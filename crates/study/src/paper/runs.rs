@@ -194,7 +194,7 @@ mod tests {
         let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/paper");
         for d in RUNS {
             let s = load_scene(&scene_path(&scenes, d.name))
-                .map_err(|e| e.message)
+                .map_err(|e| e.to_string())
                 .unwrap();
             assert_eq!(s.vesicle.reduced_area, 0.6, "{}", d.name);
         }

@@ -21,7 +21,7 @@ pub use report::{Reporter, Silent};
 pub use spec::{Point, SweepSpec};
 
 use crate::atomic::{write_bytes_atomic, write_json_atomic};
-use crate::error::CliError;
+use crate::error::SweepError;
 use crate::plot::{self, points_from_summary};
 use crate::run::{PointSummary, RunOptions, execute, interrupted, stored};
 use claims::Attempt;
@@ -71,38 +71,40 @@ fn cost(p: &Point) -> f64 {
 }
 
 /// Reads and checks a sweep file: every error names the file and the field.
-pub fn load_spec(path: &Path) -> Result<(SweepSpec, Vec<Point>), CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", path.display())))?;
-    SweepSpec::from_json(&text).map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+pub fn load_spec(path: &Path) -> Result<(SweepSpec, Vec<Point>), SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    SweepSpec::from_json(&text).map_err(|source| SweepError::Spec {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// Refuses to mix two different sweeps of one name in one results folder: the stored
 /// `spec.json` must describe the same sweep (the axes may grow; see
 /// [`SweepSpec::identity_differences`]).
-fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), CliError> {
+fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
     let stored_path = root.join("spec.json");
     let Ok(text) = std::fs::read_to_string(&stored_path) else {
         return Ok(());
     };
-    let stored: SweepSpec = crate::json::parse(&text, "spec.json").map_err(|e| {
-        CliError::input(format!(
-            "{}: the stored spec cannot be read ({e}); move it away if this folder's results are to be redone",
-            stored_path.display()
-        ))
-    })?;
+    let stored: SweepSpec =
+        crate::json::parse(&text, "spec.json").map_err(|source| SweepError::StoredSpec {
+            path: stored_path.clone(),
+            source,
+        })?;
     let d = spec.identity_differences(&stored);
     if d.is_empty() {
         return Ok(());
     }
-    Err(CliError::input(format!(
-        "{}: holds the results of a different sweep named {:?}: {}. Its points would be mixed with this one's. \
-         Give this sweep another \"name\", or another --results folder; or, to redo the stored sweep with this spec, remove {} first",
-        stored_path.display(),
-        spec.name,
-        d.join("; "),
-        root.display()
-    )))
+    Err(SweepError::OtherSweep {
+        path: stored_path,
+        name: spec.name.clone(),
+        differences: d,
+        root: root.to_path_buf(),
+    })
 }
 
 /// Runs (or resumes) the sweep; returns once every point is done or Ctrl-C was pressed.
@@ -110,10 +112,13 @@ fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), CliError> {
 /// whose files are damaged is said so by name and path, its files are set aside, and it is
 /// run again from its start. A failed point climbs the escalation ladder ([`escalate`]);
 /// after the grid, refinement rounds add points along the spec's boundary ([`refine`]).
-pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, CliError> {
+pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, SweepError> {
     let (spec, grid) = load_spec(&args.spec_path)?;
     let root = args.results.join(&spec.name);
-    let io = |p: &Path, e: std::io::Error| CliError::failed(format!("{}: {e}", p.display()));
+    let io = |p: &Path, source: std::io::Error| SweepError::Io {
+        path: p.to_path_buf(),
+        source,
+    };
     check_identity(&root, &spec)?;
     std::fs::create_dir_all(root.join("points")).map_err(|e| io(&root, e))?;
     write_json_atomic(&root.join("spec.json"), &spec).map_err(|e| io(&root, e))?;
@@ -218,7 +223,7 @@ fn run_points(
     progress: &dyn Reporter,
     ran: &std::sync::atomic::AtomicUsize,
     damaged: &std::sync::atomic::AtomicUsize,
-) -> Result<(), CliError> {
+) -> Result<(), SweepError> {
     let mut pending: Vec<&Point> = points
         .iter()
         .filter(|p| !is_settled(&standing(root, p, spec)))
@@ -240,8 +245,7 @@ fn run_points(
     let timeout = spec.claim_timeout;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
-        .build()
-        .map_err(|e| CliError::failed(e.to_string()))?;
+        .build()?;
     let worker = || {
         loop {
             if interrupted() {
@@ -408,9 +412,9 @@ fn run_point(
         ran = true;
         match result {
             Ok(_) => {}
-            Err(e) if e.code == 130 => return PointRun::Stopped,
+            Err(e) if e.is_interrupted() => return PointRun::Stopped,
             Err(e) => {
-                progress.log(&format!("{}: {}", label(current.points), e.message));
+                progress.log(&format!("{}: {e}", label(current.points)));
                 // A failure that left no summary (an I/O error, a scene the solver refuses) is
                 // not a run's verdict: leave the point for a later sweep instead of retrying.
                 if !dir.join("summary.json").exists() {

@@ -16,7 +16,7 @@
 use super::claims::{self, Claim, UNREADABLE_AFTER};
 use super::point_dir;
 use super::spec::Point;
-use crate::error::CliError;
+use crate::error::SweepError;
 use crate::run::stored::Stored;
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
@@ -238,12 +238,8 @@ fn last_time(path: &Path) -> Option<f64> {
 }
 
 /// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
-pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
-    let spec_path = root.join("spec.json");
-    let text = std::fs::read_to_string(&spec_path)
-        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", spec_path.display())))?;
-    let (spec, grid) = super::SweepSpec::from_json(&text)
-        .map_err(|e| CliError::input(format!("{}: {e}", spec_path.display())))?;
+pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
+    let (spec, grid) = super::load_spec(&root.join("spec.json"))?;
     let timeout = spec.claim_timeout;
     let points = super::all_points(&spec, &grid, root);
     let now = claims::now();
@@ -331,24 +327,20 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, CliError> {
 
 /// The sweep folders `dir` stands for: itself if it holds `spec.json`, else its subfolders
 /// that do (sorted by name). A missing folder, a file, or a folder with no sweep is an error.
-pub fn sweep_roots(dir: &Path) -> Result<Vec<PathBuf>, CliError> {
+pub fn sweep_roots(dir: &Path) -> Result<Vec<PathBuf>, SweepError> {
     if !dir.exists() {
-        return Err(CliError::input(format!(
-            "{}: no such folder",
-            dir.display()
-        )));
+        return Err(SweepError::NoSuchFolder(dir.to_path_buf()));
     }
     if !dir.is_dir() {
-        return Err(CliError::input(format!(
-            "{}: is a file; give a sweep's results folder (results/<name>) or the folder given to --results",
-            dir.display()
-        )));
+        return Err(SweepError::NotAFolder(dir.to_path_buf()));
     }
     if dir.join("spec.json").exists() {
         return Ok(vec![dir.to_path_buf()]);
     }
-    let entries = std::fs::read_dir(dir)
-        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", dir.display())))?;
+    let entries = std::fs::read_dir(dir).map_err(|source| SweepError::Read {
+        path: dir.to_path_buf(),
+        source,
+    })?;
     let mut roots: Vec<PathBuf> = entries
         .filter_map(|e| e.ok())
         .map(|e| e.path())
@@ -356,16 +348,13 @@ pub fn sweep_roots(dir: &Path) -> Result<Vec<PathBuf>, CliError> {
         .collect();
     roots.sort();
     if roots.is_empty() {
-        return Err(CliError::input(format!(
-            "{}: not a sweep's results folder (no spec.json) and holds none",
-            dir.display()
-        )));
+        return Err(SweepError::NoSweep(dir.to_path_buf()));
     }
     Ok(roots)
 }
 
 /// `vesphase status DIR`: the report of every sweep `DIR` stands for, a blank line between.
-pub fn status_report(dir: &Path) -> Result<String, CliError> {
+pub fn status_report(dir: &Path) -> Result<String, SweepError> {
     let roots = sweep_roots(dir)?;
     let now = claims::now();
     let mut out = String::new();

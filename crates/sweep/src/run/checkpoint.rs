@@ -85,6 +85,8 @@ impl std::fmt::Display for Damage {
     }
 }
 
+impl std::error::Error for Damage {}
+
 /// Reads and checks the checkpoint of `dir` for `scene`, changing nothing: `Ok(None)` without
 /// one, `Err` naming the file when it cannot be resumed from (unreadable, of another scene,
 /// or an output file missing, shorter than it records, or with other bytes). Cost: one read of

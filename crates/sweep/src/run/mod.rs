@@ -17,7 +17,7 @@ pub use progress::{NoProgress, ProgressFactory, RunProgress, no_progress};
 pub use summary::PointSummary;
 
 use crate::atomic::write_json_atomic;
-use crate::error::CliError;
+use crate::error::SweepError;
 use checkpoint::Checkpointer;
 use interrupt::InterruptObserver;
 use output::{RUN_FILES, RunWriter};
@@ -28,17 +28,22 @@ use vesphase_solver::{Fanout, Observer, Scene, Simulation, Status};
 
 /// Reads and validates a scene file; every error names its field (JSON path) and, for values,
 /// the allowed range.
-pub fn load_scene(path: &Path) -> Result<Scene, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("{}: cannot read: {e}", path.display())))?;
-    let at = |e: vesphase_solver::SceneError| CliError::input(format!("{}: {e}", path.display()));
+pub fn load_scene(path: &Path) -> Result<Scene, SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let at = |source| SweepError::Spec {
+        path: path.to_path_buf(),
+        source,
+    };
     let scene: Scene = crate::json::parse(&text, "scene").map_err(at)?;
     scene.validate().map_err(at)?;
     Ok(scene)
 }
 
 /// Makes `dir` ready for a run's files: refuses to overwrite an earlier result unless `force`.
-pub fn prepare_output_dir(dir: &Path, force: bool) -> Result<(), CliError> {
+pub fn prepare_output_dir(dir: &Path, force: bool) -> Result<(), SweepError> {
     if dir.exists() {
         let existing: Vec<&str> = RUN_FILES
             .iter()
@@ -47,20 +52,23 @@ pub fn prepare_output_dir(dir: &Path, force: bool) -> Result<(), CliError> {
             .collect();
         if !existing.is_empty() {
             if !force {
-                return Err(CliError::input(format!(
-                    "{}: already holds results ({}); choose another --out or pass --force to overwrite",
-                    dir.display(),
-                    existing.join(", ")
-                )));
+                return Err(SweepError::AlreadyHoldsResults {
+                    dir: dir.to_path_buf(),
+                    files: existing.iter().map(|f| f.to_string()).collect(),
+                });
             }
             for f in existing {
-                std::fs::remove_file(dir.join(f))
-                    .map_err(|e| CliError::input(format!("{}: {e}", dir.join(f).display())))?;
+                std::fs::remove_file(dir.join(f)).map_err(|source| SweepError::Remove {
+                    path: dir.join(f),
+                    source,
+                })?;
             }
         }
     }
-    std::fs::create_dir_all(dir)
-        .map_err(|e| CliError::input(format!("{}: cannot create: {e}", dir.display())))
+    std::fs::create_dir_all(dir).map_err(|source| SweepError::Create {
+        path: dir.to_path_buf(),
+        source,
+    })
 }
 
 /// How to run a scene.
@@ -76,16 +84,20 @@ pub struct RunOptions<'a> {
 }
 
 /// Runs `scene` into `dir` (which must exist) and writes `summary.json`. A failed run writes
-/// its summary and returns an error; an interrupted one writes a checkpoint, no summary, and
-/// returns an error with code 130.
-pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointSummary, CliError> {
-    let io = |e: std::io::Error| CliError::failed(format!("{}: {e}", dir.display()));
+/// its summary and returns [`SweepError::RunFailed`]; an interrupted one writes a checkpoint
+/// (with `checkpoint_every`) or its summary (without), and returns
+/// [`SweepError::Interrupted`].
+pub fn execute(
+    scene: &Scene,
+    dir: &Path,
+    opts: RunOptions<'_>,
+) -> Result<PointSummary, SweepError> {
+    let io = |source: std::io::Error| SweepError::Io {
+        path: dir.to_path_buf(),
+        source,
+    };
     let restored = if opts.resume {
-        checkpoint::restore(dir, scene).map_err(|d| {
-            CliError::failed(format!(
-                "{d}; cannot resume: move the folder's run files away to start afresh"
-            ))
-        })?
+        checkpoint::restore(dir, scene)?
     } else {
         None
     };
@@ -95,14 +107,17 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
             let mut resumed_from = cp.resumed_from.clone();
             resumed_from.push(cp.state.step);
             let text = std::fs::read_to_string(dir.join("trajectory.csv")).map_err(io)?;
-            let rows = vesphase_classify::parse_trajectory(&text)
-                .map_err(|e| CliError::failed(format!("{}: {e}", dir.display())))?;
+            let rows = vesphase_classify::parse_trajectory(&text).map_err(|source| {
+                SweepError::Trajectory {
+                    dir: dir.to_path_buf(),
+                    source,
+                }
+            })?;
             for r in rows {
                 classify.classifier.push(r);
                 classify.pushed += 1;
             }
-            let sim =
-                Simulation::resume(scene, cp.state).map_err(|e| CliError::input(e.to_string()))?;
+            let sim = Simulation::resume(scene, cp.state)?;
             (
                 sim,
                 RunWriter::create(dir, cp.outputs).map_err(io)?,
@@ -111,7 +126,7 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
             )
         }
         None => (
-            Simulation::new(scene).map_err(|e| CliError::input(e.to_string()))?,
+            Simulation::new(scene)?,
             RunWriter::create(dir, None).map_err(io)?,
             0.0,
             Vec::new(),
@@ -155,12 +170,9 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
             // Nothing simulated yet: the next launch starts afresh (and rewrites the t = 0 row).
             let _ = std::fs::remove_file(checkpoint::path(dir));
         }
-        return Err(CliError {
-            message: format!(
-                "interrupted at t = {:.3}; resume by running the same command again",
-                outcome.t
-            ),
-            code: 130,
+        return Err(SweepError::Interrupted {
+            t: outcome.t,
+            kept_in: None,
         });
     }
     let verdict = classify.classifier.verdict();
@@ -216,21 +228,16 @@ pub fn execute(scene: &Scene, dir: &Path, opts: RunOptions<'_>) -> Result<PointS
     write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
     let _ = std::fs::remove_file(checkpoint::path(dir));
     if status == "interrupted" {
-        return Err(CliError {
-            message: format!(
-                "interrupted at t = {:.3}; outputs and summary.json kept in {}",
-                outcome.t,
-                dir.display()
-            ),
-            code: 130,
+        return Err(SweepError::Interrupted {
+            t: outcome.t,
+            kept_in: Some(dir.to_path_buf()),
         });
     }
     if status == "failed" {
-        return Err(CliError::failed(format!(
-            "run failed: {}; outputs so far kept in {}",
-            reason.unwrap_or_default(),
-            dir.display()
-        )));
+        return Err(SweepError::RunFailed {
+            reason: reason.unwrap_or_default(),
+            dir: dir.to_path_buf(),
+        });
     }
     Ok(summary)
 }
