@@ -27,7 +27,7 @@
 //!   the 2/3 cut after it and the smooth filter after every step: [`filter`];
 //! - imposed flows: [`flows`]; one time step: [`stepper`]; the run: [`simulation`];
 //! - what is measured: [`measure`]; who listens: [`observer`], and what it is given: [`state`]; numerical knobs: [`params`];
-//!   the scene file: [`scene`].
+//!   the scene file: [`scene`], its discretisation: [`resolution`].
 
 pub mod adaptive;
 pub mod antialias;
@@ -42,6 +42,7 @@ pub mod membrane;
 pub mod observer;
 pub mod params;
 pub mod redistribute;
+pub mod resolution;
 pub mod scene;
 pub mod shape;
 pub mod simulation;

@@ -1,4 +1,5 @@
-//! A run from a scene: initial shape, time loop, failure checks, samples to observers.
+//! A run from a scene: initial shape, one time step with its failure checks; the time loop
+//! that steps to the duration and hands samples to observers is [`Simulation::run`].
 //!
 //! The pipeline per step: frozen geometry X* → v∞(X*) → assemble and solve
 //! ([`crate::stepper`]) → new nodes → checks (finite, area and length errors) → measures
@@ -10,39 +11,16 @@ use crate::filter;
 use crate::flows::Flow;
 use crate::geometry::Geometry;
 use crate::measure::{self, Angles, Monitor, Sample};
-use crate::observer::Observer;
 use crate::params::Numerics;
 use crate::redistribute;
 use crate::scene::{Scene, SceneError};
 use crate::shape;
 use crate::state::State;
 use crate::stepper::Stepper;
-use serde::{Deserialize, Serialize};
 
-/// How a run ended.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "status", content = "reason", rename_all = "snake_case")]
-pub enum Status {
-    /// Reached the scene's duration.
-    Completed,
-    /// An observer stopped it (e.g. the classifier: the answer is settled).
-    Stopped(String),
-    /// Blew up: the reason says how. Samples up to the failure were delivered.
-    Failed(String),
-}
+mod run_loop;
 
-/// The end of a run.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Outcome {
-    /// How it ended.
-    pub status: Status,
-    /// Steps taken in total (including before a resume).
-    pub steps: u64,
-    /// Final time, flow units.
-    pub t: f64,
-    /// Steps taken in this call of [`Simulation::run`].
-    pub steps_this_run: u64,
-}
+pub use run_loop::{Outcome, Status};
 
 /// One vesicle in one imposed flow.
 pub struct Simulation {
@@ -522,98 +500,6 @@ impl Simulation {
             ));
         }
         Ok(geom)
-    }
-
-    /// Runs to the scene's duration, or until an observer stops it, or until it fails.
-    /// Samples go to `observer` at t = 0 (fresh runs only), every `output.every` steps and at
-    /// the last step. A failure delivers the failing step's sample first, so outputs keep it.
-    pub fn run(&mut self, observer: &mut dyn Observer) -> Outcome {
-        let start_step = self.state.step;
-        let finish = |sim: &Self, status: Status| Outcome {
-            status,
-            steps: sim.state.step,
-            t: sim.state.t,
-            steps_this_run: sim.state.step - start_step,
-        };
-        let deliver =
-            |sim: &Self, observer: &mut dyn Observer, sample: &Sample| -> Result<bool, String> {
-                observer
-                    .observe(sample, &sim.state)
-                    .map_err(|e| format!("observer failed: {e}"))
-            };
-        if self.state.step == 0 {
-            let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
-            let angles = self.angles(&geom, true);
-            let s = self.sample(&geom, angles);
-            self.geometry = Some(geom);
-            match deliver(self, observer, &s) {
-                Ok(true) => {}
-                Ok(false) => {
-                    return finish(
-                        self,
-                        Status::Stopped(
-                            observer
-                                .stop_reason()
-                                .unwrap_or_else(|| "stopped by observer".into()),
-                        ),
-                    );
-                }
-                Err(e) => return finish(self, Status::Failed(e)),
-            }
-        }
-        while !self.finished() {
-            let before = self.state.step;
-            let result = self.step();
-            // A non-finite solution leaves the state at the previous step, whose sample may
-            // already have been delivered.
-            let advanced = self.state.step > before;
-            let (geom, mut failure) = match result {
-                Ok(g) => (g, None),
-                Err(e) => {
-                    let g = match self.geometry.take() {
-                        Some(g) if !advanced => g,
-                        _ => Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral()),
-                    };
-                    (g, Some(e))
-                }
-            };
-            let angles = self.angles(&geom, failure.is_none());
-            let at_output = self.at_output();
-            if failure.is_none() && at_output && geom.self_intersects() {
-                failure = Some(format!(
-                    "membrane self-intersects at t = {:.4}",
-                    self.state.t
-                ));
-            }
-            let deliver_now = if advanced {
-                at_output || failure.is_some()
-            } else {
-                failure.is_some() && !at_output
-            };
-            if deliver_now {
-                let s = self.sample(&geom, angles);
-                match deliver(self, observer, &s) {
-                    Ok(true) => {}
-                    Ok(false) if failure.is_none() => {
-                        return finish(
-                            self,
-                            Status::Stopped(
-                                observer
-                                    .stop_reason()
-                                    .unwrap_or_else(|| "stopped by observer".into()),
-                            ),
-                        );
-                    }
-                    Ok(false) => {}
-                    Err(e) => return finish(self, Status::Failed(e)),
-                }
-            }
-            if let Some(reason) = failure {
-                return finish(self, Status::Failed(reason));
-            }
-            self.geometry = Some(geom);
-        }
-        finish(self, Status::Completed)
     }
 }
 
