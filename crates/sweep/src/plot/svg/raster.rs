@@ -1,6 +1,6 @@
-//! Raster images inside an SVG: a field map is a PNG (written here without a compression
-//! library) put in place of a placeholder rectangle; an SVG of one rectangle per pixel would be
-//! megabytes.
+//! Raster images inside an SVG: a field map is a PNG (encoded by the `png` crate, embedded
+//! as base64) put in place of a placeholder rectangle; an SVG of one rectangle per pixel would
+//! be megabytes.
 
 use super::hex;
 use plotters::prelude::*;
@@ -14,78 +14,32 @@ pub struct Raster {
     pub png_base64: String,
 }
 
-/// A PNG (8-bit RGB, no filtering) with the image data in stored (uncompressed) deflate
-/// blocks: no compression library needed, and a 180² map is under 100 kB.
+/// A PNG file (8-bit RGB, compressed by the `png` crate) of a `width` × `height` image whose
+/// pixels are `rgb`, row by row from the top, three bytes each.
+///
+/// # Panics
+/// If `rgb` does not hold `width` × `height` × 3 bytes, or a side is 0 or above `u32::MAX`.
 pub fn png_rgb(width: usize, height: usize, rgb: &[u8]) -> Vec<u8> {
-    fn crc32(bytes: &[u8]) -> u32 {
-        let mut c = 0xFFFF_FFFFu32;
-        for &b in bytes {
-            c ^= b as u32;
-            for _ in 0..8 {
-                c = if c & 1 != 0 {
-                    0xEDB8_8320 ^ (c >> 1)
-                } else {
-                    c >> 1
-                };
-            }
-        }
-        !c
-    }
-    fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
-        out.extend_from_slice(&(data.len() as u32).to_be_bytes());
-        let mut body = kind.to_vec();
-        body.extend_from_slice(data);
-        out.extend_from_slice(&body);
-        out.extend_from_slice(&crc32(&body).to_be_bytes());
-    }
-    // Scanlines, each led by filter type 0.
-    let mut raw = Vec::with_capacity(height * (1 + 3 * width));
-    for r in 0..height {
-        raw.push(0);
-        raw.extend_from_slice(&rgb[r * 3 * width..(r + 1) * 3 * width]);
-    }
-    let mut z = vec![0x78, 0x01];
-    let blocks: Vec<&[u8]> = raw.chunks(65_535).collect();
-    for (i, b) in blocks.iter().enumerate() {
-        z.push(u8::from(i + 1 == blocks.len()));
-        z.extend_from_slice(&(b.len() as u16).to_le_bytes());
-        z.extend_from_slice(&(!(b.len() as u16)).to_le_bytes());
-        z.extend_from_slice(b);
-    }
-    let (mut a, mut b) = (1u32, 0u32);
-    for &x in &raw {
-        a = (a + x as u32) % 65_521;
-        b = (b + a) % 65_521;
-    }
-    z.extend_from_slice(&((b << 16) | a).to_be_bytes());
-    let mut out = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A];
-    let mut ihdr = Vec::new();
-    ihdr.extend_from_slice(&(width as u32).to_be_bytes());
-    ihdr.extend_from_slice(&(height as u32).to_be_bytes());
-    ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
-    chunk(&mut out, b"IHDR", &ihdr);
-    chunk(&mut out, b"IDAT", &z);
-    chunk(&mut out, b"IEND", &[]);
+    let side = |n: usize| u32::try_from(n).expect("png_rgb: a side above u32::MAX");
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, side(width), side(height));
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    // Encoding into memory fails only on a size that does not match the data.
+    let mut writer = encoder
+        .write_header()
+        .expect("png_rgb: width and height must be > 0");
+    writer
+        .write_image_data(rgb)
+        .expect("png_rgb: rgb must hold width × height × 3 bytes");
+    writer.finish().expect("png_rgb: writing to memory");
     out
 }
 
-/// Standard base64 with padding.
+/// Standard base64 with padding (RFC 4648), as a `data:` URI needs.
 pub fn base64(bytes: &[u8]) -> String {
-    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(T[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
+    use base64::Engine as _;
+    base64::engine::general_purpose::STANDARD.encode(bytes)
 }
 
 /// Replaces each raster's placeholder `<rect>` with an `<image>` of the same box.
@@ -125,17 +79,55 @@ mod tests {
     use super::*;
     const PLACEHOLDERS: [RGBColor; 1] = [RGBColor(0x01, 0x02, 0x03)];
 
+    /// Decodes a PNG with the `png` crate: (width, height, RGB bytes).
+    fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
+        let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+            .read_info()
+            .unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        assert_eq!(info.bit_depth, png::BitDepth::Eight);
+        buf.truncate(info.buffer_size());
+        (info.width, info.height, buf)
+    }
+
     #[test]
-    fn png_and_base64_are_well_formed() {
+    fn base64_pads_like_rfc_4648() {
         assert_eq!(base64(b"Man"), "TWFu");
         assert_eq!(base64(b"Ma"), "TWE=");
         assert_eq!(base64(b"M"), "TQ==");
+        assert_eq!(base64(b""), "");
+    }
+
+    #[test]
+    fn png_decodes_to_its_pixels() {
         let png = png_rgb(2, 1, &[255, 0, 0, 0, 0, 255]);
         assert_eq!(&png[..8], &[0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A]);
-        // IHDR's CRC is the one every 2×1 8-bit RGB PNG carries.
-        assert_eq!(&png[12..16], b"IHDR");
-        assert_eq!(&png[29..33], &[0x7B, 0x40, 0xE8, 0xDD]);
-        assert!(png.ends_with(&[0x49, 0x45, 0x4E, 0x44, 0xAE, 0x42, 0x60, 0x82]));
+        assert_eq!(decode(&png), (2, 1, vec![255, 0, 0, 0, 0, 255]));
+        // A field-map-sized image, rows kept apart and in order, compressed.
+        let (w, h) = (180, 120);
+        let rgb: Vec<u8> = (0..w * h)
+            .flat_map(|i| [(i % w) as u8, (i / w) as u8, ((i * 7) % 251) as u8])
+            .collect();
+        let png = png_rgb(w, h, &rgb);
+        assert!(
+            png.len() < rgb.len(),
+            "{} bytes for {}",
+            png.len(),
+            rgb.len()
+        );
+        let (dw, dh, pixels) = decode(&png);
+        assert_eq!((dw, dh), (w as u32, h as u32));
+        assert_eq!(pixels, rgb);
+        assert_eq!(
+            &pixels[3 * (w * 5 + 7)..][..3],
+            &[7, 5, ((5 * w + 7) * 7 % 251) as u8]
+        );
+    }
+
+    #[test]
+    fn a_raster_replaces_its_placeholder() {
         let svg = format!(
             "<svg>\n<rect x=\"3\" y=\"4\" width=\"5\" height=\"6\" opacity=\"1\" fill=\"{}\" stroke=\"none\"/>\n</svg>\n",
             hex(PLACEHOLDERS[0])
