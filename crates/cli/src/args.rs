@@ -72,10 +72,10 @@ pub struct FigureArgs {
     /// Which figure: fig1 (also fig1-ca40.5.svg), fig2, fig3, fig5, robustness, or all.
     #[arg(value_parser = figure_name())]
     pub name: FigureName,
-    /// Output folder: the SVGs, summary.json, and the runs under runs/<run-name>/.
+    /// Output folder: the SVGs, summary.json, and the runs under runs/NAME/.
     #[arg(long, default_value = "results/paper")]
     pub out: PathBuf,
-    /// Folder of the runs' scene files, <scenes>/<run-name>.json.
+    /// Folder of the runs' scene files, SCENES/NAME.json.
     #[arg(long, default_value = "sweeps/paper")]
     pub scenes: PathBuf,
     /// Re-simulate every run of the figure, even those already stored.

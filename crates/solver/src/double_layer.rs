@@ -1,9 +1,9 @@
 //! The Stokes double-layer potential on the membrane, dense 2N × 2N, used only when λ ≠ 1.
 //!
-//! D[u](x) = 1/π ∮ (r·n(y)) (r⊗r)/ρ⁴ u(y) ds(y), r = x − y, n outward (physics contract).
+//! D\[u\](x) = 1/π ∮ (r·n(y)) (r⊗r)/ρ⁴ u(y) ds(y), r = x − y, n outward (physics contract).
 //! The kernel is smooth on a smooth curve; as y → x along the curve r·n(y) ≈ −½ c ρ², so its
 //! diagonal limit is −(c/2) t⊗t / π, with c the curvature. The trapezoidal rule is then
-//! spectrally accurate. With these signs D[const] = −const/2 on the curve.
+//! spectrally accurate. With these signs D\[const\] = −const/2 on the curve.
 
 use crate::geometry::Geometry;
 use faer::MatMut;

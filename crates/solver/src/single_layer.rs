@@ -1,6 +1,6 @@
 //! The Stokes single-layer potential on the membrane, assembled as a dense 2N × 2N matrix.
 //!
-//! S[f](x) = 1/(4π η0) ∮ (−log ρ I + r⊗r/ρ²) f(y) ds(y), r = x − y, ρ = |r| (physics contract,
+//! S\[f\](x) = 1/(4π η0) ∮ (−log ρ I + r⊗r/ρ²) f(y) ds(y), r = x − y, ρ = |r| (physics contract,
 //! "Membrane force and flow"; η0 = 1). The log term uses Kress's rule ([`crate::log_quadrature`]);
 //! r⊗r/ρ² is bounded and smooth, with diagonal limit t⊗t, and uses the trapezoidal rule.
 //!

@@ -55,7 +55,7 @@ pub struct State {
     #[serde(default)]
     pub spatial_error_rate: f64,
     /// Adaptive stepping: steps taken above the tolerance because a retry at a smaller Δt
-    /// did not reduce the error (see [`Simulation::step`]).
+    /// did not reduce the error (see [`Simulation::step`](crate::Simulation::step)).
     #[serde(default)]
     pub uncontrolled_steps: u64,
     /// Adaptive stepping: consecutive steps taken at the smallest step size.

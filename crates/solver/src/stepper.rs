@@ -2,7 +2,7 @@
 //!
 //! With u = β (X^{n+1} − X_h), geometry frozen at X* (physics contract, "Method"):
 //!
-//! ((1+λ)/2) u − (1−λ) D*[u] = v∞(X*) + S*[−κ B* X^{n+1} + T* σ],   Div*(X^{n+1}) = Div*(X_h),
+//! ((1+λ)/2) u − (1−λ) D*\[u\] = v∞(X*) + S*\[−κ B* X^{n+1} + T* σ\],   Div*(X^{n+1}) = Div*(X_h),
 //!
 //! where B = ∂_s⁴, T σ = (σ X_s)_s, Div v = X_s·v_s, all at X*. The two schemes differ only in
 //! (β, X_h, X*):

@@ -9,7 +9,7 @@
 //!   drawings
 //!   ([`paper::draw`]) and `results/paper/summary.json` ([`paper::record`]).
 //! - [`accuracy`]: speed against accuracy (`vesphase accuracy`): one scene on a ladder of
-//!   resolutions against the finest ([`accuracy::ladder`]) and its Pareto plot
+//!   resolutions against the finest ([`accuracy::ladder`](mod@accuracy::ladder)) and its Pareto plot
 //!   ([`accuracy::plot`]).
 //!
 //! ```no_run

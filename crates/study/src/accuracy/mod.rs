@@ -11,7 +11,7 @@
 //! in R; inclination and tumbling-period differences) and the labels, with whether they match the reference's.
 //! `accuracy.svg` plots centre error against wall time with the Pareto front
 //! ([`plot`]); the rungs and their comparison with the
-//! reference are [`ladder`].
+//! reference are [`ladder`](mod@ladder).
 //!
 //! `--fixed-dt` adds fixed-step rungs ([`step_rungs`]) at every N of `--step-points` and every
 //! order of `--orders` (order 1 with the correction only, order 2 with both aids), and

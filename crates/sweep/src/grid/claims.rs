@@ -259,8 +259,8 @@ impl Held {
         })
     }
 
-    /// Refreshes the heartbeat if [`BEAT_EVERY`] seconds have passed (atomic rewrite), unless
-    /// the claim has been taken over.
+    /// Refreshes the heartbeat (atomic rewrite) once [`beat_every`] seconds of the claim
+    /// timeout have passed since the last beat, unless the claim has been taken over.
     pub fn beat(&mut self) {
         let t = now();
         if t - self.last_beat < self.beat_every || !self.still_ours() {
