@@ -7,16 +7,54 @@
 //! project's physics contract (`shared/spec/physics.md`): R = √(A/π) = 1, η0 = 1, κ = 1, so the
 //! capillary number is the flow's rate scale.
 //!
-//! ```no_run
-//! use vesphase_solver::{Scene, Simulation, Sample, State, ObserverError};
-//! let scene = Scene::from_json(&std::fs::read_to_string("scene.json").unwrap()).unwrap();
-//! let mut sim = Simulation::new(&scene).unwrap();
-//! let mut rows = Vec::new();
+//! A run is a [`Scene`] (flow, capillary number, viscosity contrast, start shape, duration,
+//! resolution; the JSON of a scene file, see [`scene`]) turned into a [`Simulation`], whose
+//! [`Simulation::run`] steps to the scene's duration and hands a [`Sample`] (centre,
+//! dispersion, angles, area and length errors) to an [`Observer`] every `output.every` steps.
+//! Any closure `FnMut(&Sample, &State) -> Result<bool, ObserverError>` is an observer;
+//! returning `Ok(false)` stops the run. The run's [`Outcome`] says how it ended ([`Status`]).
+//! The solver writes no files: `vesphase-sweep` adds the output writer, checkpoints and the
+//! classifier as observers.
+//!
+//! Five steps of a vesicle in shear flow at the coarsest resolution (N = 16):
+//!
+//! ```
+//! use vesphase_solver::{ObserverError, Sample, Scene, Simulation, State, Status};
+//!
+//! let scene = Scene::from_json(
+//!     r#"{
+//!         "flow": { "kind": "shear" },
+//!         "capillary": 1,
+//!         "vesicle": { "reduced_area": 0.8, "center": [0, 0], "angle_deg": 45 },
+//!         "duration": 0.05,
+//!         "resolution": { "points": 16, "dt": 0.01, "order": 1 },
+//!         "output": { "every": 1 }
+//!     }"#,
+//! )?;
+//! let mut sim = Simulation::new(&scene)?;
+//! let mut rows: Vec<Sample> = Vec::new();
 //! let outcome = sim.run(&mut |s: &Sample, _: &State| -> Result<bool, ObserverError> {
 //!     rows.push(s.clone());
-//!     Ok(true) // Ok(false) stops the run
+//!     Ok(true) // Ok(false) would stop the run here
 //! });
-//! println!("{:?} after {} steps", outcome.status, outcome.steps);
+//! assert_eq!(outcome.status, Status::Completed);
+//! assert_eq!(outcome.steps, 5);
+//! assert_eq!(rows.len(), 6); // t = 0, then every step
+//! assert!((rows[5].t - 0.05).abs() < 1e-12);
+//! // Inextensible and incompressible: area and length hold to within the scheme's error.
+//! assert!(sim.state().max_area_error < 1e-3 && sim.state().max_length_error < 1e-3);
+//! # Ok::<(), vesphase_solver::SceneError>(())
+//! ```
+//!
+//! A scene out of range is refused before anything runs, naming the field:
+//!
+//! ```
+//! let err = vesphase_solver::Scene::from_json(
+//!     r#"{ "flow": { "kind": "shear" }, "capillary": 1, "duration": 1,
+//!          "vesicle": { "reduced_area": 1.5, "center": [0, 0] } }"#,
+//! )
+//! .unwrap_err();
+//! assert_eq!(err.field, "vesicle.reduced_area");
 //! ```
 //!
 //! Where things are:

@@ -16,6 +16,76 @@
 //! `summary.csv`; [`plot`] reads `summary.csv`. The studies (`vesphase-study`) and the command
 //! line (`vesphase-cli`) build on this crate; it knows neither.
 //!
+//! Errors are [`SweepError`]s: each variant says what went wrong as data (the path at fault,
+//! the field of a bad scene, the time an interrupted run reached) and displays as one line.
+//! Which of them are bad input and which failed runs is the caller's to decide; the command
+//! line maps them to exit codes.
+//!
+//! A sweep file expands into its points, each a full scene keyed by a hash of its JSON:
+//!
+//! ```
+//! use vesphase_sweep::grid::SweepSpec;
+//!
+//! let (spec, points) = SweepSpec::from_json(
+//!     r#"{
+//!         "name": "doc-grid",
+//!         "base": {
+//!             "flow": { "kind": "taylor_green", "vortex_size": 18 },
+//!             "vesicle": { "reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90 },
+//!             "duration": 1,
+//!             "resolution": { "points": 16, "dt": 0.01, "order": 1 }
+//!         },
+//!         "capillary": { "min": 0.1, "max": 10, "count": 3 },
+//!         "viscosity_ratio": [1, 10]
+//!     }"#,
+//! )?;
+//! assert_eq!(spec.name, "doc-grid");
+//! assert_eq!(points.len(), 6); // 3 capillary numbers × 2 viscosity ratios
+//! for p in &points {
+//!     let s = &p.scene;
+//!     println!("{}: Ca = {:.3}, λ = {}", p.key, s.capillary_or_zero(), s.viscosity_ratio);
+//! }
+//! let ca: Vec<f64> = points.iter().map(|p| p.scene.capillary_or_zero()).collect();
+//! assert!((ca[0] - 0.1).abs() < 1e-12 && (ca[ca.len() - 1] - 10.0).abs() < 1e-9);
+//! # Ok::<(), vesphase_solver::SceneError>(())
+//! ```
+//!
+//! One scene run into a folder, as `vesphase run` does (trajectory, shapes, `summary.json`):
+//!
+//! ```
+//! use vesphase_sweep::run::{RunOptions, execute, prepare_output_dir};
+//! use vesphase_solver::Scene;
+//!
+//! let scene = Scene::from_json(
+//!     r#"{
+//!         "flow": { "kind": "shear" }, "capillary": 1,
+//!         "vesicle": { "reduced_area": 0.8, "center": [0, 0], "angle_deg": 45 },
+//!         "duration": 0.1,
+//!         "resolution": { "points": 16, "dt": 0.01, "order": 1 },
+//!         "output": { "every": 5 }
+//!     }"#,
+//! )?;
+//! let dir = std::env::temp_dir().join(format!("vesphase-sweep-doc-{}", std::process::id()));
+//! prepare_output_dir(&dir, true)?;
+//! let options = RunOptions {
+//!     resume: false,
+//!     checkpoint_every: None,
+//!     early_stop: true,
+//!     extra: vec![],
+//! };
+//! let summary = execute(&scene, &dir, options)?;
+//! assert_eq!(summary.status, "completed");
+//! assert_eq!(summary.steps, 10);
+//! assert!(dir.join("summary.json").exists() && dir.join("trajectory.csv").exists());
+//! // A second run into the same folder is refused unless forced: bad input, said as data.
+//! let again = prepare_output_dir(&dir, false).unwrap_err();
+//! assert!(matches!(again, vesphase_sweep::SweepError::AlreadyHoldsResults { .. }));
+//! std::fs::remove_dir_all(&dir)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! A whole sweep, resumable, into `results/<name>/` (minutes per point at the file's N):
+//!
 //! ```no_run
 //! use vesphase_sweep::grid::{SweepArgs, Silent, run_sweep};
 //! let report = run_sweep(
@@ -25,9 +95,9 @@
 //!         jobs: 2,
 //!     },
 //!     &Silent,
-//! )
-//! .unwrap();
+//! )?;
 //! println!("{} of {} points failed", report.failed, report.total);
+//! # Ok::<(), vesphase_sweep::SweepError>(())
 //! ```
 
 pub mod atomic;
