@@ -47,7 +47,8 @@ fn main() {
             "| {h} | {} | {} | {} | {} |",
             v.migration,
             rate(&v),
-            m.late_drift_rate.map_or("–".into(), |r| format!("{r:+.2e}")),
+            m.late_drift_rate
+                .map_or("–".into(), |r| format!("{r:+.2e}")),
             m.end_dispersion.map_or("–".into(), |d| format!("{d:.3}")),
         );
     }

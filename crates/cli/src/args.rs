@@ -44,6 +44,13 @@ pub enum Command {
     Plot {
         /// The sweep's results folder, e.g. results/tg-phase-quick.
         dir: PathBuf,
+        /// Instead: draw DIR's map beside this sweep's (same kind of grid, e.g. other
+        /// numerics) into --out as one SVG; nothing else is written.
+        #[arg(long, requires = "out")]
+        beside: Option<PathBuf>,
+        /// The side-by-side SVG's path (with --beside).
+        #[arg(long, requires = "beside")]
+        out: Option<PathBuf>,
     },
     /// Relabel a finished run from its trajectory.csv (no simulation); prints the verdict.
     Classify {

@@ -137,7 +137,18 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             }
             Ok(())
         }
-        Command::Plot { dir } => {
+        Command::Plot {
+            dir,
+            beside: Some(other),
+            out: Some(out),
+        } => {
+            vesphase_sweep::grid::render_side_by_side(&dir, &other, &out).map_err(|e| {
+                CliError::input(format!("{} beside {}: {e}", dir.display(), other.display()))
+            })?;
+            eprintln!("wrote {}", out.display());
+            Ok(())
+        }
+        Command::Plot { dir, .. } => {
             let out = vesphase_sweep::grid::render_figure(&dir)
                 .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
             eprintln!(

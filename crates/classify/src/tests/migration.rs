@@ -122,7 +122,10 @@ fn relaxation_onto_a_steady_orbit_is_not_migration() {
     // Twice as long: `none` settles.
     let s = tg_series(900.0, 0.1, d, 0.1, 47);
     let (stop, _, full) = early_stop(&ctx, &s);
-    eprintln!("relaxation, 900: stop {stop:?}; {}", full.migration_report.reason);
+    eprintln!(
+        "relaxation, 900: stop {stop:?}; {}",
+        full.migration_report.reason
+    );
     assert_eq!(full.migration, Migration::None);
     assert!(stop.is_some_and(|t| t >= 2.0 * ctx.thresholds.no_drift_duration));
 }
@@ -159,7 +162,11 @@ fn significant_slow_drift_is_migration() {
     eprintln!("negligible: {}", v.migration_report.reason);
     assert_eq!(v.migration, Migration::None);
     assert_eq!(v.migration_report.rate_threshold, 5e-4);
-    assert!(v.migration_report.reason.contains("below the rate threshold"));
+    assert!(
+        v.migration_report
+            .reason
+            .contains("below the rate threshold")
+    );
 }
 
 #[test]
@@ -211,7 +218,10 @@ fn correlated_cycle_averages_widen_the_standard_error() {
     );
     assert!((mean - rate).abs() < 3.0 * scatter / n.sqrt() + 1e-6);
     assert!((0.5..2.0).contains(&(scatter / model)), "scatter/model");
-    assert!((0.6..1.6).contains(&(rms(&corrected) / scatter)), "corrected/scatter");
+    assert!(
+        (0.6..1.6).contains(&(rms(&corrected) / scatter)),
+        "corrected/scatter"
+    );
     assert!(rms(&iid) < 0.5 * scatter, "iid/scatter");
 }
 

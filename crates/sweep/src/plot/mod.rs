@@ -66,3 +66,44 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
     }
     Ok(points)
 }
+
+/// SVG documents placed side by side, left to right, in one SVG (each as a nested `<svg>` at
+/// its x offset; the result is as tall as the tallest). For two maps to be read against each
+/// other: a converged one and the same grid at other numerics.
+pub fn side_by_side(panels: &[String]) -> String {
+    let size = |svg: &str, attr: &str| -> u32 {
+        let head = &svg[..svg.find('>').unwrap_or(svg.len())];
+        head.split(&format!(" {attr}=\""))
+            .nth(1)
+            .and_then(|rest| rest.split('"').next())
+            .and_then(|v| v.trim_end_matches("px").parse().ok())
+            .unwrap_or(0)
+    };
+    let (mut x, mut height, mut body) = (0u32, 0u32, String::new());
+    for svg in panels {
+        let start = svg.find("<svg").unwrap_or(0);
+        let (w, h) = (size(&svg[start..], "width"), size(&svg[start..], "height"));
+        // The nested element keeps the panel's own attributes; only the offset is added.
+        body.push_str(&svg[start..].replacen("<svg", &format!("<svg x=\"{x}\" y=\"0\""), 1));
+        body.push('\n');
+        x += w;
+        height = height.max(h);
+    }
+    format!(
+        "<svg width=\"{x}\" height=\"{height}\" viewBox=\"0 0 {x} {height}\" xmlns=\"http://www.w3.org/2000/svg\">\n{body}</svg>\n"
+    )
+}
+
+#[cfg(test)]
+mod side_by_side_tests {
+    #[test]
+    fn panels_are_offset_by_the_widths_before_them() {
+        let a = r#"<svg width="800" height="600" viewBox="0 0 800 600" xmlns="http://www.w3.org/2000/svg"><rect/></svg>"#;
+        let b = r#"<?xml version="1.0"?><svg width="300" height="700" xmlns="http://www.w3.org/2000/svg"></svg>"#;
+        let s = super::side_by_side(&[a.to_string(), b.to_string()]);
+        assert!(s.starts_with(r#"<svg width="1100" height="700""#), "{s}");
+        assert!(s.contains(r#"<svg x="0" y="0" width="800""#));
+        assert!(s.contains(r#"<svg x="800" y="0" width="300""#));
+        assert!(!s.contains("<?xml"));
+    }
+}

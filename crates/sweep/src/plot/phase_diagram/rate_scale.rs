@@ -6,8 +6,8 @@
 //! A rate r maps to s = sign(r) · (log₁₀ |r| − log₁₀ [`RATE_RANGE`].0) / decades ∈ [−1, 1]
 //! (clamped: slower than 10⁻⁶ R per time unit is the palest step, faster than 10⁻¹ the darkest).
 //! Within a decade the colour is interpolated linearly between the two class colours, so a
-//! factor of 2 (0.3 decade) is a third of a class step: on the figure's bar of 32 px per decade,
-//! about 10 px.
+//! factor of 2 (0.3 decade) is a third of a class step: on the figure's bar of 30 px per decade,
+//! 9 px.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -65,7 +65,13 @@ pub(super) const CHIP: i32 = 17;
 
 /// The chip of a point with a drift rate, centred on the marker: the rate's colour, a grey
 /// edge, and a white disc under the marker so that a dark chip does not swallow it.
-pub(super) fn chip(rate: f64) -> (Rectangle<(i32, i32)>, Rectangle<(i32, i32)>, Circle<(i32, i32), i32>) {
+pub(super) fn chip(
+    rate: f64,
+) -> (
+    Rectangle<(i32, i32)>,
+    Rectangle<(i32, i32)>,
+    Circle<(i32, i32), i32>,
+) {
     let h = CHIP / 2;
     (
         Rectangle::new([(-h, -h), (h, h)], rate_colour(rate).filled()),
@@ -78,7 +84,7 @@ pub(super) fn chip(rate: f64) -> (Rectangle<(i32, i32)>, Rectangle<(i32, i32)>, 
 }
 
 /// Height of the colour bar (pixels).
-pub(super) const BAR_HEIGHT: i32 = 330;
+pub(super) const BAR_HEIGHT: i32 = 300;
 
 /// The colour bar in the legend strip from pixel row `y0` down: outward rates on top (10⁻¹ at
 /// the top edge), inward below, decades labelled, the chip's meaning above it.
