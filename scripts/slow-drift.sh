@@ -2,32 +2,31 @@
 # The slow tumbling vesicles of the paper's grid (docs/rates.md): each point's sweep scene
 # (sweeps/tg-phase-paper.json's base with its exact Ca and λ from the committed
 # results/paper/fig4-sweep/summary.csv, as the sweep builds it) run
-#   long:      at the sweep's resolution (`balanced`) for DURATION time units (default 5000,
-#              10 × the sweep's horizon), no early stop;
-#   accurate:  at the `accurate` preset (N = 96, tolerance 1e-5, Δt ≤ 1e-3) for ACC_DURATION
-#              (default 300), no early stop: the convergence check of the rate over the same
-#              window.
+#   long:      at the sweep's resolution (`balanced`) for 2000–5000 time units (4–10 × the
+#              sweep's horizon; the third field of each POINTS entry), no early stop;
+#   accurate:  at the `accurate` preset (N = 96, tolerance 1e-5, Δt ≤ 1e-3) for the third
+#              field of each ACCURATE entry, no early stop: the convergence check of the rate
+#              over the sweep's window.
 # Then the windows example prints, per run, the label and rate at each horizon and over each
 # successive window (`crates/classify/examples/windows.rs`).
 #
 # Usage (from the checkout): scripts/slow-drift.sh OUT [JOBS]
-#   POINTS="0.01:7.197 …" (Ca:λ to 4 significant digits, as summary.csv rounds them)
-#   ACCURATE="…" (the subset also run at `accurate`), DURATION, ACC_DURATION override.
+#   POINTS="0.01:7.197:5000 …" (Ca:λ:duration, Ca and λ to 4 significant digits as summary.csv
+#   rounds them), ACCURATE="…" (the same for the `accurate` runs) override the defaults, which
+#   are the runs of docs/rates.md.
 # Runs that already have a summary.json in OUT are not run again.
 set -euo pipefail
 out=${1:?usage: scripts/slow-drift.sh OUT [JOBS]}
 jobs=${2:-2}
-points=${POINTS:-"0.01:7.197 0.03611:100 0.1304:26.83 0.4707:3.728 0.4707:13.89 1.7:100"}
-accurate=${ACCURATE:-"0.01:7.197 0.1304:26.83 1.7:100"}
-duration=${DURATION:-5000}
-acc_duration=${ACC_DURATION:-300}
+points=${POINTS:-"0.01:7.197:5000 0.03611:100:3000 0.1304:26.83:2000 0.4707:3.728:5000 0.4707:13.89:2000 1.7:100:2000"}
+accurate=${ACCURATE:-"0.01:7.197:500 0.1304:26.83:210 1.7:100:210"}
 bin=target/release/vesphase
 cargo build --release -q -p vesphase-cli --bin vesphase
 cargo build --release -q -p vesphase-classify --example windows
 mkdir -p "$out"
-python3 - "$out" "$duration" "$acc_duration" "$points" "$accurate" <<'PY'
+python3 - "$out" "$points" "$accurate" <<'PY'
 import json, sys
-out, duration, acc_duration, points, accurate = sys.argv[1:6]
+out, points, accurate = sys.argv[1:4]
 import csv
 spec = json.load(open("sweeps/tg-phase-paper.json"))
 # The exact Ca and λ of each point, as the sweep computed them (its committed summary.csv).
@@ -37,9 +36,9 @@ def exact(ca, lam):
         if f"{float(r['capillary']):.4g}" == ca and f"{float(r['viscosity_ratio']):.4g}" == lam:
             return float(r["capillary"]), float(r["viscosity_ratio"])
     sys.exit(f"no point Ca = {ca}, λ = {lam} in results/paper/fig4-sweep/summary.csv")
-for kind, wanted, t in (("long", points, duration), ("accurate", accurate, acc_duration)):
+for kind, wanted in (("long", points), ("accurate", accurate)):
     for w in wanted.split():
-        ca, lam = w.split(":")
+        ca, lam, t = w.split(":")
         scene = json.loads(json.dumps(spec["base"]))
         scene["capillary"], scene["viscosity_ratio"] = exact(ca, lam)
         scene["duration"] = float(t)

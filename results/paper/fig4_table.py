@@ -3,10 +3,10 @@
 for each Ca, the dynamics bracket from boundary.csv (tank-treading below, tumbling above), its
 geometric midpoint and width (naming the undecided points a bracket steps over), and the
 migration labels met along λ (summary.csv).
-Usage: results/paper/fig4_table.py [SWEEP_DIR]   (default results/tg-phase-paper)"""
+Usage: results/paper/fig4_table.py [SWEEP_DIR]   (default results/paper/fig4-sweep)"""
 import csv, math, sys
 
-sweep = sys.argv[1] if len(sys.argv) > 1 else "results/tg-phase-paper"
+sweep = sys.argv[1] if len(sys.argv) > 1 else "results/paper/fig4-sweep"
 rows = list(csv.DictReader(open(f"{sweep}/summary.csv")))
 brackets = {float(b["fixed_value"]): b for b in csv.DictReader(open(f"{sweep}/boundary.csv"))
             if b["label"] == "dynamics"}
