@@ -8,7 +8,8 @@
 //! groups `<g class="pt" tabindex="0" data-key=…>`; `phase-diagram.svg` itself is untouched.
 //! On the page:
 //!
-//! * hovering or focusing a point shows its Ca, λ, labels, drift ± its standard error,
+//! * hovering or focusing a point shows its Ca, λ, labels, drift rate, its corrected standard
+//!   error and significance, the later half's rate, the rate threshold,
 //!   inclination / tumbling period / tank-treading frequency, status and why it stopped, the
 //!   resolution N it finished at (summary.csv's `points` column when there is one, else
 //!   `scene.resolution.points` of its `summary.json`), key and folder;
@@ -321,7 +322,8 @@ pub fn render_page(page: &Page) -> String {
     h.push_str(&format!(
         "<p class=\"sub\">{n} points ({failed} failed{}) from <code>summary.csv</code>; \
          hover or Tab to a point for its numbers, click it (or Enter) for its trajectory. \
-         Regions: purple inward, green outward, grey undetermined or failed; markers: \
+         Regions: purple inward, green outward, amber no net migration, grey undetermined or \
+         failed; the chip under a marker: its drift rate (colour bar); markers: \
          ● tumbling, ▲ tank-treading, □ undetermined, <span class=\"red\">×</span> failed.</p>\n</header>\n",
         if drawn < n {
             format!(", {} not on the log axes", n - drawn)
@@ -393,7 +395,7 @@ pub fn render_page(page: &Page) -> String {
             escape(&field("viscosity_ratio")),
             escape(&field("migration")),
             escape(&field("dynamics")),
-            escape(&field("drift")),
+            escape(&p.drift_text()),
             escape(&field("status")),
             p.resolution
                 .map(|n| n.to_string())
@@ -453,7 +455,7 @@ pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
         field("time"),
         field("resolution"),
     )];
-    let mut second = vec![format!("drift {}", field("drift"))];
+    let mut second = vec![format!("drift {} R per time unit", p.drift_text())];
     for f in ["inclination", "tumbling_period", "tank_treading_frequency"] {
         let v = field(f);
         if !v.is_empty() && v != "—" {

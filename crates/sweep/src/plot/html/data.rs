@@ -98,6 +98,22 @@ impl PagePoint {
         )
     }
 
+    /// The drift in one line: rate ± standard error (significance), R per time unit; "—"
+    /// without a rate.
+    pub fn drift_text(&self) -> String {
+        let Some(r) = self.num("drift_rate") else {
+            return "—".into();
+        };
+        let mut t = sig(r);
+        if let Some(e) = self.num("drift_rate_stderr") {
+            t.push_str(&format!(" ± {}", sig(e)));
+        }
+        if let Some(z) = self.num("drift_sigmas") {
+            t.push_str(&format!(" ({:.1}σ)", z));
+        }
+        t
+    }
+
     /// The (field, label, value) rows the tooltip and the detail panel show.
     pub fn details(&self) -> Vec<(&'static str, &'static str, String)> {
         let dash = || "—".to_string();
