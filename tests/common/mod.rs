@@ -1,6 +1,9 @@
 //! Helpers shared by the end-to-end tests (each test crate uses some of them).
 #![allow(dead_code)]
 
+pub mod label_cases;
+pub mod svg_audit;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
