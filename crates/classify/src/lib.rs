@@ -202,7 +202,7 @@
 //! | Taylor–Green, Ca = 17, λ = 10, 0.1ℓ from the centre (Fig. 1d) | N = 48, Δt = 1e-3 | inward, centred at t = 189.9; dynamics undetermined (one flip of θ, 1.004 half-turns, then a locked orientation with the membrane still: α 0.04 turns over the last half): the paper's outward + tumbling does not survive refinement (N = 32, 48, 64; Δt down to 2e-4) |
 //! | Taylor–Green, λ = 1, 0.12ℓ from the edge (Fig. 1c), Ca = 17, 200 time units | N = 32, Δt = 1e-3: d(100) = 1.355 R (earlier N = 64, Δt = 5e-4: 1.340 R) | inward (−0.072 ± 0.0003 R per time unit), tank-treading on the orbit (ended t = 82.55; membrane 2.31 turns, θ within 0.12 half-turns, 18.0°), centred at t = 132.60; both labels final at t = 100.45, settled at the centring, t = 142.95 |
 //! | the same, Ca = 40.5 | N = 32: d(100) = 1.547 R (N = 64: 1.531 R) | inward, tank-treading (orbit ended t = 87.25; 2.35 turns, 18.2°), centred at t = 139.05; settled at t = 149.45 |
-//! | grid point λ = 100, Ca = 0.1304, 500 time units | balanced (N = 48) | none (drift 1.1e-4 R per time unit, bound 1.1e-4), tumbling; settled at t ≈ 410 |
+//! | grid point λ = 100, Ca = 0.1304, 500 time units | balanced (N = 48) | outward (1.2e-4 R per time unit, 55σ, the later half the same), tumbling; settled at t ≈ 210 |
 //!
 //! Early stop saves 28.5 % / 25.3 % of the Fig. 1c case's 200 time units (it waits for the
 //! centring), 55 % on the Fig. 1d case, 51 % on the Fig. 2 case.
