@@ -13,7 +13,7 @@
 //! cut removed part of a fold). A grid-scale mode is not physics at any N, and where the
 //! bending force (∝ k⁴/Ca) is weak nothing in the step damps it. With [`smooth`] after every
 //! step the same scene runs its 500 time units at N = 48 (40 s) and N = 96 and gives the same
-//! answer (README, "The shape filter").
+//! answer (docs/corner.md, "The shape filter").
 //!
 //! **Which filter.** The exponential filter of Hou & Li (J. Comput. Phys. 226 (2007) 379),
 //! σ(k) = exp(−36 (|k|/(N/2))³⁶), made for nearly singular interfaces computed by

@@ -36,7 +36,7 @@
 //! without a filter those folds accumulated until the correction was refused (7287 refusals,
 //! length error 2.5 %). Removing the modes above N/3 of every resampled field after the
 //! resampling ([`low_pass`]) ran the same scene with errors ≤ 10⁻¹² (measured with
-//! `examples/corner_diag.rs`; README notes, issue #12). The area/length correction that follows
+//! `examples/corner_diag.rs`; docs/corner.md). The area/length correction that follows
 //! restores what the filter changes of A and L; where it cannot (the cut removed part of a
 //! sharp fold: Ca = 80, λ = 7.2, N = 48, 0.8 % of the length), the simulation redoes the
 //! resampling without the cut, or keeps the old nodes ([`crate::simulation`]).

@@ -60,7 +60,7 @@ pub struct Resolution {
 }
 
 /// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
-/// measurements of `vesphase accuracy` (README, "Speed against accuracy").
+/// measurements of `vesphase accuracy` (docs/speed-accuracy.md).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {
@@ -72,7 +72,7 @@ pub enum Preset {
     /// on three); on ten label scenes and the sweep's seven completing hard points this preset
     /// gives the labels of the old one (1e-3, Δt ≤ 2e-3) with 1.4–2.5 × fewer steps. A looser
     /// tolerance (5e-2) let the step sit at the cap but lost the Ca = 22.2, λ = 3.73 point's
-    /// label (2 % length error), and Δt ≤ 1e-2 lost Ca = 80, λ = 13.9 (README notes).
+    /// label (2 % length error), and Δt ≤ 1e-2 lost Ca = 80, λ = 13.9 (docs/speed-accuracy.md, "The preset limits").
     Balanced,
     /// N = 96, tolerance 1e-5, steps up to 1e-3 (the paper's driver: N = 96, Δt ≤ 1e-3).
     Accurate,

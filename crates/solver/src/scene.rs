@@ -141,7 +141,7 @@ impl Scene {
     }
 
     /// Values inside the allowed ranges but outside the range the solver was tested on
-    /// (README, "Stability at the extremes"), one line each, naming the field.
+    /// (docs/stability.md), one line each, naming the field.
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
         let nu = self.vesicle.reduced_area;

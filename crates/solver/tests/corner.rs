@@ -128,7 +128,7 @@ fn corner_fold_runs_past_its_zig_zag_with_the_shape_filter() {
     let (status, t, _) = fold(false, 30.0);
     assert!(matches!(status, Status::Failed(_)), "{status:?}");
     assert!(t > 8.0 && t < 13.0, "failed at t = {t}");
-    // With it the same point runs on (it completes its 500 time units: README, "The shape
+    // With it the same point runs on (it completes its 500 time units: docs/corner.md, "The shape
     // filter"); 30 time units are three times past the failure, with no correction refused.
     let (status, t, refused) = fold(true, 30.0);
     assert!(
