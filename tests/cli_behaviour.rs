@@ -207,3 +207,30 @@ fn printing_into_a_closed_pipe_ends_quietly() {
         assert!(err.is_empty(), "{args:?}: nothing is said: {err}");
     }
 }
+
+/// `vesphase plot` on a sweep folder before its first point finishes (spec.json, no
+/// summary.csv yet): it says so, draws the empty map and page, and exits 0.
+#[test]
+fn plotting_a_sweep_with_no_finished_point_draws_the_empty_map() {
+    let dir = scratch("plot-empty");
+    std::fs::write(dir.join("spec.json"), common::TINY_SWEEP).unwrap();
+    let o = vesphase(&["plot", dir.to_str().unwrap()]);
+    let err = stderr(&o);
+    eprintln!("{err}");
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(
+        err.contains(&format!(
+            "no point has finished yet (0 of {}",
+            common::TINY_POINTS
+        )),
+        "{err}"
+    );
+    let svg = std::fs::read_to_string(dir.join("phase-diagram.svg")).unwrap();
+    assert!(svg.contains("tiny (0 points)"), "title");
+    // No data marker: none of the marker inks appears.
+    for ink in ["#101011", "#101012", "#101013", "#D7191C"] {
+        assert!(!svg.contains(ink), "marker ink {ink} in an empty map");
+    }
+    assert!(dir.join("phase-diagram.html").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -452,6 +452,13 @@ fn bad_specs_are_rejected_before_anything_is_written() {
             r#""name": "tiny", "colour": 1,"#,
             "colour",
         ),
+        // A name the file system cannot hold as a folder: refused up front, nothing created.
+        (
+            "long-name",
+            r#""name": "tiny","#,
+            Box::leak(format!(r#""name": "{}","#, "n".repeat(300)).into_boxed_str()),
+            "name: must be 1 to 100",
+        ),
     ];
     for (case, find, replace, expect) in cases {
         let dir = scratch(&format!("bad-{case}"));

@@ -149,6 +149,16 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             Ok(())
         }
         Command::Plot { dir, .. } => {
+            if dir.join("spec.json").exists() && !dir.join("summary.csv").exists() {
+                let total = std::fs::read_to_string(dir.join("spec.json"))
+                    .ok()
+                    .and_then(|t| vesphase_sweep::grid::SweepSpec::from_json(&t).ok())
+                    .map_or("?".to_string(), |(_, points)| points.len().to_string());
+                eprintln!(
+                    "no point has finished yet (0 of {total}; `vesphase status {}` lists the running ones): drawing the empty map",
+                    dir.display()
+                );
+            }
             let out = vesphase_sweep::grid::render_figure(&dir)
                 .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
             eprintln!(

@@ -11,7 +11,8 @@ use vesphase_solver::{Scene, SceneError};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepSpec {
-    /// Names the results folder `results/<name>/`: letters, digits, `-` and `_`.
+    /// Names the results folder `results/<name>/`: 1 to [`MAX_NAME_CHARS`] letters, digits, `-`
+    /// and `_`.
     pub name: String,
     /// Every field of a point's scene except those the axes set.
     pub base: Scene,
@@ -77,6 +78,10 @@ pub enum Axis {
 /// for minutes each, so anything larger is a mistake (a count of 10¹² would otherwise exhaust
 /// memory before a message could say so).
 pub const MAX_AXIS_VALUES: usize = 10_000;
+
+/// Longest sweep name: it names a folder, and the files written beside it add their own
+/// suffixes (`.<name>.tmp-<pid>`), within the 255 bytes a file name may have.
+pub const MAX_NAME_CHARS: usize = 100;
 /// See [`MAX_AXIS_VALUES`].
 pub const MAX_GRID_POINTS: usize = 100_000;
 
@@ -194,16 +199,21 @@ impl SweepSpec {
     /// Expands the grid; errors name the field (`capillary`, `starts[1].center`, `base.…`).
     pub fn points(&self) -> Result<Vec<Point>, SceneError> {
         if self.name.is_empty()
+            || self.name.len() > MAX_NAME_CHARS
             || !self
                 .name
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
         {
+            let got = if self.name.chars().count() > 40 {
+                format!("{} characters", self.name.chars().count())
+            } else {
+                format!("{:?}", self.name)
+            };
             return Err(SceneError {
                 field: "name".into(),
                 message: format!(
-                    "must be non-empty letters, digits, '-' or '_', got {:?}",
-                    self.name
+                    "must be 1 to {MAX_NAME_CHARS} letters, digits, '-' or '_', got {got}"
                 ),
             });
         }
@@ -432,6 +442,13 @@ mod tests {
                 "base.resolution.points",
             ),
             (SPEC.replace("\"name\": \"t\"", "\"name\": \"a/b\""), "name"),
+            (
+                SPEC.replace(
+                    "\"name\": \"t\"",
+                    &format!("\"name\": \"{}\"", "a".repeat(300)),
+                ),
+                "name",
+            ),
         ];
         for (text, field) in cases {
             let e = SweepSpec::from_json(&text).unwrap_err();

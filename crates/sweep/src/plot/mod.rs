@@ -18,8 +18,12 @@ pub use phase_diagram::{
 use std::io;
 use std::path::Path;
 
-/// Reads a sweep's stored labels as plot points.
+/// Reads a sweep's stored labels as plot points; none while no point has finished (the sweep
+/// has not written `summary.csv` yet).
 pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
+    if !root.join("summary.csv").exists() {
+        return Ok(Vec::new());
+    }
     let mut reader = csv::Reader::from_path(root.join("summary.csv")).map_err(io::Error::other)?;
     let headers = reader.headers().map_err(io::Error::other)?.clone();
     let col = |name: &str| {

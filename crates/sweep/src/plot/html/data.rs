@@ -228,6 +228,9 @@ impl PagePoint {
 /// Reads a sweep's points for the page: summary.csv's rows (by column name, extra columns
 /// kept) and each point's summary.json.
 pub fn read_points(root: &Path) -> io::Result<Vec<PagePoint>> {
+    if !root.join("summary.csv").exists() {
+        return Ok(Vec::new());
+    }
     let phase = points_from_summary(root)?;
     let mut r = csv::Reader::from_path(root.join("summary.csv")).map_err(io::Error::other)?;
     let h = r.headers().map_err(io::Error::other)?.clone();
