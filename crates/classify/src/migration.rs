@@ -182,13 +182,18 @@ pub(crate) fn analyse(
     }
     let trend = trend(&t, &d, &ctx.thresholds);
     report.drift_rate = trend.whole.map(|f| f.slope);
-    report.drift_rate_stderr = trend.whole.map(|f| f.slope_stderr);
-    report.drift_rate_stderr_iid = trend.whole.map(|f| f.slope_stderr_iid);
-    report.drift_sigmas = trend.whole.map(|f| f.slope.abs() / f.slope_stderr);
+    // An infinite standard error (fewer than three effectively independent averages) is
+    // reported as none: the rate stands without a significance.
+    let finite = |x: f64| x.is_finite().then_some(x);
+    report.drift_rate_stderr = trend.whole.and_then(|f| finite(f.slope_stderr));
+    report.drift_rate_stderr_iid = trend.whole.and_then(|f| finite(f.slope_stderr_iid));
+    report.drift_sigmas = trend
+        .whole
+        .and_then(|f| finite(f.slope_stderr).map(|e| f.slope.abs() / e));
     report.total_drift = trend.total;
     report.drift_bound = trend.bound;
     report.late_drift_rate = trend.late.map(|f| f.slope);
-    report.late_drift_rate_stderr = trend.late.map(|f| f.slope_stderr);
+    report.late_drift_rate_stderr = trend.late.and_then(|f| finite(f.slope_stderr));
     report.relaxing = trend.relaxing;
     report.oscillation_period = trend.period;
     report.averaged_points = trend.points;
@@ -264,6 +269,8 @@ struct Averages {
     mean: Vec<f64>,
     span: f64,
     period: Option<f64>,
+    /// d never turns back over the window: its direction is not in doubt.
+    monotone: bool,
 }
 
 /// The trend rules of the crate documentation ("Migration", steps 3–4) on one series of d.
@@ -279,9 +286,15 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
             th.min_cycles
         ));
     };
-    let Some(fit) = fit_trend(&avg.mid, &avg.mean) else {
+    let Some(mut fit) = fit_trend(&avg.mid, &avg.mean) else {
         return Trend::undetermined("cycle averages could not be fitted".into());
     };
+    // A monotone d (no oscillation, as into the core of Taylor–Couette) leaves autocorrelated
+    // residuals about a line only through its curvature, not through noise, and its direction
+    // is certain: the correction, which guards against noise read as a trend, is not applied.
+    if avg.monotone {
+        fit.slope_stderr = fit.slope_stderr_iid;
+    }
     // The later half of the averages, by time: persistence, and the rate of a relaxation.
     let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
     let k = avg.mid.partition_point(|&m| m < half);
@@ -308,17 +321,26 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
         whole: Some(fit),
         late,
         total: Some(total),
-        bound: judged.map(|f| f.slope.abs() + z * f.slope_stderr),
+        bound: judged
+            .map(|f| f.slope.abs() + z * f.slope_stderr)
+            .filter(|b| b.is_finite()),
         relaxing,
         period: avg.period,
         points: avg.mid.len(),
     };
     let numbers = format!(
-        "drift {:.3e} ± {:.1e} R per time unit ({:.1}σ, autocorrelation-corrected; {:.1e} if independent) over {what}; later half {}",
+        "drift {:.3e} ± {:.1e} R per time unit ({:.1}σ, {}) over {what}; later half {}",
         fit.slope,
         fit.slope_stderr,
         fit.slope.abs() / fit.slope_stderr,
-        fit.slope_stderr_iid,
+        if avg.monotone {
+            "d monotone: σ of independent residuals".to_string()
+        } else {
+            format!(
+                "autocorrelation-corrected; {:.1e} if independent",
+                fit.slope_stderr_iid
+            )
+        },
         late.map_or("–".to_string(), |l| format!(
             "{:.3e} ± {:.1e}",
             l.slope, l.slope_stderr
@@ -361,7 +383,16 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
         } else {
             "the drift"
         };
-        if !resolved(&j) && avg.span >= th.no_drift_duration && avg.mid.len() >= 2 * th.min_cycles {
+        if !j.slope_stderr.is_finite() {
+            // Too few effectively independent averages to bound anything.
+            out.reason = format!(
+                "{numbers}; {what} has fewer than three effectively independent averages (lag-1 autocorrelation {:.2}): no bound yet",
+                j.lag1
+            );
+        } else if !resolved(&j)
+            && avg.span >= th.no_drift_duration
+            && avg.mid.len() >= 2 * th.min_cycles
+        {
             out.label = Migration::None;
             // Final once the window spans twice the `none` span and its later half shows no
             // resolved drift either (a drift building up late would).
@@ -417,6 +448,7 @@ fn averages(t: &[f64], d: &[f64], th: &Thresholds) -> Option<Averages> {
             mean,
             span: t1 - t0,
             period: None,
+            monotone,
         });
     }
     // Pass 1: cycles of the residual about a quadratic trend.
@@ -457,6 +489,7 @@ fn averages(t: &[f64], d: &[f64], th: &Thresholds) -> Option<Averages> {
         mean,
         span,
         period: Some(span / cycles as f64),
+        monotone: false,
     })
 }
 

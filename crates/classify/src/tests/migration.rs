@@ -495,3 +495,28 @@ fn an_inward_vesicle_past_its_orbit_settles_only_when_centred() {
     assert_eq!(early.centred, Some(centred));
     assert!((stop.unwrap() - centred - ctx.thresholds.center_dwell).abs() < 0.2);
 }
+
+#[test]
+fn a_monotone_accelerating_drift_is_migration_and_an_unboundable_one_is_not_none() {
+    // d falls ever faster without oscillating (into the core of a Taylor–Couette flow): its
+    // block means curve away from any line, so their residuals are correlated; the direction is
+    // not in doubt, and the label is inward with the independent-residual σ.
+    let ctx = tg();
+    let s = tg_series(400.0, 0.1, |t| 7.0 - 2e-5 * t * t, 0.0, 5);
+    let v = classify(&ctx, &s);
+    let m = &v.migration_report;
+    eprintln!("monotone: {}", m.reason);
+    assert_eq!(v.migration, Migration::Inward, "{}", m.reason);
+    assert_eq!(m.drift_rate_stderr, m.drift_rate_stderr_iid);
+    // Noisy cycle averages that wander as one (a slow swing spanning the whole window, period
+    // 800 under the 12.5 oscillation): few effectively independent averages. Whatever the
+    // verdict, a `none` must state a finite bound.
+    let d = |t: f64| 6.0 + 0.3 * (2.0 * PI * t / 800.0).sin() + 0.7 * (2.0 * PI * t / 12.5).sin();
+    let v = classify(&ctx, &tg_series(400.0, 0.1, d, 0.05, 9));
+    let m = &v.migration_report;
+    eprintln!("wander: {} {}", v.migration, m.reason);
+    if v.migration == Migration::None {
+        assert!(m.drift_bound.is_some_and(f64::is_finite), "{}", m.reason);
+    }
+    assert!(m.drift_rate_stderr.is_none_or(f64::is_finite));
+}
