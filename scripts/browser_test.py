@@ -10,7 +10,7 @@ summary.csv has a marker; hovering two chosen points and focusing a third shows 
 as summary.csv and summary.json have them; clicking shows that point's figure (loaded); the
 filters hide what they should; the boundary from boundary.csv (when the folder has one) is
 drawn; the browser logged no error. With --rates, DIR is a sweep folder holding only its
-summary.csv and spec.json (the committed paper sweep): every point has a marker, and one point of
+summary.csv, boundary.csv and spec.json (the committed paper sweep): every point has a marker, and one point of
 each migration label shows its drift rate, corrected standard error, significance and rate
 threshold as summary.csv has them. Prints `browser test: N passed, M failed`; exit 1 on any
 failure.
@@ -173,7 +173,8 @@ def run_folder(shot):
         if row["drift_rate"]:
             # The rate and its corrected standard error and significance, as summary.csv has them.
             close(numbers(tip_field("drift_rate"))[0], float(row["drift_rate"]))
-            close(numbers(tip_field("drift_rate_stderr"))[0], float(row["drift_rate_stderr"]))
+            if row["drift_rate_stderr"]:
+                close(numbers(tip_field("drift_rate_stderr"))[0], float(row["drift_rate_stderr"]))
             if row.get("drift_sigmas"):
                 close(numbers(tip_field("drift_sigmas"))[0], float(row["drift_sigmas"]))
                 assert tip_field("drift_sigmas").endswith("σ"), tip_field("drift_sigmas")
@@ -333,8 +334,9 @@ def rates_folder(shot):
         wait.until(lambda d: d.find_element(By.ID, "tip").get_attribute("data-i") == str(KEYS.index(row["key"])))
         assert tip_field("migration") == row["migration"].replace("_", "-")
         for col in ["drift_rate", "drift_rate_stderr", "drift_sigmas", "rate_threshold"]:
-            close(numbers(tip_field(col))[0], float(row[col]))
-        if row["migration"] == "none":
+            if row[col]:  # empty where the standard error could not be estimated
+                close(numbers(tip_field(col))[0], float(row[col]))
+        if row["migration"] == "none" and row["drift_bound"]:
             close(numbers(tip_field("drift_bound"))[0], float(row["drift_bound"]))
 
     for label in ["inward", "outward", "none"]:

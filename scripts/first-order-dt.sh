@@ -6,7 +6,8 @@
 # drift rate over the 100 time units (docs/rates.md, "It is the time step").
 # Usage (from the checkout): scripts/first-order-dt.sh OUT
 set -euo pipefail
-out=${1:?usage: scripts/first-order-dt.sh OUT}
+out=$(realpath -m "${1:?usage: scripts/first-order-dt.sh OUT}")
+cd "$(dirname "$0")/.."
 cargo build --release -q -p vesphase-cli --bin vesphase
 cargo build --release -q -p vesphase-classify --example windows
 mkdir -p "$out"
@@ -18,6 +19,7 @@ def exact(ca, lam):
     for r in rows:
         if f"{float(r['capillary']):.4g}" == ca and f"{float(r['viscosity_ratio']):.4g}" == lam:
             return float(r["capillary"]), float(r["viscosity_ratio"])
+    sys.exit(f"no point Ca = {ca}, λ = {lam} in results/paper/fig4-sweep/summary.csv")
 spec = json.load(open("sweeps/tg-phase-paper-numerics.json"))
 for ca, lam in [("0.1304", "13.89"), ("0.01", "100")]:
     for name, res in [("o1-dt1e-3", {"dt": 1e-3}), ("o1-dt5e-4", {"dt": 5e-4}),

@@ -16,7 +16,8 @@
 #   are the runs of docs/rates.md.
 # Runs that already have a summary.json in OUT are not run again.
 set -euo pipefail
-out=${1:?usage: scripts/slow-drift.sh OUT [JOBS]}
+out=$(realpath -m "${1:?usage: scripts/slow-drift.sh OUT [JOBS]}")
+cd "$(dirname "$0")/.."
 jobs=${2:-2}
 points=${POINTS:-"0.01:7.197:5000 0.03611:100:3000 0.1304:26.83:2000 0.4707:3.728:5000 0.4707:13.89:2000 1.7:100:2000"}
 accurate=${ACCURATE:-"0.01:7.197:500 0.1304:26.83:210 1.7:100:210"}
@@ -49,5 +50,8 @@ PY
 ls "$out"/*.json | sed 's/\.json$//' | xargs -P "$jobs" -I{} sh -c \
   "test -f {}/summary.json || $bin run {}.json --out {} --no-early-stop > {}.log 2>&1 || true"
 for d in "$out"/long-* "$out"/accurate-*; do
-  [ -d "$d" ] && target/release/examples/windows "$d" 500 500,1000,2000,5000 && echo
+  if [ -d "$d" ]; then
+    target/release/examples/windows "$d" 500 500,1000,2000,3000,5000
+    echo
+  fi
 done

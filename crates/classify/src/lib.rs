@@ -98,9 +98,13 @@
 //! 5. a significant drift that is not persistent is a **relaxation** (onto an orbit), judged on
 //!    its later half; otherwise the whole window is judged. The label is **none** when the
 //!    judged drift is not significant, or not faster than the rate threshold, over averages
-//!    spanning at least `no_drift_duration`: `none` states its bound |b| + `significance` σ
-//!    ([`MigrationReport::drift_bound`]), never "exactly zero"; otherwise undetermined (a
-//!    relaxation still drifting, or too short a span), the reason says which.
+//!    spanning at least `no_drift_duration` (the whole window's, for a relaxation too) and
+//!    resting on at least `min_cycles` effectively independent averages: `none` states its bound
+//!    |b| + `significance` σ ([`MigrationReport::drift_bound`]), never "exactly zero";
+//!    otherwise undetermined (a relaxation still drifting, too short a span, or too few
+//!    independent averages to bound: a smooth curve through them, as an accelerating drift
+//!    draws, reads as autocorrelation), the reason says which. A monotone d (no oscillation,
+//!    block means) keeps the independent-residual σ: its direction is not in doubt.
 //!
 //! Shear has no reference point: migration is always undetermined there.
 //!
@@ -157,7 +161,7 @@
 //! | `min_cycles` | 4 | four d-oscillations make one orbit near the edge (spec); four averages leave two degrees of freedom for the slope's error; settling needs 8 (two orbits) |
 //! | `significance` | 3 | 3σ: a false call about once in 370 judgements if the averages scatter normally (more often with few averages: Student's t) |
 //! | `settle_significance` | 5 | stopping the run is irreversible, so it needs a margin on the label's 3σ |
-//! | `persistence` | 1/2 | a steady drift passes easily (its later half matches the whole), as does an accelerating one; an exponential relaxation passes only while the window is under 2.2 decay times (later half / whole = 0.56 at 2, 0.40 at 3), and a relaxation that has stopped fails |
+//! | `persistence` | 1/2 | a steady drift passes easily (its later half matches the whole), as does an accelerating one; an exponential relaxation passes only while the window is under 2.35 decay times (later half / whole = 0.56 at 2, 0.40 at 3), and a relaxation that has stopped fails |
 //! | `drift_floor` | 1e-5 | the `balanced` preset's measured floor: the largest difference between the rate at `balanced` and at a finer resolution over the same window on the slow points of the paper's grid (docs/rates.md); a rate not above it is not resolved |
 //! | `negligible_rate` | 0 | off: a user who calls slower drifts negligible sets it (a vesicle at 10⁻⁴ R per time unit takes 45,000 time units to cross the 4.5 R to a cell edge); the threshold in force is reported with every label |
 //! | `min_settle_duration` | 200 | a slow migration may stop the run only after four orbits near the cell edge (the long runs of docs/rates.md: no slow drift changed sign after t = 200) |
@@ -223,5 +227,5 @@ mod tests;
 pub use classifier::{Classifier, Verdict, classify};
 pub use dynamics::{Dynamics, DynamicsReport};
 pub use migration::{Migration, MigrationReport};
-pub use sample::{Context, FlowKind, Sample, Thresholds};
+pub use sample::{Context, DRIFT_FLOOR, FlowKind, Sample, Thresholds};
 pub use trajectory_csv::{TrajectoryError, parse_trajectory, read_trajectory};

@@ -184,7 +184,7 @@ pub(crate) fn analyse(
     report.drift_rate = trend.whole.map(|f| f.slope);
     // An infinite standard error (fewer than three effectively independent averages) is
     // reported as none: the rate stands without a significance.
-    let finite = |x: f64| x.is_finite().then_some(x);
+    let finite = |x: f64| (x.is_finite() && x > 0.0).then_some(x);
     report.drift_rate_stderr = trend.whole.and_then(|f| finite(f.slope_stderr));
     report.drift_rate_stderr_iid = trend.whole.and_then(|f| finite(f.slope_stderr_iid));
     report.drift_sigmas = trend
@@ -298,7 +298,10 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
     // The later half of the averages, by time: persistence, and the rate of a relaxation.
     let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
     let k = avg.mid.partition_point(|&m| m < half);
-    let late = fit_trend(&avg.mid[k..], &avg.mean[k..]).filter(|_| avg.mid.len() - k >= 3);
+    let mut late = fit_trend(&avg.mid[k..], &avg.mean[k..]).filter(|_| avg.mid.len() - k >= 3);
+    if let (true, Some(l)) = (avg.monotone, late.as_mut()) {
+        l.slope_stderr = l.slope_stderr_iid;
+    }
     let floor = th.rate_threshold();
     let z = th.significance;
     let total = fit.slope * avg.span;
@@ -307,7 +310,7 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
     // Resolved: significant and faster than the floor (or the user's negligible rate).
     let resolved = |f: &TrendFit| significant(f) && f.slope.abs() > floor;
     let persistent = late.is_some_and(|l| sense * l.slope >= th.persistence * fit.slope.abs());
-    let relaxing = resolved(&fit) && !persistent;
+    let relaxing = resolved(&fit) && late.is_some() && !persistent;
     // The fit a `none` rests on: the whole window, or for a relaxation its later half.
     let judged = if relaxing { late } else { Some(fit) };
     let what = match avg.period {
@@ -383,11 +386,12 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
         } else {
             "the drift"
         };
-        if !j.slope_stderr.is_finite() {
-            // Too few effectively independent averages to bound anything.
+        if !j.slope_stderr.is_finite() || j.effective_points < th.min_cycles as f64 {
+            // Too few effectively independent averages to bound anything (a smooth curve
+            // through the averages, e.g. an accelerating drift, reads as autocorrelation).
             out.reason = format!(
-                "{numbers}; {what} has fewer than three effectively independent averages (lag-1 autocorrelation {:.2}): no bound yet",
-                j.lag1
+                "{numbers}; {what} rests on {:.1} effectively independent averages (lag-1 autocorrelation {:.2}, {} needed): no bound yet",
+                j.effective_points, j.lag1, th.min_cycles
             );
         } else if !resolved(&j)
             && avg.span >= th.no_drift_duration
@@ -396,8 +400,8 @@ fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
             out.label = Migration::None;
             // Final once the window spans twice the `none` span and its later half shows no
             // resolved drift either (a drift building up late would).
-            out.settled =
-                avg.span >= 2.0 * th.no_drift_duration && late.is_some_and(|l| !resolved(&l));
+            out.settled = avg.span >= 2.0 * th.no_drift_duration
+                && late.is_some_and(|l| l.slope_stderr.is_finite() && !resolved(&l));
             out.reason = format!(
                 "{numbers}; no net migration: {what} is {} over {span:.1} time units, bound {bound:.2e} R per time unit{}",
                 if significant(&j) {

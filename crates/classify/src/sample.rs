@@ -59,7 +59,7 @@ pub struct Thresholds {
     /// A trend is significant when |slope| exceeds this many standard errors.
     pub significance: f64,
     /// A trend settles the migration when |slope| exceeds this many standard errors (over
-    /// twice `min_cycles` cycles and `min_settle_duration`).
+    /// twice `min_cycles` cycles and `min_settle_duration`, or `settle_drift`).
     pub settle_significance: f64,
     /// A trend counts only if the later half of the averages drifts, in the same sense, by at
     /// least this fraction of the whole window's rate (a relaxation onto a steady orbit
@@ -150,9 +150,7 @@ impl Thresholds {
         }
         th
     }
-}
 
-impl Thresholds {
     /// The rate at or below which a drift is `none` however significant: the larger of
     /// `drift_floor` and `negligible_rate` (R per time unit).
     pub fn rate_threshold(&self) -> f64 {

@@ -79,8 +79,8 @@ pub enum Axis {
 /// memory before a message could say so).
 pub const MAX_AXIS_VALUES: usize = 10_000;
 
-/// Longest sweep name: it names a folder, and the files written beside it add their own
-/// suffixes (`.<name>.tmp-<pid>`), within the 255 bytes a file name may have.
+/// Longest sweep name: it names the results folder, whose name (and the atomic writes' temporary
+/// names inside it) must stay well within the 255 bytes a file name may have.
 pub const MAX_NAME_CHARS: usize = 100;
 /// See [`MAX_AXIS_VALUES`].
 pub const MAX_GRID_POINTS: usize = 100_000;
@@ -205,7 +205,7 @@ impl SweepSpec {
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
         {
-            let got = if self.name.chars().count() > 40 {
+            let got = if self.name.chars().count() > MAX_NAME_CHARS {
                 format!("{} characters", self.name.chars().count())
             } else {
                 format!("{:?}", self.name)

@@ -159,16 +159,15 @@ pub(super) fn draw_colour_bar<DB: DrawingBackend>(
             }
         }
     }
-    let right = font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
     area.draw(&Text::new(
         "+ outward",
         (x0 + bar_w + 80, top + half / 2),
-        right.clone(),
+        left.clone(),
     ))?;
     area.draw(&Text::new(
         "− inward",
         (x0 + bar_w + 80, top + half + half / 2),
-        right,
+        left,
     ))?;
     Ok(())
 }
