@@ -11,24 +11,15 @@ cd "$(dirname "$0")/.."
 cargo build --release -q -p vesphase-cli --bin vesphase
 cargo build --release -q -p vesphase-classify --example windows
 mkdir -p "$out"
-python3 - "$out" <<'PY'
-import csv, json, sys
+PYTHONPATH=scripts python3 - "$out" <<'PY'
+import json, sys
+from grid_scene import grid_scene
 out = sys.argv[1]
-rows = list(csv.DictReader(open("results/paper/fig4-sweep/summary.csv")))
-def exact(ca, lam):
-    for r in rows:
-        if f"{float(r['capillary']):.4g}" == ca and f"{float(r['viscosity_ratio']):.4g}" == lam:
-            return float(r["capillary"]), float(r["viscosity_ratio"])
-    sys.exit(f"no point Ca = {ca}, λ = {lam} in results/paper/fig4-sweep/summary.csv")
-spec = json.load(open("sweeps/tg-phase-paper-numerics.json"))
 for ca, lam in [("0.1304", "13.89"), ("0.01", "100")]:
     for name, res in [("o1-dt1e-3", {"dt": 1e-3}), ("o1-dt5e-4", {"dt": 5e-4}),
                       ("o1-dt2.5e-4", {"dt": 2.5e-4}), ("o2-dt1e-3", {"dt": 1e-3, "order": 2})]:
-        s = json.loads(json.dumps(spec["base"]))
-        s["capillary"], s["viscosity_ratio"] = exact(ca, lam)
-        s["duration"] = 100.0
-        s["resolution"].update(res)
-        json.dump(s, open(f"{out}/ca{ca}-lambda{lam}-{name}.json", "w"), indent=1)
+        scene = grid_scene("sweeps/tg-phase-paper-numerics.json", ca, lam, 100, res)
+        json.dump(scene, open(f"{out}/ca{ca}-lambda{lam}-{name}.json", "w"), indent=1)
 PY
 for f in "$out"/*.json; do
   d=${f%.json}

@@ -25,25 +25,16 @@ bin=target/release/vesphase
 cargo build --release -q -p vesphase-cli --bin vesphase
 cargo build --release -q -p vesphase-classify --example windows
 mkdir -p "$out"
-python3 - "$out" "$points" "$accurate" <<'PY'
+PYTHONPATH=scripts python3 - "$out" "$points" "$accurate" <<'PY'
 import json, sys
+from grid_scene import grid_scene
 out, points, accurate = sys.argv[1:4]
-import csv
-spec = json.load(open("sweeps/tg-phase-paper.json"))
-# The exact Ca and λ of each point, as the sweep computed them (its committed summary.csv).
-rows = list(csv.DictReader(open("results/paper/fig4-sweep/summary.csv")))
-def exact(ca, lam):
-    for r in rows:
-        if f"{float(r['capillary']):.4g}" == ca and f"{float(r['viscosity_ratio']):.4g}" == lam:
-            return float(r["capillary"]), float(r["viscosity_ratio"])
-    sys.exit(f"no point Ca = {ca}, λ = {lam} in results/paper/fig4-sweep/summary.csv")
 for kind, wanted in (("long", points), ("accurate", accurate)):
     for w in wanted.split():
         ca, lam, t = w.split(":")
-        scene = json.loads(json.dumps(spec["base"]))
-        scene["capillary"], scene["viscosity_ratio"] = exact(ca, lam)
-        scene["duration"] = float(t)
+        scene = grid_scene("sweeps/tg-phase-paper.json", ca, lam, t)
         if kind == "accurate":
+            # The preset replaces the resolution whole, as the agreement runs do.
             scene["resolution"] = {"preset": "accurate"}
         json.dump(scene, open(f"{out}/{kind}-ca{ca}-lambda{lam}.json", "w"), indent=1)
 PY
