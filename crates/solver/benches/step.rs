@@ -1,10 +1,16 @@
-//! Cost of one time step, and where it goes. `cargo bench -p vesphase-solver --bench step`.
+//! Cost of one time step, and where it goes. `cargo bench -p vesphase-solver --bench step`
+//! (`-- --quick` for a short run).
 //!
-//! Single-threaded (faer `Par::Seq`). Each phase is timed inside the same step, many steps in a
-//! row, and the medians are reported: all figures come from one run, so their ratios are
-//! meaningful on a shared machine.
+//! Single-threaded (faer `Par::Seq`). Two tables, both from one run, so their ratios are
+//! meaningful on a shared machine:
+//! 1. the direct solve's phases, each timed inside the same step, many steps in a row (medians);
+//! 2. whole steps of a real run (`Simulation::step`: the solve, the checks, the filter, the
+//!    correction, the measures) with `linear_solver` `direct` and `gmres`, run in alternating
+//!    blocks of 100 steps from the same start so the machine's load falls on both alike; the
+//!    median block, and the iterations and refactorisations of `gmres`.
 
 use std::time::Instant;
+use vesphase_solver::Simulation;
 use vesphase_solver::shape::ellipse_geometry;
 use vesphase_solver::stepper::Stepper;
 
@@ -13,13 +19,78 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// A Taylor–Green scene of the paper's grid (vortex ℓ = 18 R, start (4.5, 9), 90°) at `balanced`
+/// with N and λ set, Ca = 1.7.
+fn scene(n: usize, lambda: f64, solver: &str) -> vesphase_solver::Scene {
+    let json = format!(
+        r#"{{"flow": {{"kind": "taylor_green", "vortex_size": 18}},
+            "vesicle": {{"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90}},
+            "duration": 500, "capillary": 1.7, "viscosity_ratio": {lambda},
+            "resolution": {{"preset": "balanced", "points": {n}, "linear_solver": "{solver}"}},
+            "output": {{"every": 100}}}}"#
+    );
+    serde_json::from_str(&json).expect("bench scene")
+}
+
+/// Whole steps, direct against gmres: median µs per step over alternating blocks.
+fn whole_steps(quick: bool) {
+    println!();
+    println!(
+        "| N | λ | direct step (ms) | gmres step (ms) | ratio | GMRES iterations per solve | LU refactorisations per 100 steps |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    let blocks = if quick { 6 } else { 30 };
+    for n in [48, 64, 96] {
+        for lambda in [1.0, 10.0] {
+            let mut sims: Vec<Simulation> = ["direct", "gmres"]
+                .iter()
+                .map(|s| Simulation::new(&scene(n, lambda, s)).expect("scene"))
+                .collect();
+            // Past the start's stiff relaxation, into the orbit's steady stepping.
+            for sim in &mut sims {
+                for _ in 0..200 {
+                    sim.step().expect("warm-up step");
+                }
+            }
+            let (it0, lu0) = (
+                sims[1].state().krylov_iterations,
+                sims[1].state().direct_solves,
+            );
+            let start = sims[1].state().step + sims[1].state().rejected_steps;
+            let mut times = [vec![], vec![]];
+            for _ in 0..blocks {
+                for (k, sim) in sims.iter_mut().enumerate() {
+                    let t0 = Instant::now();
+                    for _ in 0..100 {
+                        sim.step().expect("step");
+                    }
+                    times[k].push(t0.elapsed().as_secs_f64() / 100.0);
+                }
+            }
+            let st = sims[1].state();
+            let solves = (st.step + st.rejected_steps - start) as f64;
+            let lu = (st.direct_solves - lu0) as f64;
+            let iterations = (st.krylov_iterations - it0) as f64 / (solves - lu);
+            let [d, g] = times.map(median);
+            println!(
+                "| {n} | {lambda} | {:.3} | {:.3} | {:.2} | {iterations:.2} | {:.1} |",
+                d * 1e3,
+                g * 1e3,
+                d / g,
+                100.0 * lu / solves
+            );
+        }
+    }
+}
+
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
+    whole_steps(quick);
     println!(
         "| N | λ | anti_alias | step (ms) | layer kernels S, D (ms) | operators B, S·B, S·T (ms) | LU + solve (ms) |"
     );
     println!("|---|---|---|---|---|---|---|");
-    for n in [32, 64, 96, 128] {
+    for n in [32, 48, 64, 96, 128] {
         let steps = if quick { 50 } else { (200_000 / n).min(2000) };
         // anti_alias 2 (the products of the geometry on 2N points) at λ = 10 only: it does not
         // touch the layer kernels or the LU, so one λ shows its cost.

@@ -7,6 +7,7 @@
 
 use crate::geometry::Geometry;
 use faer::MatMut;
+use faer::prelude::ReborrowMut;
 use std::f64::consts::PI;
 
 /// Writes D into `out` (2N × 2N), same layout as [`crate::single_layer::assemble`].
@@ -15,29 +16,41 @@ pub fn assemble(geom: &Geometry, mut out: MatMut<'_, f64>) {
     let n = geom.len();
     assert!(out.nrows() == 2 * n && out.ncols() == 2 * n);
     let h = geom.h();
+    let (x, y) = (&geom.x[..], &geom.y[..]);
+    let (mut kxx, mut kxy, mut kyy) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     for j in 0..n {
         let w = h * geom.speed[j] / PI;
         let (nx, ny) = geom.normal(j);
+        let (xj, yj) = (x[j], y[j]);
         for i in 0..n {
-            let (kxx, kxy, kyy);
-            if i == j {
-                let c = -0.5 * geom.curvature[j];
-                kxx = c * geom.tx[j] * geom.tx[j];
-                kxy = c * geom.tx[j] * geom.ty[j];
-                kyy = c * geom.ty[j] * geom.ty[j];
-            } else {
-                let (rx, ry) = (geom.x[i] - geom.x[j], geom.y[i] - geom.y[j]);
-                let rho2 = rx * rx + ry * ry;
-                let f = (rx * nx + ry * ny) / (rho2 * rho2);
-                kxx = f * rx * rx;
-                kxy = f * rx * ry;
-                kyy = f * ry * ry;
-            }
-            out[(i, j)] = w * kxx;
-            out[(i, j + n)] = w * kxy;
-            out[(i + n, j)] = w * kxy;
-            out[(i + n, j + n)] = w * kyy;
+            let (rx, ry) = (x[i] - xj, y[i] - yj);
+            let rho2 = rx * rx + ry * ry;
+            let f = w * (rx * nx + ry * ny) / (rho2 * rho2);
+            kxx[i] = f * rx * rx;
+            kxy[i] = f * rx * ry;
+            kyy[i] = f * ry * ry;
         }
+        let c = -0.5 * w * geom.curvature[j];
+        kxx[j] = c * geom.tx[j] * geom.tx[j];
+        kxy[j] = c * geom.tx[j] * geom.ty[j];
+        kyy[j] = c * geom.ty[j] * geom.ty[j];
+        let (mut left, mut right) = out.rb_mut().split_at_col_mut(n);
+        let col = left
+            .rb_mut()
+            .col_mut(j)
+            .try_as_col_major_mut()
+            .unwrap()
+            .as_slice_mut();
+        col[..n].copy_from_slice(&kxx);
+        col[n..].copy_from_slice(&kxy);
+        let col = right
+            .rb_mut()
+            .col_mut(j)
+            .try_as_col_major_mut()
+            .unwrap()
+            .as_slice_mut();
+        col[..n].copy_from_slice(&kxy);
+        col[n..].copy_from_slice(&kyy);
     }
 }
 

@@ -30,15 +30,12 @@ pub struct Geometry {
 
 impl Geometry {
     /// Computes tangent, arclength element and curvature from the nodes by FFT.
-    /// Cost: four FFT derivatives, O(N log N).
+    /// Cost: three FFTs ([`Spectral::curve_derivatives`]), O(N log N).
     pub fn new(x: &[f64], y: &[f64], sp: &Spectral) -> Self {
         let n = x.len();
         assert_eq!(y.len(), n);
         assert_eq!(sp.len(), n);
-        let xa = sp.derivative(x, 1);
-        let ya = sp.derivative(y, 1);
-        let xaa = sp.derivative(x, 2);
-        let yaa = sp.derivative(y, 2);
+        let [xa, ya, xaa, yaa] = sp.curve_derivatives(x, y);
         let mut speed = vec![0.0; n];
         let mut tx = vec![0.0; n];
         let mut ty = vec![0.0; n];

@@ -74,6 +74,7 @@ pub mod double_layer;
 pub mod filter;
 pub mod flows;
 pub mod geometry;
+pub mod krylov;
 pub mod log_quadrature;
 pub mod measure;
 pub mod membrane;

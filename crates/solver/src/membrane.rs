@@ -17,10 +17,11 @@ use faer::{Accum, Mat, Par};
 /// spectral matrix Dα. Cost O(N²).
 pub fn arclength_derivative(geom: &Geometry, d_alpha: &[f64], out: &mut Mat<f64>) {
     let n = geom.len();
+    let inv: Vec<f64> = geom.speed.iter().map(|w| 1.0 / w).collect();
     for k in 0..n {
         let col = out.col_as_slice_mut(k);
         for j in 0..n {
-            col[j] = d_alpha[j * n + k] / geom.speed[j];
+            col[j] = d_alpha[j * n + k] * inv[j];
         }
     }
 }

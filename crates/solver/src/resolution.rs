@@ -57,6 +57,32 @@ pub struct Resolution {
     /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
     /// points and truncate back ([`crate::antialias`]); 1 (default): at the nodes.
     pub anti_alias: usize,
+    /// How the implicit step's 3N × 3N system is solved ([`LinearSolver`]): `gmres` (default)
+    /// or `direct`, the reference. Written only when not the default, so the keys of scenes
+    /// written before it existed are unchanged.
+    #[serde(default, skip_serializing_if = "LinearSolver::is_default")]
+    pub linear_solver: LinearSolver,
+}
+
+/// The solve of the implicit step's block system ([`crate::stepper`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LinearSolver {
+    /// GMRES preconditioned by the LU of an earlier step's system, refactorised when GMRES
+    /// needs more than [`crate::stepper::MAX_ITERATIONS`] iterations
+    /// ([`crate::stepper::Stepper::solve_preconditioned`]); agrees with `direct` to 10⁻¹² of a
+    /// step's displacement.
+    #[default]
+    Gmres,
+    /// Assemble and LU-factorise the system at every step: the reference.
+    Direct,
+}
+
+impl LinearSolver {
+    /// Whether this is the default (`gmres`).
+    pub fn is_default(&self) -> bool {
+        *self == LinearSolver::default()
+    }
 }
 
 /// A named resolution: N, the adaptive tolerance and the low-resolution aids, chosen from the
@@ -101,6 +127,7 @@ impl Preset {
             redistribute_filter: true,
             shape_filter: true,
             anti_alias: 1,
+            linear_solver: LinearSolver::default(),
         }
     }
 
@@ -133,6 +160,7 @@ struct ResolutionFile {
     redistribute_filter: Option<bool>,
     shape_filter: Option<bool>,
     anti_alias: Option<usize>,
+    linear_solver: Option<LinearSolver>,
 }
 
 impl TryFrom<ResolutionFile> for Resolution {
@@ -164,6 +192,7 @@ impl TryFrom<ResolutionFile> for Resolution {
                     redistribute_filter: true,
                     shape_filter: true,
                     anti_alias: 1,
+                    linear_solver: LinearSolver::default(),
                 }
             }
         };
@@ -193,6 +222,9 @@ impl TryFrom<ResolutionFile> for Resolution {
         }
         if let Some(b) = f.shape_filter {
             r.shape_filter = b;
+        }
+        if let Some(l) = f.linear_solver {
+            r.linear_solver = l;
         }
         if let Some(a) = f.anti_alias {
             if !(1..=4).contains(&a) {

@@ -13,10 +13,11 @@ use crate::geometry::Geometry;
 use crate::measure::{self, Angles, Monitor, Sample};
 use crate::params::Numerics;
 use crate::redistribute;
+use crate::resolution::LinearSolver;
 use crate::scene::{Scene, SceneError};
 use crate::shape;
 use crate::state::State;
-use crate::stepper::Stepper;
+use crate::stepper::{Anchor, StepSolution, Stepper};
 
 mod run_loop;
 
@@ -100,6 +101,9 @@ impl Simulation {
                 spatial_error_rate: 0.0,
                 uncontrolled_steps: 0,
                 steps_at_min_dt: 0,
+                anchor: None,
+                krylov_iterations: 0,
+                direct_solves: 0,
             }
         });
         let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
@@ -252,7 +256,8 @@ impl Simulation {
         let n = self.numerics.points;
         // The last rejected attempt of this step (Δt, error, order), to judge its retry by.
         let mut rejected: Option<(f64, f64, u8)> = None;
-        let (sol, dt) = loop {
+        // The solution, its step size and (adaptive stepping) the geometry of its raw nodes.
+        let (sol, dt, raw) = loop {
             let dt = self.next_dt();
             let second = self.numerics.order == 2 && self.state.previous.is_some();
             let star_owned;
@@ -311,7 +316,12 @@ impl Simulation {
                 vinf[j] = vx;
                 vinf[n + j] = vy;
             }
-            let sol = self.stepper.solve(star, &hist, &vinf, beta);
+            let sol = solve_linear(
+                &mut self.stepper,
+                &mut self.state,
+                self.scene.resolution.linear_solver,
+                (star, &hist, &vinf, beta),
+            );
             if !sol
                 .position
                 .iter()
@@ -324,7 +334,7 @@ impl Simulation {
                 ));
             }
             let Some(controller) = self.numerics.adaptive else {
-                break (sol, dt);
+                break (sol, dt, None);
             };
             // The step's error: its change of area and length, before any correction.
             // The cached geometry, where there is one, is that of the current nodes.
@@ -347,7 +357,7 @@ impl Simulation {
             self.state.next_dt = decision.next_dt;
             if decision.accept {
                 self.state.steps_at_min_dt = 0;
-                break (sol, dt);
+                break (sol, dt, Some(raw));
             }
             // A retry whose error did not fall like a truncation error: no smaller step helps
             // (see `adaptive`); take it, and try the rejected size again next.
@@ -358,7 +368,7 @@ impl Simulation {
                     }
                     self.state.uncontrolled_steps += 1;
                     self.state.next_dt = dt1;
-                    break (sol, dt);
+                    break (sol, dt, Some(raw));
                 }
             }
             if decision.give_up {
@@ -372,7 +382,7 @@ impl Simulation {
                         controller.tolerance
                     ));
                 }
-                break (sol, dt);
+                break (sol, dt, Some(raw));
             }
             self.state.rejected_steps += 1;
             rejected = Some((dt, error, order));
@@ -414,7 +424,7 @@ impl Simulation {
         let mut finished = None;
         if self.numerics.redistribute
             && due
-            && density.spacing_ratio(&Geometry::new(&nx, &ny, sp))
+            && density.spacing_ratio(&raw.unwrap_or_else(|| Geometry::new(&nx, &ny, sp)))
                 > self.numerics.redistribute_ratio
         {
             // The new nodes define the new parameter; the previous step (for SBDF2) and the
@@ -501,6 +511,45 @@ impl Simulation {
         }
         Ok(geom)
     }
+}
+
+/// One solve of the implicit step with the scene's [`LinearSolver`]: with `gmres`, by GMRES
+/// preconditioned with the anchor's LU (refactorised first after a resume), and where that does
+/// not converge, directly: the step becomes the new anchor.
+fn solve_linear(
+    stepper: &mut Stepper,
+    state: &mut State,
+    solver: LinearSolver,
+    (star, hist, vinf, beta): (&Geometry, &[f64], &[f64], f64),
+) -> StepSolution {
+    if solver == LinearSolver::Gmres {
+        if let Some(anchor) = state.anchor.as_ref().filter(|a| !a.stale) {
+            if !stepper.has_preconditioner() {
+                stepper.factor_anchor(anchor);
+            }
+            if let Some((sol, iterations)) =
+                stepper.solve_preconditioned(star, hist, vinf, beta, anchor, &state.tension)
+            {
+                state.krylov_iterations += iterations as u64;
+                if iterations > crate::stepper::REFRESH_ITERATIONS {
+                    state.anchor.as_mut().unwrap().stale = true;
+                }
+                return sol;
+            }
+        }
+    }
+    state.direct_solves += 1;
+    let sol = stepper.solve(star, hist, vinf, beta);
+    if solver == LinearSolver::Gmres {
+        stepper.keep_as_preconditioner();
+        state.anchor = Some(Anchor {
+            x: star.x.clone(),
+            y: star.y.clone(),
+            beta,
+            stale: false,
+        });
+    }
+    sol
 }
 
 /// Consecutive steps at the controller's smallest step after which an adaptive run fails as

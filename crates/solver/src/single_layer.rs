@@ -10,10 +10,14 @@
 use crate::geometry::Geometry;
 use crate::log_quadrature::LogQuadrature;
 use faer::MatMut;
+use faer::prelude::ReborrowMut;
 use std::f64::consts::PI;
 
-/// Writes S into `out` (2N × 2N). Cost: N² logarithms and O(N²) flops, written column by
-/// column (source node by source node) so every store is contiguous.
+/// Writes S into `out` (2N × 2N). Cost: N(N − 1)/2 logarithms and O(N²) flops.
+///
+/// S = K diag(w), w_j = |X_α(j)| h/(4π), with K symmetric in the two nodes: −log ρ, r⊗r/ρ² and
+/// Kress's weight R_m (m = (i − j) mod N, R_m = R_{N−m}) do not change when i and j swap. So
+/// each pair is evaluated once, when column j < i is written, and read back for column i.
 pub fn assemble(geom: &Geometry, quad: &LogQuadrature, mut out: MatMut<'_, f64>) {
     let n = geom.len();
     assert_eq!(quad.len(), n);
@@ -21,38 +25,59 @@ pub fn assemble(geom: &Geometry, quad: &LogQuadrature, mut out: MatMut<'_, f64>)
     let h = geom.h();
     let scale = 1.0 / (4.0 * PI);
     let (x, y) = (&geom.x[..], &geom.y[..]);
+    // K's three blocks without w: column j at [j n .. (j + 1) n], rows i > j evaluated there,
+    // rows i < j copied from column i.
+    let mut kxx = vec![0.0; n * n];
+    let mut kxy = vec![0.0; n * n];
+    let mut kyy = vec![0.0; n * n];
     for j in 0..n {
-        let w = scale * geom.speed[j];
-        let wh = w * h;
         let (xj, yj) = (x[j], y[j]);
+        let c = j * n;
+        for i in j + 1..n {
+            let m = i - j;
+            let (rx, ry) = (x[i] - xj, y[i] - yj);
+            let rho2 = rx * rx + ry * ry;
+            let inv = h / rho2;
+            // −log ρ = −½ log(4 sin²) − ½ [log ρ² − log(4 sin²)].
+            let g = -0.5 * quad.weights[m] - 0.5 * h * (rho2.ln() - quad.log_four_sin2[m]);
+            kxx[c + i] = g + inv * rx * rx;
+            kxy[c + i] = inv * rx * ry;
+            kyy[c + i] = g + inv * ry * ry;
+        }
+        for i in 0..j {
+            kxx[c + i] = kxx[i * n + j];
+            kxy[c + i] = kxy[i * n + j];
+            kyy[c + i] = kyy[i * n + j];
+        }
+        // The diagonal: Kress's weight R_0 and −log |X_α|, and r⊗r/ρ² → t⊗t.
+        let (tx, ty) = (geom.tx[j], geom.ty[j]);
+        let g = -0.5 * quad.weights[0] - h * geom.speed[j].ln();
+        kxx[c + j] = g + h * tx * tx;
+        kxy[c + j] = h * tx * ty;
+        kyy[c + j] = g + h * ty * ty;
         // Column j holds the response to a unit x-force at node j, column N + j to a y-force.
+        let w = scale * geom.speed[j];
+        let (kxx, kxy, kyy) = (&kxx[c..c + n], &kxy[c..c + n], &kyy[c..c + n]);
+        let (mut left, mut right) = out.rb_mut().split_at_col_mut(n);
+        let col = left
+            .rb_mut()
+            .col_mut(j)
+            .try_as_col_major_mut()
+            .unwrap()
+            .as_slice_mut();
         for i in 0..n {
-            // Kernel −log ρ I + r⊗r/ρ², log part by Kress's rule.
-            let m = (i + n - j) % n;
-            let (log_part, rxx, rxy, ryy) = if i == j {
-                let (tx, ty) = (geom.tx[j], geom.ty[j]);
-                (
-                    -0.5 * w * quad.weights[0] - wh * geom.speed[j].ln(),
-                    wh * tx * tx,
-                    wh * tx * ty,
-                    wh * ty * ty,
-                )
-            } else {
-                let (rx, ry) = (x[i] - xj, y[i] - yj);
-                let rho2 = rx * rx + ry * ry;
-                let inv = wh / rho2;
-                // −log ρ = −½ log(4 sin²) − ½ [log ρ² − log(4 sin²)].
-                (
-                    -0.5 * w * quad.weights[m] - 0.5 * wh * (rho2.ln() - quad.log_four_sin2[m]),
-                    inv * rx * rx,
-                    inv * rx * ry,
-                    inv * ry * ry,
-                )
-            };
-            out[(i, j)] = log_part + rxx;
-            out[(i + n, j)] = rxy;
-            out[(i, j + n)] = rxy;
-            out[(i + n, j + n)] = log_part + ryy;
+            col[i] = w * kxx[i];
+            col[n + i] = w * kxy[i];
+        }
+        let col = right
+            .rb_mut()
+            .col_mut(j)
+            .try_as_col_major_mut()
+            .unwrap()
+            .as_slice_mut();
+        for i in 0..n {
+            col[i] = w * kxy[i];
+            col[n + i] = w * kyy[i];
         }
     }
 }

@@ -88,6 +88,39 @@ impl Spectral {
         buf.iter().map(|c| c.re * scale).collect()
     }
 
+    /// First and second derivatives of a curve's two coordinates, (x_α, y_α, x_αα, y_αα), as
+    /// [`Spectral::derivative`] gives them: the derivative is a real operator, so x + i y is
+    /// transformed once and both orders are read off its spectrum (three FFTs where four
+    /// separate derivatives take eight). Cost O(N log N).
+    pub fn curve_derivatives(&self, x: &[f64], y: &[f64]) -> [Vec<f64>; 4] {
+        let n = self.n;
+        assert!(x.len() == n && y.len() == n);
+        let mut z: Vec<Complex64> = x
+            .iter()
+            .zip(y)
+            .map(|(&a, &b)| Complex64::new(a, b))
+            .collect();
+        self.forward.process(&mut z);
+        let nyquist = n / 2;
+        let scale = 1.0 / n as f64;
+        let mut first = z.clone();
+        for (j, (c1, c2)) in first.iter_mut().zip(z.iter_mut()).enumerate() {
+            if j == nyquist {
+                *c1 = Complex64::new(0.0, 0.0);
+                *c2 = Complex64::new(0.0, 0.0);
+                continue;
+            }
+            let k = self.wavenumber(j);
+            *c1 *= Complex64::new(0.0, k);
+            *c2 *= -k * k;
+        }
+        self.inverse.process(&mut first);
+        self.inverse.process(&mut z);
+        let re = |v: &[Complex64]| v.iter().map(|c| c.re * scale).collect::<Vec<f64>>();
+        let im = |v: &[Complex64]| v.iter().map(|c| c.im * scale).collect::<Vec<f64>>();
+        [re(&first), im(&first), re(&z), im(&z)]
+    }
+
     /// Evaluates the trigonometric interpolant of `f` at `m` equispaced points (m ≥ N):
     /// zero-padding in Fourier space. Exact for band-limited data. Cost O(M log M).
     pub fn upsample(&self, f: &[f64], m: usize) -> Vec<f64> {

@@ -61,4 +61,14 @@ pub struct State {
     /// Adaptive stepping: consecutive steps taken at the smallest step size.
     #[serde(default)]
     pub steps_at_min_dt: u64,
+    /// `linear_solver: gmres`: the system whose LU preconditions the steps
+    /// ([`crate::stepper::Anchor`]); `None` before the first step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub anchor: Option<crate::stepper::Anchor>,
+    /// `linear_solver: gmres`: GMRES iterations over all solves (rejected attempts included).
+    #[serde(default)]
+    pub krylov_iterations: u64,
+    /// Solves by LU: every solve with `direct`, and with `gmres` the refactorisations.
+    #[serde(default)]
+    pub direct_solves: u64,
 }

@@ -27,7 +27,11 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::linalg::matmul::matmul;
 use faer::prelude::ReborrowMut;
-use faer::{Accum, Mat, MatMut, Par};
+use faer::{Accum, Mat, MatMut, MatRef, Par};
+
+mod preconditioned;
+
+pub use preconditioned::{Anchor, MAX_ITERATIONS, REFRESH_ITERATIONS, TOLERANCE};
 
 /// Bending modulus κ: 1 in the contract's units.
 pub const KAPPA: f64 = 1.0;
@@ -39,19 +43,19 @@ pub struct Stepper {
     spectral: Spectral,
     d_alpha: Vec<f64>,
     quad: LogQuadrature,
-    single: Mat<f64>,
-    double: Option<Mat<f64>>,
+    /// The layer matrices side by side, [S | D] (2N × 4N; D only when λ ≠ 1), so the
+    /// matrix-free step applies both in one product.
+    layers: Mat<f64>,
     system: Mat<f64>,
     rhs: Mat<f64>,
     /// Per-step N × N workspace: D_s, D_s², B = D_s⁴, and T's blocks D_s diag(t_x), D_s diag(t_y).
     ds: Mat<f64>,
     ds2: Mat<f64>,
     bending: Mat<f64>,
-    tension_x: Mat<f64>,
-    tension_y: Mat<f64>,
-    /// The divergence's blocks diag(t_x) D_s, diag(t_y) D_s (anti-aliased: R diag(P t) P D_s).
-    div_x: Mat<f64>,
-    div_y: Mat<f64>,
+    /// T = [D_s diag(t_x); D_s diag(t_y)] (2N × N).
+    tension: Mat<f64>,
+    /// Div = [diag(t_x) D_s, diag(t_y) D_s] (N × 2N; anti-aliased: R diag(P t) P D_s).
+    div: Mat<f64>,
     /// Products formed on an upsampled grid ([`crate::antialias`]); `None`: at the nodes.
     antialias: Option<AntiAlias>,
     /// Dα as a matrix, and the N × N multiplication matrices of the anti-aliased path.
@@ -60,6 +64,10 @@ pub struct Stepper {
     perm: Vec<usize>,
     perm_inv: Vec<usize>,
     buffer: MemBuffer,
+    /// `system` holds the LU factors of an assembled system (with `perm`, `perm_inv`).
+    factored: bool,
+    /// Workspace of the preconditioned iterative solve ([`Stepper::solve_preconditioned`]).
+    krylov: preconditioned::Krylov,
 }
 
 /// The solution of one step.
@@ -93,23 +101,22 @@ impl Stepper {
             spectral,
             d_alpha,
             quad: LogQuadrature::new(n),
-            single: Mat::zeros(2 * n, 2 * n),
-            double: (lambda != 1.0).then(|| Mat::zeros(2 * n, 2 * n)),
+            layers: Mat::zeros(2 * n, if lambda != 1.0 { 4 * n } else { 2 * n }),
             system: Mat::zeros(m, m),
             rhs: Mat::zeros(m, 1),
             ds: Mat::zeros(n, n),
             ds2: Mat::zeros(n, n),
             bending: Mat::zeros(n, n),
-            tension_x: Mat::zeros(n, n),
-            tension_y: Mat::zeros(n, n),
-            div_x: Mat::zeros(n, n),
-            div_y: Mat::zeros(n, n),
+            tension: Mat::zeros(2 * n, n),
+            div: Mat::zeros(n, 2 * n),
             antialias: (rate > 1).then(|| AntiAlias::new(n, rate)),
             d_alpha_mat,
             mult: [Mat::zeros(n, n), Mat::zeros(n, n), Mat::zeros(n, n)],
             perm: vec![0; m],
             perm_inv: vec![0; m],
             buffer: MemBuffer::new(req),
+            factored: false,
+            krylov: preconditioned::Krylov::new(n, if lambda != 1.0 { 4 * n } else { 2 * n }),
         }
     }
 
@@ -120,7 +127,7 @@ impl Stepper {
 
     /// Whether a double-layer operator is part of the model (λ ≠ 1).
     pub fn has_double_layer(&self) -> bool {
-        self.double.is_some()
+        self.lambda != 1.0
     }
 
     /// Assembles the 3N × 3N system and its right-hand side (see the module docs).
@@ -134,9 +141,15 @@ impl Stepper {
     /// The layer-potential matrices at X*: S always, D only when λ ≠ 1. Cost O(N²) kernel
     /// evaluations (N² logarithms for S).
     pub fn assemble_layers(&mut self, star: &Geometry) {
-        single_layer::assemble(star, &self.quad, self.single.as_mut());
-        if let Some(d) = self.double.as_mut() {
-            double_layer::assemble(star, d.as_mut());
+        let n2 = 2 * self.n;
+        let mut layers = self.layers.as_mut();
+        single_layer::assemble(
+            star,
+            &self.quad,
+            layers.rb_mut().submatrix_mut(0, 0, n2, n2),
+        );
+        if self.lambda != 1.0 {
+            double_layer::assemble(star, layers.submatrix_mut(0, n2, n2, n2));
         }
     }
 
@@ -144,11 +157,12 @@ impl Stepper {
     /// S·B, S·T, Div, P and the right-hand side. Cost ≈ 20N³ flops (matrix products).
     pub fn assemble_system(&mut self, star: &Geometry, hist: &[f64], vinf: &[f64], beta: f64) {
         let n = self.n;
+        self.factored = false;
         self.geometry_operators(star);
         membrane::bending_matrix(&self.ds, &mut self.ds2, &mut self.bending);
         let bending = &self.bending;
         let mut a = self.system.as_mut();
-        let s = self.single.as_ref();
+        let s = self.layers.as_ref().submatrix(0, 0, 2 * n, 2 * n);
         // Top-left: (κ/β) S·blockdiag(B, B), one N-column block at a time.
         for blk in 0..2 {
             let dst = a.rb_mut().submatrix_mut(0, blk * n, 2 * n, n);
@@ -161,13 +175,14 @@ impl Stepper {
                 Par::Seq,
             );
         }
-        let (tension_x, tension_y) = (&self.tension_x, &self.tension_y);
+        let tension_x = self.tension.as_ref().submatrix(0, 0, n, n);
+        let tension_y = self.tension.as_ref().submatrix(n, 0, n, n);
         let mut top_right = a.rb_mut().submatrix_mut(0, 2 * n, 2 * n, n);
         matmul(
             top_right.rb_mut(),
             Accum::Replace,
             s.submatrix(0, 0, 2 * n, n),
-            tension_x.as_ref(),
+            tension_x,
             -1.0 / beta,
             Par::Seq,
         );
@@ -175,44 +190,37 @@ impl Stepper {
             top_right.rb_mut(),
             Accum::Add,
             s.submatrix(0, n, 2 * n, n),
-            tension_y.as_ref(),
+            tension_y,
             -1.0 / beta,
             Par::Seq,
         );
         // Bottom: Div = [diag(t_x) D_s, diag(t_y) D_s, 0].
-        let (div_x, div_y) = (&self.div_x, &self.div_y);
-        for j in 0..n {
-            for k in 0..n {
-                a[(2 * n + j, k)] = div_x[(j, k)];
-                a[(2 * n + j, n + k)] = div_y[(j, k)];
-                a[(2 * n + j, 2 * n + k)] = 0.0;
-            }
-        }
+        a.rb_mut()
+            .submatrix_mut(2 * n, 0, n, 2 * n)
+            .copy_from(self.div.as_ref());
+        a.rb_mut().submatrix_mut(2 * n, 2 * n, n, n).fill(0.0);
         // P on the top-left block, and P X_h into the right-hand side.
         let alpha = 0.5 * (1.0 + self.lambda);
         for i in 0..2 * n {
             a[(i, i)] += alpha;
             self.rhs[(i, 0)] = alpha * hist[i] + vinf[i] / beta;
         }
-        if let Some(d) = self.double.as_ref() {
+        if self.lambda != 1.0 {
             let c = 1.0 - self.lambda;
+            let d = self.layers.as_ref().submatrix(0, 2 * n, 2 * n, 2 * n);
             for j in 0..2 * n {
+                let (mut col, dcol) = (a.rb_mut().col_mut(j), d.col(j));
                 for i in 0..2 * n {
-                    a[(i, j)] -= c * d[(i, j)];
+                    col[i] -= c * dcol[i];
                 }
             }
-            for i in 0..2 * n {
-                let dh: f64 = (0..2 * n).map(|j| d[(i, j)] * hist[j]).sum();
-                self.rhs[(i, 0)] -= c * dh;
-            }
+            let h = faer::MatRef::from_column_major_slice(hist, 2 * n, 1);
+            let top = self.rhs.as_mut().submatrix_mut(0, 0, 2 * n, 1);
+            matmul(top, Accum::Add, d, h, -c, Par::Seq);
         }
-        for j in 0..n {
-            let mut div = 0.0;
-            for k in 0..n {
-                div += div_x[(j, k)] * hist[k] + div_y[(j, k)] * hist[n + k];
-            }
-            self.rhs[(2 * n + j, 0)] = div;
-        }
+        let h = faer::MatRef::from_column_major_slice(hist, 2 * n, 1);
+        let bottom = self.rhs.as_mut().submatrix_mut(2 * n, 0, n, 1);
+        matmul(bottom, Accum::Replace, self.div.as_ref(), h, 1.0, Par::Seq);
     }
 
     /// D_s, the tension blocks D_s diag(t) and the divergence blocks diag(t) D_s at X*, at the
@@ -223,12 +231,19 @@ impl Stepper {
         let Some(aa) = self.antialias.as_mut() else {
             membrane::arclength_derivative(star, &self.d_alpha, &mut self.ds);
             for k in 0..n {
+                let d = self.ds.col_as_slice(k);
+                let tcol = self.tension.col_as_slice_mut(k);
                 for j in 0..n {
-                    let d = self.ds[(j, k)];
-                    self.tension_x[(j, k)] = d * star.tx[k];
-                    self.tension_y[(j, k)] = d * star.ty[k];
-                    self.div_x[(j, k)] = star.tx[j] * d;
-                    self.div_y[(j, k)] = star.ty[j] * d;
+                    tcol[j] = d[j] * star.tx[k];
+                    tcol[n + j] = d[j] * star.ty[k];
+                }
+                let dx = self.div.col_as_slice_mut(k);
+                for j in 0..n {
+                    dx[j] = star.tx[j] * d[j];
+                }
+                let dy = self.div.col_as_slice_mut(n + k);
+                for j in 0..n {
+                    dy[j] = star.ty[j] * d[j];
                 }
             }
             return;
@@ -243,37 +258,40 @@ impl Stepper {
         aa.multiplication(&inv, m_inv);
         aa.multiplication(&tx, m_tx);
         aa.multiplication(&ty, m_ty);
-        let mm = |dst: &mut Mat<f64>, l: &Mat<f64>, r: &Mat<f64>| {
-            matmul(
-                dst.as_mut(),
-                Accum::Replace,
-                l.as_ref(),
-                r.as_ref(),
-                1.0,
-                Par::Seq,
-            )
+        let mm = |dst: MatMut<'_, f64>, l: MatRef<'_, f64>, r: MatRef<'_, f64>| {
+            matmul(dst, Accum::Replace, l, r, 1.0, Par::Seq)
         };
-        mm(&mut self.ds, m_inv, &self.d_alpha_mat);
-        mm(&mut self.tension_x, &self.ds, m_tx);
-        mm(&mut self.tension_y, &self.ds, m_ty);
-        mm(&mut self.div_x, m_tx, &self.ds);
-        mm(&mut self.div_y, m_ty, &self.ds);
+        mm(self.ds.as_mut(), m_inv.as_ref(), self.d_alpha_mat.as_ref());
+        let (ds, t, d) = (self.ds.as_ref(), self.tension.as_mut(), self.div.as_mut());
+        let (tx_block, ty_block) = t.split_at_row_mut(n);
+        mm(tx_block, ds, m_tx.as_ref());
+        mm(ty_block, ds, m_ty.as_ref());
+        let (dx_block, dy_block) = d.split_at_col_mut(n);
+        mm(dx_block, m_tx.as_ref(), ds);
+        mm(dy_block, m_ty.as_ref(), ds);
+    }
+
+    /// Factorises the assembled system in place (LU with partial pivoting, sequential): the
+    /// factors stay for [`Stepper::solve_preconditioned`]. Cost (2/3)(3N)³ flops.
+    fn factor(&mut self) {
+        factor::lu_in_place(
+            self.system.as_mut(),
+            &mut self.perm,
+            &mut self.perm_inv,
+            Par::Seq,
+            MemStack::new(&mut self.buffer),
+            Default::default(),
+        );
+        self.factored = true;
     }
 
     /// Factorises the assembled system (LU with partial pivoting, sequential) and solves it.
     /// Cost: (2/3)(3N)³ flops for the factorisation, 2(3N)² for the solve.
     pub fn factor_and_solve(&mut self) -> StepSolution {
         let n = self.n;
-        let stack = MemStack::new(&mut self.buffer);
-        let (_, perm) = factor::lu_in_place(
-            self.system.as_mut(),
-            &mut self.perm,
-            &mut self.perm_inv,
-            Par::Seq,
-            stack,
-            Default::default(),
-        );
+        self.factor();
         let lu = self.system.as_ref();
+        let perm = faer::perm::PermRef::new_checked(&self.perm, &self.perm_inv, 3 * n);
         let rhs: MatMut<'_, f64> = self.rhs.as_mut();
         solve::solve_in_place(lu, lu, perm, rhs, Par::Seq, MemStack::new(&mut self.buffer));
         let col = self.rhs.col_as_slice(0);

@@ -44,6 +44,7 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
                         redistribute_filter: true,
                         shape_filter: aids,
                         anti_alias: 1,
+                        linear_solver: Default::default(),
                     },
                 });
             }
@@ -76,6 +77,7 @@ pub fn step_rungs(points: &[usize], dts: &[f64], orders: &[u8]) -> Vec<Rung> {
                         redistribute_filter: true,
                         shape_filter: order == 2,
                         anti_alias: 1,
+                        linear_solver: Default::default(),
                     },
                 });
             }

@@ -204,6 +204,8 @@ pub fn execute(
         rejected_steps: state.rejected_steps,
         spatial_error_rate: state.spatial_error_rate,
         uncontrolled_steps: state.uncontrolled_steps,
+        direct_solves: state.direct_solves,
+        krylov_iterations: state.krylov_iterations,
         double_layer: sim.has_double_layer(),
         tension_convention:
             "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2"

@@ -45,6 +45,13 @@ pub struct PointSummary {
     /// their error.
     #[serde(default)]
     pub uncontrolled_steps: u64,
+    /// Solves of the implicit step by LU: every solve with `linear_solver: direct`; with
+    /// `gmres` the refactorisations of its preconditioner.
+    #[serde(default)]
+    pub direct_solves: u64,
+    /// `linear_solver: gmres`: GMRES iterations over all its solves.
+    #[serde(default)]
+    pub krylov_iterations: u64,
     /// Whether the double-layer operator was part of the model (λ ≠ 1).
     pub double_layer: bool,
     /// Which tension `mean_tension` in trajectory.csv holds.
