@@ -93,10 +93,14 @@ impl Gmres {
         let (n, m) = (self.n, self.max_iterations);
         assert!(b.len() == n && x.len() == n, "GMRES: sizes differ");
         let b_norm = norm(b);
-        // r₀ = b − A x₀ into v₀.
-        apply(x, &mut self.basis[..n]);
-        for (r, bi) in self.basis[..n].iter_mut().zip(b) {
-            *r = bi - *r;
+        // r₀ = b − A x₀ into v₀ (b itself from a zero guess, without applying A).
+        if x.iter().all(|v| *v == 0.0) {
+            self.basis[..n].copy_from_slice(b);
+        } else {
+            apply(x, &mut self.basis[..n]);
+            for (r, bi) in self.basis[..n].iter_mut().zip(b) {
+                *r = bi - *r;
+            }
         }
         let beta = norm(&self.basis[..n]);
         if beta <= tol * b_norm {
@@ -259,6 +263,44 @@ mod tests {
             .sum::<f64>()
             .sqrt();
         assert!((true_res / norm(&b) - out.relative_residual).abs() < 1e-13);
+    }
+
+    #[test]
+    fn a_good_initial_guess_is_kept_and_refined() {
+        let n = 12;
+        let a = matrix(n);
+        let x_true: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64).cos()).collect();
+        let mut b = vec![0.0; n];
+        apply(&a, &x_true, &mut b);
+        // Within 10⁻³ of the answer: GMRES corrects it; the exact answer needs no iteration.
+        let mut x: Vec<f64> = x_true.iter().map(|v| v + 1e-3).collect();
+        let mut applied = 0;
+        let out = Gmres::new(n, n).solve(
+            &b,
+            &mut x,
+            1e-13,
+            |v, w| {
+                applied += 1;
+                apply(&a, v, w)
+            },
+            |_| {},
+        );
+        assert!(out.converged, "{out:?}");
+        assert_eq!(
+            applied,
+            out.iterations + 1,
+            "one application for the initial residual"
+        );
+        let err = x
+            .iter()
+            .zip(&x_true)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-12, "error {err:e}");
+        let mut exact = x_true.clone();
+        let out = Gmres::new(n, n).solve(&b, &mut exact, 1e-13, |v, w| apply(&a, v, w), |_| {});
+        assert_eq!(out.iterations, 0);
+        assert_eq!(exact, x_true);
     }
 
     #[test]
