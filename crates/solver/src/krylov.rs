@@ -231,6 +231,13 @@ mod tests {
             .collect()
     }
 
+    fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    }
+
     fn apply(a: &[Vec<f64>], v: &[f64], w: &mut [f64]) {
         for (wi, row) in w.iter_mut().zip(a) {
             *wi = row.iter().zip(v).map(|(x, y)| x * y).sum();
@@ -247,11 +254,7 @@ mod tests {
         let mut x = vec![0.0; n];
         let out = Gmres::new(n, n).solve(&b, &mut x, 1e-13, |v, w| apply(&a, v, w), |_| {});
         assert!(out.converged && out.iterations <= n, "{out:?}");
-        let err = x
-            .iter()
-            .zip(&x_true)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let err = max_diff(&x, &x_true);
         assert!(err < 1e-12, "error {err:e}");
         // The recurrence's residual is the true one.
         let mut r = vec![0.0; n];
@@ -291,11 +294,7 @@ mod tests {
             out.iterations + 1,
             "one application for the initial residual"
         );
-        let err = x
-            .iter()
-            .zip(&x_true)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
+        let err = max_diff(&x, &x_true);
         assert!(err < 1e-12, "error {err:e}");
         let mut exact = x_true.clone();
         let out = Gmres::new(n, n).solve(&b, &mut exact, 1e-13, |v, w| apply(&a, v, w), |_| {});
