@@ -45,6 +45,11 @@ def gap(a, b):
     dc = max(math.hypot(float(a[t]["cx"]) - float(b[t]["cx"]), float(a[t]["cy"]) - float(b[t]["cy"])) for t in common)
     dth = max(abs(float(a[t]["theta_unwrapped"]) - float(b[t]["theta_unwrapped"])) for t in common)
     return dc, math.degrees(dth), len(common)
+print("# GMRES against the direct solve, beside the step's own error\n")
+print("`scripts/solver-agreement.sh` (grid points of `sweeps/tg-phase-paper.json` at `balanced`, 30 time")
+print("units, no early stop, a sample every 0.5): the largest difference over the samples of the")
+print("centroid and of the unwrapped inclination θ between `linear_solver` `gmres` and `direct`, and")
+print("between `gmres` at half the step cap (Δt ≤ 2.5·10⁻³) and at `balanced`'s (5·10⁻³).\n")
 print("| Ca | λ | gmres − direct: centroid (R) | θ (°) | half step − gmres: centroid (R) | θ (°) | common samples |")
 print("|---|---|---|---|---|---|---|")
 for p in points:
