@@ -63,7 +63,8 @@
 //!   [`double_layer`]; membrane forces and inextensibility: [`membrane`];
 //!   area and length correction: [`correction`]; arclength redistribution: [`redistribute`];
 //!   the 2/3 cut after it and the smooth filter after every step: [`filter`];
-//! - imposed flows: [`flows`]; one time step: [`stepper`]; the run: [`simulation`];
+//! - imposed flows: [`flows`]; one time step: [`stepper`] (its linear system solved directly or
+//!   by the GMRES of [`krylov`], preconditioned with an earlier step's LU); the run: [`simulation`];
 //! - what is measured: [`measure`]; who listens: [`observer`], and what it is given: [`state`]; numerical knobs: [`params`];
 //!   the scene file: [`scene`], its discretisation: [`resolution`].
 

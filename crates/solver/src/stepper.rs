@@ -1,4 +1,8 @@
-//! One semi-implicit time step: assemble the dense block system and solve it with faer's LU.
+//! One semi-implicit time step: the 3N × 3N block system below, solved either directly (this
+//! file: assembled densely and LU-factorised by faer, [`Stepper::solve`]) or by GMRES
+//! preconditioned with an earlier step's LU ([`Stepper::solve_preconditioned`], in
+//! `stepper/preconditioned.rs`); `resolution.linear_solver` chooses, and
+//! [`crate::Simulation`] drives the choice.
 //!
 //! With u = β (X^{n+1} − X_h), geometry frozen at X* (physics contract, "Method"):
 //!

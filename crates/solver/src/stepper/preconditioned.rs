@@ -15,14 +15,24 @@
 //! ```
 //!
 //! (P X_h and Div X_h cancel). Its right-hand side is the step's own displacement, O(Δt |v|), so
-//! the relative tolerance of GMRES is a tolerance on U, not on the O(1) positions: at the
-//! default 10⁻¹² the iterative X^{n+1} differs from the direct one by 10⁻¹² of a step's
-//! displacement, at the round-off of the positions (measured: `docs/step-cost.md`).
+//! the relative tolerance of GMRES is a tolerance on U, not on the O(1) positions: at
+//! [`TOLERANCE`] = 10⁻¹⁰ one iterative solve differs from the direct one by ~10⁻¹³ R for a
+//! displacement of ~5·10⁻³ R, and whole runs by 10⁻⁹–10⁻⁸ R over 30 time units, against a step
+//! error of ~10⁻² R (measured: `docs/step-cost.md`).
 //!
 //! **The operator, matrix-free.** A [U; σ] = [P U + (1/β) S (κ B U − T σ); Div U] with
-//! B U = D_s⁴ U as four products by the N × N matrix D_s, T σ = D_s diag(t) σ, and the layer
-//! matrices S (and D for λ ≠ 1) that the step assembles anyway: 16 N² multiply-adds
-//! (+4 N² with D) per application, against (2/3)(3N)³ for an LU.
+//! B U = D_s⁴ U, T σ = D_s [t_x σ, t_y σ] and Div U = t_x D_s U_x + t_y D_s U_y, five products
+//! of the N × N matrix D_s with N × 2 blocks, and one product with the layer matrices [S | D]
+//! that the step assembles anyway: 14 N² multiply-adds (+8 N² with D) per application, against
+//! (2/3)(3N)³ for an LU.
+//!
+//! **The preconditioner.** The anchor's LU, rounded to single precision (it only has to be
+//! near the inverse; the residual is computed in double), and turned to the shape's current
+//! orientation: the system is equivariant under rotation (see `rotation` below), so a vesicle that has
+//! turned by a radian since its anchor is preconditioned as well as one that has not. What
+//! the turn does not capture (deformation, nodes sliding along the membrane) makes the anchor
+//! stale within tens of steps: a solve that needs more than [`REFRESH_ITERATIONS`] makes the
+//! next step a direct one, which becomes the new anchor.
 //!
 //! **Determinism.** Which system is the anchor is part of the state ([`Anchor`], saved in a
 //! checkpoint): a resumed run refactorises the same anchor and continues bit for bit.
@@ -37,12 +47,14 @@ use serde::{Deserialize, Serialize};
 
 use super::{KAPPA, StepSolution};
 
-/// GMRES stops at ‖r‖ ≤ 10⁻¹² ‖b‖ of the increment system (see the module docs).
+/// GMRES stops at ‖r‖ ≤ 10⁻¹⁰ ‖b‖ of the increment system (see the module docs). A tighter
+/// tolerance costs about one iteration per two decades and buys nothing the step's own error
+/// does not swamp.
 pub const TOLERANCE: f64 = 1e-10;
 
-/// Arnoldi steps before the anchor is given up: the step is then solved directly and becomes
-/// the new anchor. One LU with its products costs about as much as this many iterations at
-/// N = 48 (`docs/step-cost.md`).
+/// Arnoldi steps before the anchor is given up at once: the step is then solved directly and
+/// becomes the new anchor. Rarely reached, since [`REFRESH_ITERATIONS`] refreshes the anchor
+/// first; a direct solve costs about 18 iterations at N = 48 (`docs/step-cost.md`).
 pub const MAX_ITERATIONS: usize = 8;
 
 /// An iterative solve that needs more iterations than this marks the anchor stale: the next
