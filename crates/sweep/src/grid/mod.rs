@@ -9,6 +9,7 @@
 
 pub mod boundary;
 pub mod claims;
+pub mod cost;
 pub mod escalate;
 pub mod point;
 pub mod refine;
@@ -60,14 +61,6 @@ pub struct SweepReport {
     pub interrupted: bool,
     /// The phase diagram written at the end (not when interrupted).
     pub figure: Option<PathBuf>,
-}
-
-/// Estimated relative cost of a point: steps × N³ (the dense solve), ×1.2 with a double layer.
-fn cost(p: &Point) -> f64 {
-    let s = &p.scene;
-    let steps = s.duration / s.resolution.dt;
-    let n = s.resolution.points as f64;
-    steps * n.powi(3) * if s.viscosity_ratio != 1.0 { 1.2 } else { 1.0 }
 }
 
 /// Reads and checks a sweep file: every error names the file and the field.
@@ -224,20 +217,32 @@ fn run_points(
     ran: &std::sync::atomic::AtomicUsize,
     damaged: &std::sync::atomic::AtomicUsize,
 ) -> Result<(), SweepError> {
-    let mut pending: Vec<&Point> = points
+    let pending: Vec<&Point> = points
         .iter()
         .filter(|p| !is_settled(&standing(root, p, spec)))
         .collect();
     if pending.is_empty() {
         return Ok(());
     }
-    // Longest first, ties by key: the last core is not left alone with the slowest point.
-    pending.sort_by(|a, b| {
-        cost(b)
-            .partial_cmp(&cost(a))
-            .unwrap()
-            .then_with(|| a.key.cmp(&b.key))
-    });
+    // Longest first ([`cost`]: from finished neighbours where there are some), ties by key: the
+    // last core is not left alone with the slowest point.
+    let finished: Vec<cost::Finished<'_>> = points
+        .iter()
+        .filter_map(|p| match standing(root, p, spec).stored {
+            stored::Stored::Finished(s) => Some(cost::Finished {
+                point: p,
+                steps: s.steps,
+            }),
+            _ => None,
+        })
+        .collect();
+    let axis = spec.refine.as_ref().map(|r| r.axis);
+    let mut costed: Vec<(f64, &Point)> = pending
+        .into_iter()
+        .map(|p| (cost::estimate(p, &finished, axis), p))
+        .collect();
+    costed.sort_by(|(ca, a), (cb, b)| cb.total_cmp(ca).then_with(|| a.key.cmp(&b.key)));
+    let pending: Vec<&Point> = costed.into_iter().map(|(_, p)| p).collect();
     let queue = Mutex::new(pending.into_iter().collect::<VecDeque<_>>());
     let elsewhere: Mutex<Vec<&Point>> = Mutex::new(Vec::new());
     let waiting = Mutex::new(claims::Waiting::default());
