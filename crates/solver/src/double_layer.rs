@@ -6,6 +6,7 @@
 //! spectrally accurate. With these signs D\[const\] = −const/2 on the curve.
 
 use crate::geometry::Geometry;
+use crate::single_layer;
 use faer::MatMut;
 use faer::prelude::ReborrowMut;
 use std::f64::consts::PI;
@@ -34,23 +35,7 @@ pub fn assemble(geom: &Geometry, mut out: MatMut<'_, f64>) {
         kxx[j] = c * geom.tx[j] * geom.tx[j];
         kxy[j] = c * geom.tx[j] * geom.ty[j];
         kyy[j] = c * geom.ty[j] * geom.ty[j];
-        let (mut left, mut right) = out.rb_mut().split_at_col_mut(n);
-        let col = left
-            .rb_mut()
-            .col_mut(j)
-            .try_as_col_major_mut()
-            .unwrap()
-            .as_slice_mut();
-        col[..n].copy_from_slice(&kxx);
-        col[n..].copy_from_slice(&kxy);
-        let col = right
-            .rb_mut()
-            .col_mut(j)
-            .try_as_col_major_mut()
-            .unwrap()
-            .as_slice_mut();
-        col[..n].copy_from_slice(&kxy);
-        col[n..].copy_from_slice(&kyy);
+        single_layer::write_node_columns(out.rb_mut(), j, 1.0, [&kxx, &kxy, &kyy]);
     }
 }
 

@@ -42,6 +42,7 @@ pub struct Outcome {
 
 /// Workspace of GMRES for systems of one size: the Krylov basis, the preconditioned vectors and
 /// the Hessenberg matrix. Memory: (2m + 1) n + O(m²) doubles for n unknowns and m iterations.
+#[derive(Default)]
 pub struct Gmres {
     n: usize,
     max_iterations: usize,

@@ -57,27 +57,36 @@ pub fn assemble(geom: &Geometry, quad: &LogQuadrature, mut out: MatMut<'_, f64>)
         kyy[c + j] = g + h * ty * ty;
         // Column j holds the response to a unit x-force at node j, column N + j to a y-force.
         let w = scale * geom.speed[j];
-        let (kxx, kxy, kyy) = (&kxx[c..c + n], &kxy[c..c + n], &kyy[c..c + n]);
-        let (mut left, mut right) = out.rb_mut().split_at_col_mut(n);
-        let col = left
+        write_node_columns(
+            out.rb_mut(),
+            j,
+            w,
+            [&kxx[c..c + n], &kxy[c..c + n], &kyy[c..c + n]],
+        );
+    }
+}
+
+/// Writes node j's kernel blocks, scaled by `w`, into a layer matrix in the layout above
+/// (both layers share it): column j is [w k_xx; w k_xy], the response to an x-force at node j,
+/// and column N + j is [w k_xy; w k_yy]. Cost O(N).
+pub(crate) fn write_node_columns(
+    mut out: MatMut<'_, f64>,
+    j: usize,
+    w: f64,
+    [kxx, kxy, kyy]: [&[f64]; 3],
+) {
+    let n = kxx.len();
+    let (left, right) = out.rb_mut().split_at_col_mut(n);
+    for (mut block, (top, bottom)) in [(left, (kxx, kxy)), (right, (kxy, kyy))] {
+        let col = block
             .rb_mut()
             .col_mut(j)
             .try_as_col_major_mut()
             .unwrap()
             .as_slice_mut();
         for i in 0..n {
-            col[i] = w * kxx[i];
-            col[n + i] = w * kxy[i];
-        }
-        let col = right
-            .rb_mut()
-            .col_mut(j)
-            .try_as_col_major_mut()
-            .unwrap()
-            .as_slice_mut();
-        for i in 0..n {
-            col[i] = w * kxy[i];
-            col[n + i] = w * kyy[i];
+            col[i] = w * top[i];
+            col[n + i] = w * bottom[i];
         }
     }
 }

@@ -77,15 +77,25 @@ pub struct Anchor {
     pub stale: bool,
 }
 
-/// The iterative solve's workspace: GMRES, the explicit inverse of the anchor's system (its
-/// application is one dense product, cheaper than two triangular solves at these sizes), and
-/// scratch vectors.
+/// The iterative solve's workspace: GMRES, the anchor's factors, and the vectors of one solve.
+/// Taken out of the stepper for a solve (its `Default` allocates nothing), so the closures GMRES
+/// calls can borrow its fields apart.
+#[derive(Default)]
 pub(super) struct Krylov {
     gmres: Gmres,
     /// The anchor system's LU factors, rounded to single precision (column-major, 3N × 3N):
     /// valid when `ready`.
     lu32: Vec<f32>,
     ready: bool,
+    /// The triangular solves' single-precision work vector (3N).
+    work32: Vec<f32>,
+    rhs: Vec<f64>,
+    z: Vec<f64>,
+    scratch: Scratch,
+}
+
+/// What one application of the operator writes.
+struct Scratch {
     /// D_s applied to both coordinates at once (N × 2), twice, and [t_x σ, t_y σ].
     a: Mat<f64>,
     b: Mat<f64>,
@@ -95,10 +105,20 @@ pub(super) struct Krylov {
     ty: Vec<f64>,
     /// [f/β; −(1 − λ) U] (4N, or 2N for λ = 1): the argument of [S | D].
     layer_arg: Vec<f64>,
-    rhs: Vec<f64>,
-    z: Vec<f64>,
-    /// The preconditioner's input, turned.
-    turned: Vec<f64>,
+}
+
+impl Default for Scratch {
+    /// Empty (`Mat::new` and `Vec::new` allocate nothing).
+    fn default() -> Self {
+        Self {
+            a: Mat::new(),
+            b: Mat::new(),
+            c: Mat::new(),
+            tx: Vec::new(),
+            ty: Vec::new(),
+            layer_arg: Vec::new(),
+        }
+    }
 }
 
 impl Krylov {
@@ -107,15 +127,17 @@ impl Krylov {
             gmres: Gmres::new(3 * n, MAX_ITERATIONS),
             lu32: vec![0.0; 9 * n * n],
             ready: false,
-            a: Mat::zeros(n, 2),
-            b: Mat::zeros(n, 2),
-            c: Mat::zeros(n, 2),
-            tx: vec![0.0; n],
-            ty: vec![0.0; n],
-            layer_arg: vec![0.0; layer_cols],
+            work32: vec![0.0; 3 * n],
             rhs: vec![0.0; 3 * n],
             z: vec![0.0; 3 * n],
-            turned: vec![0.0; 3 * n],
+            scratch: Scratch {
+                a: Mat::zeros(n, 2),
+                b: Mat::zeros(n, 2),
+                c: Mat::zeros(n, 2),
+                tx: vec![0.0; n],
+                ty: vec![0.0; n],
+                layer_arg: vec![0.0; layer_cols],
+            },
         }
     }
 }
@@ -159,8 +181,8 @@ impl Stepper {
     /// (the last step's). `None` if no preconditioner is held or GMRES does not reach
     /// [`TOLERANCE`] within [`MAX_ITERATIONS`]: the caller then solves directly. Returns the
     /// solution and the iterations. Cost: the layer kernels (O(N²) evaluations), the N × N
-    /// geometry operators, and per iteration 16 N² (+4 N² for λ ≠ 1) multiply-adds for the
-    /// operator and 9 N² for the preconditioner.
+    /// operator D_s, and per iteration 14 N² (+8 N² for λ ≠ 1) multiply-adds for the operator
+    /// and 9 N² single-precision ones for the preconditioner.
     pub fn solve_preconditioned(
         &mut self,
         star: &Geometry,
@@ -183,16 +205,24 @@ impl Stepper {
         } else {
             membrane::arclength_derivative(star, &self.d_alpha, &mut self.ds);
         }
-        let mut k = std::mem::replace(&mut self.krylov, Krylov::new(0, 0));
-        k.tx.copy_from_slice(&star.tx);
-        k.ty.copy_from_slice(&star.ty);
+        let mut k = std::mem::take(&mut self.krylov);
+        let Krylov {
+            gmres,
+            lu32,
+            work32,
+            rhs,
+            z,
+            scratch,
+            ..
+        } = &mut k;
+        scratch.tx.copy_from_slice(&star.tx);
+        scratch.ty.copy_from_slice(&star.ty);
         // b = [(v∞ − κ S B X_h)/β; 0].
-        let (mut rhs, mut z) = (std::mem::take(&mut k.rhs), std::mem::take(&mut k.z));
-        self.bending_apply(hist, &mut k, None);
+        self.bending_apply(hist, scratch, None);
         let s = self.layers.as_ref().submatrix(0, 0, 2 * n, 2 * n);
         gemv(
             s,
-            &k.layer_arg[..2 * n],
+            &scratch.layer_arg[..2 * n],
             &mut rhs[..2 * n],
             -1.0 / beta,
             false,
@@ -210,30 +240,24 @@ impl Stepper {
         } else {
             z[2 * n..].fill(0.0);
         }
-        let mut gmres = std::mem::replace(&mut k.gmres, Gmres::new(0, 1));
-        let turned = std::mem::take(&mut k.turned);
-        let lu32 = std::mem::take(&mut k.lu32);
-        let mut work32 = vec![0f32; 3 * n];
-        let (lu, perm) = (&lu32[..], &self.perm);
+        let perm = &self.perm;
         let out = gmres.solve(
-            &rhs,
-            &mut z,
+            rhs,
+            z,
             TOLERANCE,
-            |v, w| self.apply(v, w, beta, &mut k),
+            |v, w| self.apply(v, w, beta, scratch),
             |v| {
                 // Q M⁻¹ Qᵀ v: the anchor's system turned by the angle the shape turned.
                 rotate(v, n, cos, -sin);
-                lu_solve(lu, perm, v, &mut work32);
+                lu_solve(lu32, perm, v, work32);
                 rotate(v, n, cos, sin);
             },
         );
-        (k.gmres, k.turned, k.lu32) = (gmres, turned, lu32);
         let solution = out.converged.then(|| {
             let position = (0..2 * n).map(|i| hist[i] + z[i]).collect();
             let tension = z[2 * n..].to_vec();
             (StepSolution { position, tension }, out.iterations)
         });
-        (k.rhs, k.z) = (rhs, z);
         self.krylov = k;
         solution
     }
@@ -242,7 +266,7 @@ impl Stepper {
     /// [S | D] and five of D_s with N × 2 blocks. At the nodes Div U = t_x D_s U_x + t_y D_s U_y
     /// reuses the bending's first product D_s U, and T σ = D_s [t_x σ, t_y σ]; anti-aliased,
     /// the matrices T and Div are applied.
-    fn apply(&self, v: &[f64], w: &mut [f64], beta: f64, k: &mut Krylov) {
+    fn apply(&self, v: &[f64], w: &mut [f64], beta: f64, k: &mut Scratch) {
         let n = self.n;
         let (u, sigma) = v.split_at(2 * n);
         let (top, bottom) = w.split_at_mut(2 * n);
@@ -302,7 +326,7 @@ impl Stepper {
 
     /// layer_arg[..2N] = κ D_s⁴ [x; y] for a 2N vector, both coordinates at once; with
     /// `divergence` (at the nodes), also t_x D_s x + t_y D_s y into it.
-    fn bending_apply(&self, xy: &[f64], k: &mut Krylov, divergence: Option<&mut [f64]>) {
+    fn bending_apply(&self, xy: &[f64], k: &mut Scratch, divergence: Option<&mut [f64]>) {
         let n = self.n;
         let ds = self.ds.as_ref();
         let src = MatRef::from_column_major_slice(xy, n, 2);
@@ -429,13 +453,21 @@ mod tests {
         (hist, vinf)
     }
 
-    fn anchor_of(g: &Geometry, beta: f64) -> Anchor {
-        Anchor {
-            x: g.x.clone(),
-            y: g.y.clone(),
+    /// A stepper that has solved the step at the start ellipse directly and keeps it as the
+    /// preconditioner, with that anchor.
+    fn anchored(n: usize, lambda: f64, beta: f64) -> (Stepper, Anchor) {
+        let g0 = ellipse_geometry(0.6, (4.5, 9.0), 0.3, n);
+        let (h0, v0) = step_inputs(&g0);
+        let mut st = Stepper::new(n, lambda);
+        st.solve(&g0, &h0, &v0, beta);
+        st.keep_as_preconditioner();
+        let anchor = Anchor {
+            x: g0.x,
+            y: g0.y,
             beta,
             stale: false,
-        }
+        };
+        (st, anchor)
     }
 
     fn max_diff(a: &[f64], b: &[f64]) -> f64 {
@@ -468,15 +500,11 @@ mod tests {
         for lambda in [1.0, 7.0] {
             let n = 48;
             let beta = 300.0;
-            let g0 = ellipse_geometry(0.6, (4.5, 9.0), 0.3, n);
-            let (h0, v0) = step_inputs(&g0);
-            let mut st = Stepper::new(n, lambda);
-            st.solve(&g0, &h0, &v0, beta);
-            st.keep_as_preconditioner();
+            let (mut st, anchor) = anchored(n, lambda, beta);
             let g = nearby(n, 1e-3, 0.0);
             let (hist, vinf) = step_inputs(&g);
             let (sol, iterations) = st
-                .solve_preconditioned(&g, &hist, &vinf, beta, &anchor_of(&g0, beta), &[])
+                .solve_preconditioned(&g, &hist, &vinf, beta, &anchor, &[])
                 .expect("converges");
             let direct = Stepper::new(n, lambda).solve(&g, &hist, &vinf, beta);
             let displacement = max_diff(&direct.position, &hist);
@@ -498,12 +526,7 @@ mod tests {
         // a radian as well as unturned (one or two iterations from the guess).
         let n = 48;
         let beta = 300.0;
-        let g0 = ellipse_geometry(0.6, (4.5, 9.0), 0.3, n);
-        let (h0, v0) = step_inputs(&g0);
-        let mut st = Stepper::new(n, 1.0);
-        st.solve(&g0, &h0, &v0, beta);
-        st.keep_as_preconditioner();
-        let anchor = anchor_of(&g0, beta);
+        let (mut st, anchor) = anchored(n, 1.0, beta);
         for turn in [0.0, 1.0, 2.5] {
             let g = nearby(n, 0.0, turn);
             let (hist, vinf) = step_inputs(&g);
@@ -528,16 +551,11 @@ mod tests {
         // same iterates, as the step that made it.
         let n = 32;
         let beta = 250.0;
-        let g0 = ellipse_geometry(0.6, (4.5, 9.0), 0.3, n);
-        let (h0, v0) = step_inputs(&g0);
-        let mut a = Stepper::new(n, 3.0);
-        a.solve(&g0, &h0, &v0, beta);
-        a.keep_as_preconditioner();
+        let (mut a, anchor) = anchored(n, 3.0, beta);
         let mut b = Stepper::new(n, 3.0);
-        b.factor_anchor(&anchor_of(&g0, beta));
+        b.factor_anchor(&anchor);
         let g = nearby(n, 2e-3, 0.1);
         let (hist, vinf) = step_inputs(&g);
-        let anchor = anchor_of(&g0, beta);
         let sa = a
             .solve_preconditioned(&g, &hist, &vinf, beta, &anchor, &[])
             .unwrap();
