@@ -30,6 +30,10 @@ pub struct Simulation {
     numerics: Numerics,
     stepper: Stepper,
     state: State,
+    /// The time the run ends at: the scene's duration, or later for a continuation
+    /// ([`Simulation::run_until`]).
+    end: f64,
+    /// ⌈end/Δt⌉.
     total_steps: u64,
     /// Geometry of the current nodes, kept from the end of the last step: it is the frozen
     /// geometry X* of the next first-order step. Derived, so not part of [`State`].
@@ -106,13 +110,14 @@ impl Simulation {
                 direct_solves: 0,
             }
         });
-        let total_steps = ((scene.duration / numerics.dt) - 1e-9).ceil().max(1.0) as u64;
+        let total_steps = steps_to(scene.duration, numerics.dt);
         Self {
             scene: scene.clone(),
             flow,
             numerics,
             stepper,
             state,
+            end: scene.duration,
             total_steps,
             geometry: None,
         }
@@ -138,18 +143,35 @@ impl Simulation {
         &self.state
     }
 
-    /// Steps the scene's duration takes at the fixed step: ⌈duration/Δt⌉ (with adaptive
-    /// stepping, the count at the largest step: a lower bound).
+    /// Steps the run's end takes at the fixed step: ⌈end/Δt⌉ (with adaptive stepping, the
+    /// count at the largest step: a lower bound).
     pub fn total_steps(&self) -> u64 {
         self.total_steps
     }
 
-    /// Whether the run has reached the scene's duration.
+    /// The time the run ends at (the scene's duration unless [`Simulation::run_until`] moved it).
+    pub fn end(&self) -> f64 {
+        self.end
+    }
+
+    /// Moves the run's end to `end` ≥ the scene's duration: the continuation of a run that
+    /// reached its duration undecided (a sweep's extension). Everything else stays as the
+    /// scene says, the adaptive controller's error budget included: ε per scene duration, so
+    /// the continuation steps at the rate the run did (a budget spread over `end` would step
+    /// it more finely than its own first part). A run continued from its duration's state is
+    /// therefore the run that would have gone on, except that its step at the duration was cut
+    /// to land there. Cost O(1).
+    pub fn run_until(&mut self, end: f64) {
+        self.end = end.max(self.scene.duration);
+        self.total_steps = steps_to(self.end, self.numerics.dt);
+    }
+
+    /// Whether the run has reached its end.
     pub fn finished(&self) -> bool {
         match self.numerics.adaptive {
             None => self.state.step >= self.total_steps,
-            // The last adaptive step is cut to end exactly at the duration.
-            Some(_) => self.state.t >= self.scene.duration,
+            // The last adaptive step is cut to end exactly at the end.
+            Some(_) => self.state.t >= self.end,
         }
     }
 
@@ -164,7 +186,7 @@ impl Simulation {
                 } else {
                     c.initial_dt()
                 };
-                let dt = dt.min(self.scene.duration - self.state.t);
+                let dt = dt.min(self.end - self.state.t);
                 match self.next_output_time() {
                     // Land on the next output time; two equal steps where one would leave a
                     // sliver, so that the step ratio of variable-step SBDF2 stays within
@@ -485,7 +507,7 @@ impl Simulation {
             // t = step·Δt, not a running sum, so a fixed-step run's clock does not drift.
             None => self.state.step as f64 * self.numerics.dt,
             // The last step was cut to land on the duration: land there exactly.
-            Some(_) if dt == self.scene.duration - (self.state.t) => self.scene.duration,
+            Some(_) if dt == self.end - (self.state.t) => self.end,
             // Likewise on an output time, so its row sits at an exact multiple.
             Some(_) if next_output.is_some_and(|o| dt == o - self.state.t) => {
                 next_output.unwrap_or_default()
@@ -555,6 +577,11 @@ fn solve_linear(
 /// Consecutive steps at the controller's smallest step after which an adaptive run fails as
 /// stalled: 1000 steps of 10⁻⁴ of the largest are a tenth of one largest step.
 const MAX_STEPS_AT_MIN_DT: u64 = 1000;
+
+/// ⌈t/Δt⌉ steps, at least 1 (a sliver of 10⁻⁹ steps is round-off, not a step).
+fn steps_to(t: f64, dt: f64) -> u64 {
+    ((t / dt) - 1e-9).ceil().max(1.0) as u64
+}
 
 /// An adaptive run that has taken this many times the steps its largest step needs for the
 /// whole duration fails as stalled (the tolerance is out of reach at its N).
