@@ -251,6 +251,15 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     }
     let (mean, std) = whole_cycle_mean_std(tl, thl);
     let amplitude = (2.0f64.sqrt() * std).to_degrees();
+    if matches!(ctx.flow, FlowKind::Shear) && amplitude <= th.swing_amplitude_deg {
+        if let Some(why) = flip_ahead(tl, thl) {
+            report.reason = format!(
+                "θ bounded ({half_turns:.2} half-turns) so far, but {why}: a tumbler slowing \
+                 by its flip near the transition looks bounded for a long time"
+            );
+            return undetermined(report);
+        }
+    }
     report.inclination_deg = Some(wrap_half_turn(mean).to_degrees());
     report.swing_amplitude_deg = Some(amplitude);
     report.swinging = amplitude > th.swing_amplitude_deg;
@@ -270,6 +279,64 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
         label: Dynamics::TankTreading,
         report,
         is_final: settled,
+    }
+}
+
+/// Shear: whether a steady-looking θ is still on its way to a flip. Below the critical λ the
+/// inclination relaxes to its fixed point θ* > 0, geometrically; just above it θ creeps
+/// towards the flow direction past where θ* was (the ghost of the fixed point) and then turns
+/// over, after a time that grows without bound at the transition. The window (the last half)
+/// is cut into thirds with mean inclinations m₁, m₂, m₃; a geometric approach with ratio
+/// r = (m₃ − m₂)/(m₂ − m₁) ∈ [0, 0.9) has the limit θ∞ = m₃ + (m₃ − m₂) r/(1 − r). θ counts as
+/// settled when it hardly moves any more (|m₃ − m₂| within 1 % of |m₃|, 10⁻⁴ rad, or three
+/// standard errors of the difference of two means, from θ's scatter about them), or when
+/// m₁, m₃ and θ∞ have one sign and |θ∞| ≥ |m₃|/2 (a θ that crossed the flow direction within
+/// the window is on its way over). Otherwise returns why not. Cost O(n).
+fn flip_ahead(t: &[f64], theta: &[f64]) -> Option<String> {
+    let n = t.len();
+    let (a, z) = (t[0], t[n - 1]);
+    let cut = |k: f64| t.partition_point(|&x| x < a + k * (z - a) / 3.0);
+    let (c1, c2) = (cut(1.0), cut(2.0));
+    if c1 < 2 || c2 - c1 < 2 || n - c2 < 2 {
+        return None;
+    }
+    // About the inclination's own branch: θ near 0 mod π, wrapped once for the whole window.
+    let shift = theta[n - 1] - wrap_half_turn(theta[n - 1]);
+    let theta: Vec<f64> = theta.iter().map(|x| x - shift).collect();
+    let thirds = [&theta[..c1], &theta[c1..c2], &theta[c2..]];
+    let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+    let m: Vec<f64> = thirds.iter().map(|x| mean(x)).collect();
+    // Scatter about each third's own line would hide a drift; about its mean it is an upper
+    // bound on the noise, which errs towards "settled" only for a noisy series.
+    let var = thirds
+        .iter()
+        .zip(&m)
+        .map(|(x, mu)| x.iter().map(|v| (v - mu).powi(2)).sum::<f64>() / (x.len() - 1) as f64)
+        .fold(0.0, f64::max);
+    let shortest = thirds.iter().map(|x| x.len()).min().unwrap_or(1) as f64;
+    let noise = 3.0 * (2.0 * var / shortest).sqrt();
+    let level = m[2];
+    let (d1, d2) = (m[1] - m[0], m[2] - m[1]);
+    if d2.abs() <= (0.01 * level.abs()).max(1e-4).max(noise) {
+        return None;
+    }
+    let r = if d1 != 0.0 { d2 / d1 } else { f64::INFINITY };
+    let limit = (0.0..0.9).contains(&r).then(|| level + d2 * r / (1.0 - r));
+    match limit {
+        Some(l) if l * level > 0.0 && m[0] * level > 0.0 && l.abs() >= 0.5 * level.abs() => None,
+        Some(l) => Some(format!(
+            "its mean over the last third, {:.4}°, is still moving ({:+.2e} rad from the third \
+             before, {r:.2} times the change before that) towards a limit of {:.4}°",
+            level.to_degrees(),
+            d2,
+            l.to_degrees()
+        )),
+        None => Some(format!(
+            "its mean over the last third, {:.4}°, is still moving ({:+.2e} rad from the third \
+             before, {r:.2} times the change before that: not settling)",
+            level.to_degrees(),
+            d2
+        )),
     }
 }
 

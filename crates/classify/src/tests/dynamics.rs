@@ -158,3 +158,43 @@ fn half_a_membrane_turn_with_theta_bounded_is_tank_treading() {
         v.dynamics_report.reason
     );
 }
+
+#[test]
+fn a_tumbler_creeping_towards_its_flip_is_not_tank_treading_in_shear() {
+    // Near the transition θ relaxes to a fixed point θ* = 0.03 (tank-treading) or creeps past
+    // where it was towards the flow direction before turning over (tumbling, much later): the
+    // creep is θ = 0.047 − 0.00006 t here, seen from t = 50 to 100 as in a run at λ = 3.19.
+    let ctx = shear();
+    let relaxing = shear_series(100.0, 0.1, |t| 0.03 + 0.2 * (-t / 8.0).exp(), |t| -0.5 * t);
+    let v = classify(&ctx, &relaxing);
+    assert_eq!(
+        v.dynamics,
+        Dynamics::TankTreading,
+        "{}",
+        v.dynamics_report.reason
+    );
+    let creeping = shear_series(
+        100.0,
+        0.1,
+        |t| 0.2 * (-t / 8.0).exp() + 0.047 * (1.0 - t / 110.0),
+        |t| -0.5 * t,
+    );
+    let v = classify(&ctx, &creeping);
+    let reason = &v.dynamics_report.reason;
+    assert_eq!(v.dynamics, Dynamics::Undetermined, "{reason}");
+    assert!(reason.contains("still moving"), "{reason}");
+    // A slow but geometric approach (time constant 20) is settled: its limit keeps its sign.
+    let slow = shear_series(
+        100.0,
+        0.1,
+        |t| 0.03 + 0.05 * (-t / 20.0).exp(),
+        |t| -0.5 * t,
+    );
+    let v = classify(&ctx, &slow);
+    assert_eq!(
+        v.dynamics,
+        Dynamics::TankTreading,
+        "{}",
+        v.dynamics_report.reason
+    );
+}
