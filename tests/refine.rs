@@ -7,10 +7,10 @@
 use std::path::{Path, PathBuf};
 
 use std::sync::OnceLock;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 mod common;
-use common::{assert_same_results, read, scratch, spawn_sweep, sweep};
+use common::{kill_when, read, resume_to_the_same_results, scratch, spawn_sweep, sweep};
 
 fn spec() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -106,36 +106,11 @@ fn a_refining_sweep_killed_mid_refinement_resumes_to_the_same_points() {
     let root = dir.join("shear-refine");
     let mut child = spawn_sweep(&spec(), &dir, 2, None);
     // Kill once the first refinement rounds have run (6 of the 8 points in the table).
-    let start = Instant::now();
-    loop {
-        let rows = std::fs::read_to_string(root.join("summary.csv"))
+    kill_when(&mut child, "six finished points", || {
+        std::fs::read_to_string(root.join("summary.csv"))
             .map(|t| t.lines().count().saturating_sub(1))
-            .unwrap_or(0);
-        if rows >= 6 {
-            break;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(300),
-            "refinement never got going"
-        );
-        assert!(
-            child.try_wait().unwrap().is_none(),
-            "the sweep ended before it was killed"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    child.kill().unwrap();
-    child.wait().unwrap();
-    let o = sweep(&spec(), &dir, 1);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert_same_results(&root, reference);
-    assert_eq!(
-        read(&root.join("boundary.csv")),
-        read(&reference.join("boundary.csv"))
-    );
+            .unwrap_or(0)
+            >= 6
+    });
+    resume_to_the_same_results(&spec(), &dir, &root, reference);
 }

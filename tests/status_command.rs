@@ -15,7 +15,7 @@ use common::{scratch, vesphase};
 const SPEC: &str = r#"{ "name": "tiny-status",
   "base": { "flow": {"kind": "shear"}, "vesicle": {"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45},
     "duration": 5, "resolution": {"points": 16, "dt": 0.002, "order": 2}, "output": {"every": 20} },
-  "capillary": [1, 2], "viscosity_ratio": [1, 2, 3, 5], "checkpoint_every": 500, "early_stop": false,
+  "capillary": [1, 2], "viscosity_ratio": [1, 2, 3, 5], "checkpoint_every": 500, "early_stop": false, "extend_up_to": 1,
   "escalation": [] }"#;
 const NAME: &str = "tiny-status";
 const POINTS: usize = 8;

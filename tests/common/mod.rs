@@ -130,3 +130,39 @@ pub fn assert_same_results(root: &Path, reference: &Path) {
         "summary.csv differs from the reference"
     );
 }
+
+/// Waits while `child` runs until `ready()` holds (checked every 10 ms, for at most 300 s),
+/// then kills it (SIGKILL) and reaps it. `what` names what is waited for, in the failure.
+pub fn kill_when(child: &mut Child, what: &str, ready: impl Fn() -> bool) {
+    let start = std::time::Instant::now();
+    while !ready() {
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(300),
+            "{what} never happened"
+        );
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the sweep ended before {what}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+}
+
+/// Resumes the sweep `spec` into `dir` (one job) and asserts that it ends well with the results
+/// of `reference`: every point's outputs, `summary.csv` and `boundary.csv` byte-identical.
+pub fn resume_to_the_same_results(spec: &str, dir: &Path, root: &Path, reference: &Path) {
+    let o = sweep(spec, dir, 1);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert_same_results(root, reference);
+    assert_eq!(
+        read(&root.join("boundary.csv")),
+        read(&reference.join("boundary.csv"))
+    );
+}

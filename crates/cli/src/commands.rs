@@ -57,6 +57,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
                     checkpoint_every: None,
                     early_stop: !no_early_stop,
                     extra: vec![&mut progress],
+                    keep_final_state: None,
                 },
             );
             progress.finish();

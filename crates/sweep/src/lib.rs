@@ -72,6 +72,7 @@
 //!     checkpoint_every: None,
 //!     early_stop: true,
 //!     extra: vec![],
+//!     keep_final_state: None,
 //! };
 //! let summary = execute(&scene, &dir, options)?;
 //! assert_eq!(summary.status, "completed");

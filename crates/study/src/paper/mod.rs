@@ -108,6 +108,7 @@ fn simulate(
             checkpoint_every: Some(20_000),
             early_stop: def.early_stop,
             extra,
+            keep_final_state: None,
         },
     );
     if let Some(b) = &bar {

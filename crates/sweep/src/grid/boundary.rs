@@ -1,5 +1,5 @@
-//! `boundary.csv`: where a label changes along the refined axis. For each line of neighbours
-//! (fixed value of the other axis, one start) and each named label, every pair of consecutive
+//! `boundary.csv`: where a label changes, along either axis. For each axis, each line of
+//! neighbours along it (fixed value of the other axis, one start) and each named label, every pair of consecutive
 //! decided points whose values differ is one bracket `[low, high]` with the labels on its two
 //! sides and the count of undecided points stepped over between them (see [`super::refine`]
 //! for "decided"). After refinement these are the narrowest brackets.

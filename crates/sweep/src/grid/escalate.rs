@@ -55,6 +55,8 @@ pub struct Current {
     pub stored: Stored,
     /// Whether a larger N remains on the ladder after this one.
     pub can_escalate: bool,
+    /// The extension a finished, undecided attempt is due (set by `grid::standing`).
+    pub extend: Option<crate::run::Extension>,
 }
 
 /// The attempt that stands for the point: the first N of [`attempts`] without a failed run
@@ -72,6 +74,7 @@ pub fn current(dir: &Path, scene: &Scene, ladder: &[usize]) -> Current {
         stored: stored::inspect(dir, &s),
         scene: s,
         can_escalate: k + 1 < ns.len(),
+        extend: None,
     }
 }
 

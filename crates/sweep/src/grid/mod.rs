@@ -11,6 +11,8 @@ pub mod boundary;
 pub mod claims;
 pub mod cost;
 pub mod escalate;
+pub mod extend;
+pub mod figure;
 pub mod point;
 pub mod refine;
 pub mod report;
@@ -18,12 +20,12 @@ pub mod spec;
 pub mod status;
 pub mod table;
 
+pub use figure::{render_figure, render_side_by_side};
 pub use report::{Reporter, Silent};
 pub use spec::{Point, SweepSpec};
 
 use crate::atomic::{write_bytes_atomic, write_json_atomic};
 use crate::error::SweepError;
-use crate::plot::{self, points_from_summary};
 use crate::run::{PointSummary, RunOptions, execute, interrupted, stored};
 use claims::Attempt;
 use std::collections::VecDeque;
@@ -148,7 +150,9 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         progress.log(&format!(
             "refinement: {} points added along {} (round {})",
             next.len() - points.len(),
-            spec.refine.as_ref().map_or("", |r| r.axis.name()),
+            spec.refine
+                .as_ref()
+                .map_or(String::new(), |r| r.axis.names()),
             next.last().map_or(0, |p| p.round)
         ));
         points = next;
@@ -168,15 +172,23 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
 }
 
 /// Where a point stands: its current attempt on the escalation ladder and what is stored.
+/// A finished, undecided point is due its extension ([`extend::due`]).
 pub fn standing(root: &Path, p: &Point, spec: &SweepSpec) -> escalate::Current {
-    escalate::current(&point_dir(root, p), &p.scene, &spec.escalation)
+    let dir = point_dir(root, p);
+    let mut c = escalate::current(&dir, &p.scene, &spec.escalation);
+    if let stored::Stored::Finished(s) = &c.stored {
+        c.extend = extend::due(spec, &dir, s);
+    }
+    c
 }
 
-/// Whether nothing is left to run for a point: finished, and not a failure with a larger N
-/// left on the ladder.
+/// Whether nothing is left to run for a point: finished, not a failure with a larger N left
+/// on the ladder, and not an undecided run due its extension.
 pub fn is_settled(c: &escalate::Current) -> bool {
     match &c.stored {
-        stored::Stored::Finished(s) => !(s.status == "failed" && c.can_escalate),
+        stored::Stored::Finished(s) => {
+            !(s.status == "failed" && c.can_escalate) && c.extend.is_none()
+        }
         _ => false,
     }
 }
@@ -236,7 +248,7 @@ fn run_points(
             _ => None,
         })
         .collect();
-    let axis = spec.refine.as_ref().map(|r| r.axis);
+    let axis = spec.refine.as_ref().map(|r| r.axis.0[0]);
     let mut costed: Vec<(f64, &Point)> = pending
         .into_iter()
         .map(|p| (cost::estimate(p, &finished, axis), p))
@@ -372,6 +384,24 @@ fn run_point(
                 }
                 continue;
             }
+            stored::Stored::Finished(_) if current.extend.is_some() => {
+                let e = current.extend.as_ref().unwrap();
+                if let Err(err) = extend::begin(dir, e) {
+                    progress.log(&format!(
+                        "{}: cannot start its extension: {err}",
+                        label(current.points)
+                    ));
+                    return PointRun::Stopped;
+                }
+                progress.log(&format!(
+                    "{}: {} at t = {}; continued from its last state up to t = {}",
+                    label(current.points),
+                    e.reason,
+                    e.from,
+                    e.until
+                ));
+                continue;
+            }
             stored::Stored::Finished(s) => {
                 return match (ran, s.status == "failed") {
                     (false, _) => PointRun::AlreadySettled,
@@ -412,6 +442,7 @@ fn run_point(
                 checkpoint_every: Some(spec.checkpoint_every),
                 early_stop: spec.early_stop,
                 extra: vec![&mut beat],
+                keep_final_state: Some(&|s| extend::wants_final_state(spec, s)),
             },
         );
         ran = true;
@@ -499,80 +530,29 @@ pub fn write_table(
         &root.join("timing.csv"),
         table::timing_csv(&rows)?.as_bytes(),
     )?;
-    let (axis, labels) = match &spec.refine {
-        Some(r) => (r.axis, r.labels.clone()),
-        None => (
-            refine::RefineAxis::ViscosityRatio,
-            vec![refine::Label::Migration, refine::Label::Dynamics],
-        ),
+    // Brackets along both axes (a refined one's narrowed, the other's at the grid's spacing),
+    // for the refined labels, or both without refinement.
+    let labels = match &spec.refine {
+        Some(r) => r.labels.clone(),
+        None => vec![refine::Label::Migration, refine::Label::Dynamics],
     };
     let outcome = |p: &Point| {
         rows.iter()
             .find(|r| r.key == p.key)
             .map(|r| refine::Outcome::of(&r.summary))
     };
+    let brackets: Vec<boundary::Bracket> = [
+        refine::RefineAxis::ViscosityRatio,
+        refine::RefineAxis::Capillary,
+    ]
+    .into_iter()
+    .flat_map(|axis| boundary::brackets(points, axis, &labels, &outcome))
+    .collect();
     write_bytes_atomic(
         &root.join("boundary.csv"),
-        boundary::boundary_csv(&boundary::brackets(points, axis, &labels, &outcome))?.as_bytes(),
+        boundary::boundary_csv(&brackets)?.as_bytes(),
     )?;
     Ok(rows.into_iter().map(|r| r.summary).collect())
-}
-
-/// `vesphase plot results/<name>`: writes `<root>/phase-diagram.svg` from the stored results
-/// alone (`spec.json` for the name and reduced area, `summary.csv` for the labels); returns
-/// its path.
-pub fn render_figure(root: &Path) -> std::io::Result<PathBuf> {
-    let (spec, points, boundary) = read_figure_data(root)?;
-    let out = root.join("phase-diagram.svg");
-    let title = Some(figure_title(&spec, &points));
-    plot::html::write_page(root, spec.base.vesicle.reduced_area, title.clone())?;
-    plot::render_svg(
-        &plot::PhaseDiagram {
-            points: &points,
-            reduced_area: spec.base.vesicle.reduced_area,
-            title,
-            boundary: &boundary,
-        },
-        &out,
-    )?;
-    Ok(out)
-}
-
-/// The phase diagrams of two sweeps side by side in one SVG at `out` (e.g. a converged map and
-/// the same grid at the paper's numerics), each panel as [`render_figure`] draws it.
-pub fn render_side_by_side(left: &Path, right: &Path, out: &Path) -> std::io::Result<()> {
-    let panel = |root: &Path| -> std::io::Result<String> {
-        let (spec, points, boundary) = read_figure_data(root)?;
-        Ok(plot::phase_diagram::render_svg_string(
-            &plot::PhaseDiagram {
-                points: &points,
-                reduced_area: spec.base.vesicle.reduced_area,
-                title: Some(figure_title(&spec, &points)),
-                boundary: &boundary,
-            },
-        ))
-    };
-    let svg = plot::side_by_side(&[panel(left)?, panel(right)?]);
-    crate::atomic::write_bytes_atomic(out, svg.as_bytes())
-}
-
-fn figure_title(spec: &SweepSpec, points: &[plot::PhasePoint]) -> String {
-    format!("{} ({} points)", spec.name, points.len())
-}
-
-/// A sweep folder's spec, points (from `summary.csv`) and boundary (`boundary.csv`, if any).
-fn read_figure_data(
-    root: &Path,
-) -> std::io::Result<(
-    SweepSpec,
-    Vec<plot::PhasePoint>,
-    Vec<plot::boundary::Bracket>,
-)> {
-    let spec_text = std::fs::read_to_string(root.join("spec.json"))?;
-    let spec: SweepSpec = serde_json::from_str(&spec_text).map_err(std::io::Error::other)?;
-    let points = points_from_summary(root)?;
-    let boundary = plot::boundary::read_boundary(&root.join("boundary.csv"))?;
-    Ok((spec, points, boundary))
 }
 
 /// Heartbeat of the claim and the point's progress, as an observer of the run.

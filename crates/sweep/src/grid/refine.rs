@@ -1,8 +1,13 @@
 //! Refinement of a regime boundary (part of the sweep spec, `"refine"`): after the grid,
-//! wherever two neighbours along `axis` (same value of the other axis, same start) carry
-//! different decided values of a named label, the point halfway between them is added — the
-//! geometric mean, both axes being logarithmic — and this repeats for `levels` rounds. Each
+//! wherever two neighbours along a refined axis (same value of the other axis, same start)
+//! carry different decided values of a named label, the point halfway between them is added —
+//! the geometric mean, both axes being logarithmic — and this repeats for `levels` rounds. Each
 //! round halves the bracket in log: a factor r between neighbours becomes r^(1/2^levels).
+//! `"axis"` names one axis or both (`["capillary", "viscosity_ratio"]`): a boundary that runs
+//! along λ is located by brackets along Ca, one that runs along Ca by brackets along λ, and a
+//! map refined both ways locates both. Points added along one axis on two neighbouring lines
+//! can share their new value (the same grid bracket halved on both), and then make a line of
+//! the other axis of their own, refined like any other.
 //!
 //! Added points are ordinary points (keyed by their scene, claimed, checkpointed, resumed).
 //! A round is computed only from finished points of the rounds before it, and labels are
@@ -75,12 +80,57 @@ impl Label {
     }
 }
 
-/// `"refine": {"axis": "viscosity_ratio", "levels": 3, "labels": ["migration", "dynamics"]}`.
+/// The axes refined along: one (`"viscosity_ratio"`) or a list (`["capillary",
+/// "viscosity_ratio"]`); one axis is written back as a name, so older `spec.json` files read
+/// and write unchanged.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RefineAxes(pub Vec<RefineAxis>);
+
+impl Serialize for RefineAxes {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self.0.as_slice() {
+            [one] => one.serialize(s),
+            many => many.serialize(s),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for RefineAxes {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum OneOrMany {
+            One(RefineAxis),
+            Many(Vec<RefineAxis>),
+        }
+        match OneOrMany::deserialize(d).map_err(|_| {
+            serde::de::Error::custom("must be \"capillary\", \"viscosity_ratio\" or a list of them")
+        })? {
+            OneOrMany::One(a) => Ok(Self(vec![a])),
+            OneOrMany::Many(v) => Ok(Self(v)),
+        }
+    }
+}
+
+impl RefineAxes {
+    /// The axes' names joined by " and ", for messages.
+    pub fn names(&self) -> String {
+        self.0
+            .iter()
+            .map(|a| a.name())
+            .collect::<Vec<_>>()
+            .join(" and ")
+    }
+}
+
+/// `"refine": {"axis": ["capillary", "viscosity_ratio"], "levels": 3, "labels": ["migration",
+/// "dynamics"]}` (`"axes"` is accepted for `"axis"`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Refine {
-    /// The axis refined along.
-    pub axis: RefineAxis,
+    /// The axes refined along.
+    #[serde(alias = "axes")]
+    pub axis: RefineAxes,
     /// Rounds of halving, in [1, 8]: 8 rounds shrink a factor-2 bracket to 0.3 %.
     pub levels: usize,
     /// The labels whose changes are refined.
@@ -112,7 +162,15 @@ impl Refine {
         if self.labels.len() == 2 && self.labels[0] == self.labels[1] {
             return Err(bad("labels", "names one label twice".into()));
         }
-        Ok(())
+        match self.axis.0.as_slice() {
+            [] => Err(bad(
+                "axis",
+                "is empty; name \"capillary\", \"viscosity_ratio\" or both".into(),
+            )),
+            [a, b] if a == b => Err(bad("axis", "names one axis twice".into())),
+            [_] | [_, _] => Ok(()),
+            _ => Err(bad("axis", "names more than the two axes".into())),
+        }
     }
 }
 
@@ -208,7 +266,12 @@ pub fn next_round(
         &outcomes[i]
     };
     let mut new: Vec<Point> = Vec::new();
-    for line in lines(points, refine.axis) {
+    for (axis, line) in refine
+        .axis
+        .0
+        .iter()
+        .flat_map(|&axis| lines(points, axis).into_iter().map(move |l| (axis, l)))
+    {
         // The points this line adds start here in `new`.
         let added = new.len();
         // Every label's brackets, sorted by their ends: where no point is stepped over, the
@@ -225,13 +288,13 @@ pub fn next_round(
         pairs.dedup();
         for (i, j) in pairs {
             let (a, b) = (line[i], line[j]);
-            let mid = (refine.axis.value(a) * refine.axis.value(b)).sqrt();
-            let at_mid = |q: &Point| (refine.axis.value(q) / mid - 1.0).abs() < 1e-9;
+            let mid = (axis.value(a) * axis.value(b)).sqrt();
+            let at_mid = |q: &Point| (axis.value(q) / mid - 1.0).abs() < 1e-9;
             if line.iter().any(|q| at_mid(q)) || new[added..].iter().any(at_mid) {
                 continue;
             }
             let mut scene = a.scene.clone();
-            match refine.axis {
+            match axis {
                 RefineAxis::Capillary => scene.capillary = Some(mid),
                 RefineAxis::ViscosityRatio => scene.viscosity_ratio = mid,
             }
@@ -264,14 +327,18 @@ mod tests {
             .map(|&l| {
                 let mut scene = base.clone();
                 scene.viscosity_ratio = l;
-                Point {
-                    key: scene_key(&scene),
-                    scene,
-                    start_index: 0,
-                    round: 0,
-                }
+                grid_point(scene)
             })
             .collect()
+    }
+
+    fn grid_point(scene: vesphase_solver::Scene) -> Point {
+        Point {
+            key: scene_key(&scene),
+            scene,
+            start_index: 0,
+            round: 0,
+        }
     }
 
     /// Tank-treading below `critical`, tumbling above.
@@ -292,7 +359,7 @@ mod tests {
     #[test]
     fn rounds_halve_the_bracket_in_log_around_the_transition() {
         let refine = Refine {
-            axis: RefineAxis::ViscosityRatio,
+            axis: RefineAxes(vec![RefineAxis::ViscosityRatio]),
             levels: 4,
             labels: vec![Label::Dynamics],
         };
@@ -361,7 +428,7 @@ mod tests {
     #[test]
     fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
         let refine = Refine {
-            axis: RefineAxis::ViscosityRatio,
+            axis: RefineAxes(vec![RefineAxis::ViscosityRatio]),
             levels: 3,
             labels: vec![Label::Dynamics],
         };
@@ -398,5 +465,138 @@ mod tests {
         let new = next_round(&refine, &points, &with_failure(3.0), 1).unwrap();
         assert_eq!(new.len(), 1);
         assert!((new[0].scene.viscosity_ratio - 4.0).abs() < 1e-12);
+    }
+
+    /// A (Ca, λ) grid of shear points.
+    fn plane(cas: &[f64], lambdas: &[f64]) -> Vec<Point> {
+        let line = grid(lambdas);
+        cas.iter()
+            .flat_map(|&ca| {
+                line.iter().map(move |p| {
+                    let mut scene = p.scene.clone();
+                    scene.capillary = Some(ca);
+                    grid_point(scene)
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_axis() {
+        // Tumbling above the line λ = 3 Ca (a boundary crossing both axes).
+        let of = |p: &Point| {
+            Some(Outcome {
+                migration: "undetermined".into(),
+                dynamics: if p.scene.viscosity_ratio > 3.0 * p.scene.capillary_or_zero() {
+                    "tumbling".into()
+                } else {
+                    "tank_treading".into()
+                },
+                failed: false,
+            })
+        };
+        let both = Refine {
+            axis: RefineAxes(vec![RefineAxis::Capillary, RefineAxis::ViscosityRatio]),
+            levels: 3,
+            labels: vec![Label::Dynamics],
+        };
+        let mut points = plane(&[1.0, 4.0], &[1.0, 16.0]);
+        for round in 1..=3 {
+            points.extend(next_round(&both, &points, &of, round).unwrap());
+        }
+        // Every bracket along either axis holds the line λ = 3 Ca; those along λ on the grid's
+        // lines (Ca = 1, critical 3; Ca = 4, critical 12) are 16^(1/8) wide.
+        let along = |axis| super::super::boundary::brackets(&points, axis, &[Label::Dynamics], &of);
+        let by_lambda = along(RefineAxis::ViscosityRatio);
+        for br in &by_lambda {
+            let critical = 3.0 * br.fixed_value;
+            assert!(br.low.0 < critical && critical <= br.high.0, "{br:?}");
+            if br.fixed_value == 1.0 || br.fixed_value == 4.0 {
+                assert!(
+                    (br.high.0 / br.low.0 - 16f64.powf(0.125)).abs() < 1e-12,
+                    "{br:?}"
+                );
+            }
+        }
+        assert_eq!(
+            by_lambda
+                .iter()
+                .filter(|b| b.fixed_value == 1.0 || b.fixed_value == 4.0)
+                .count(),
+            2
+        );
+        // The round-1 points at λ = 4 (midpoint of [1, 16] on both lines) make a line along
+        // Ca whose change (tumbling at Ca = 1, not at 4) is refined towards Ca = 4/3.
+        let by_ca = along(RefineAxis::Capillary);
+        assert!(!by_ca.is_empty());
+        for br in &by_ca {
+            let critical = br.fixed_value / 3.0;
+            assert!(br.low.0 < critical && critical <= br.high.0, "{br:?}");
+            assert_eq!(br.low.1, "tumbling", "{br:?}");
+        }
+        // Along Ca alone: the change at λ = 8 between Ca = 1 (tumbling: 8 > 3) and Ca = 4 (not:
+        // 8 ≤ 12) is halved towards Ca = 8/3; nothing is added along λ.
+        let along_ca = Refine {
+            axis: RefineAxes(vec![RefineAxis::Capillary]),
+            levels: 4,
+            labels: vec![Label::Dynamics],
+        };
+        let mut points = plane(&[1.0, 4.0], &[8.0]);
+        for round in 1..=4 {
+            let new = next_round(&along_ca, &points, &of, round).unwrap();
+            assert_eq!(new.len(), 1, "one bracket along Ca, one point a round");
+            assert_eq!(new[0].scene.viscosity_ratio, 8.0);
+            points.extend(new);
+        }
+        let b = super::super::boundary::brackets(
+            &points,
+            RefineAxis::Capillary,
+            &[Label::Dynamics],
+            &of,
+        );
+        assert_eq!(b.len(), 1, "{b:?}");
+        let (lo, hi) = (b[0].low.0, b[0].high.0);
+        assert!(lo < 8.0 / 3.0 && 8.0 / 3.0 <= hi, "[{lo}, {hi}]");
+        assert!(
+            (hi / lo - 4f64.powf(1.0 / 16.0)).abs() < 1e-12,
+            "[{lo}, {hi}]"
+        );
+        assert_eq!(
+            (b[0].low.1.as_str(), b[0].high.1.as_str()),
+            ("tumbling", "tank_treading")
+        );
+    }
+
+    #[test]
+    fn the_axis_field_reads_a_name_or_a_list_and_writes_one_name_back_as_a_name() {
+        let one: Refine = serde_json::from_str(
+            r#"{"axis": "viscosity_ratio", "levels": 2, "labels": ["dynamics"]}"#,
+        )
+        .unwrap();
+        assert_eq!(one.axis.0, [RefineAxis::ViscosityRatio]);
+        assert!(
+            serde_json::to_string(&one)
+                .unwrap()
+                .contains(r#""axis":"viscosity_ratio""#)
+        );
+        let two: Refine = serde_json::from_str(
+            r#"{"axes": ["capillary", "viscosity_ratio"], "levels": 2, "labels": ["dynamics"]}"#,
+        )
+        .unwrap();
+        assert_eq!(
+            two.axis.0,
+            [RefineAxis::Capillary, RefineAxis::ViscosityRatio]
+        );
+        let twice = Refine {
+            axis: RefineAxes(vec![RefineAxis::Capillary, RefineAxis::Capillary]),
+            ..two.clone()
+        };
+        assert_eq!(twice.validate().unwrap_err().field, "refine.axis");
+        assert!(
+            serde_json::from_str::<Refine>(
+                r#"{"axis": "ca", "levels": 2, "labels": ["dynamics"]}"#
+            )
+            .is_err()
+        );
     }
 }

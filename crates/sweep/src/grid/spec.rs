@@ -40,6 +40,14 @@ pub struct SweepSpec {
     /// ([`super::escalate`]); `[]` turns escalation off.
     #[serde(default = "default_escalation")]
     pub escalation: Vec<usize>,
+    /// A point undetermined at its scene's duration is continued from its last state up to
+    /// this many times the duration ([`super::extend`]); in [1, 64], 1 turns it off.
+    #[serde(default = "default_extend_up_to")]
+    pub extend_up_to: f64,
+}
+
+fn default_extend_up_to() -> f64 {
+    super::extend::DEFAULT_UP_TO
 }
 
 fn default_escalation() -> Vec<usize> {
@@ -226,6 +234,16 @@ impl SweepSpec {
         if let Some(r) = &self.refine {
             r.validate()?;
         }
+        let up_to = super::extend::MAX_UP_TO;
+        if !(1.0..=up_to).contains(&self.extend_up_to) {
+            return Err(SceneError {
+                field: "extend_up_to".into(),
+                message: format!(
+                    "must be in [1, {up_to}] (times the scene's duration; 1 turns extension off), got {}",
+                    self.extend_up_to
+                ),
+            });
+        }
         if let Some(w) = self.escalation.windows(2).find(|w| w[1] <= w[0]) {
             return Err(SceneError {
                 field: "escalation".into(),
@@ -352,6 +370,12 @@ impl SweepSpec {
                 self.escalation, stored.escalation
             ));
         }
+        if self.extend_up_to != stored.extend_up_to {
+            d.push(format!(
+                "extend_up_to: {} here, {} stored",
+                self.extend_up_to, stored.extend_up_to
+            ));
+        }
         if self.early_stop != stored.early_stop {
             d.push(format!(
                 "early_stop: {} here, {} stored",
@@ -442,6 +466,10 @@ mod tests {
                 "base.resolution.points",
             ),
             (SPEC.replace("\"name\": \"t\"", "\"name\": \"a/b\""), "name"),
+            (
+                SPEC.replace("\"name\": \"t\"", "\"name\": \"t\", \"extend_up_to\": 0.5"),
+                "extend_up_to",
+            ),
             (
                 SPEC.replace(
                     "\"name\": \"t\"",

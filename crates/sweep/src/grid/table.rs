@@ -22,7 +22,9 @@ fn opt(v: Option<f64>) -> String {
 }
 
 /// The rows, in order (the grid's, then each refinement round's), as CSV text. `points` is the
-/// N the point finished at (above the scene's after escalation); `round` its refinement round.
+/// N the point finished at (above the scene's after escalation); `round` its refinement round;
+/// `extended_from` the scene's duration where the run was continued past it (`final_time`
+/// is where it ended).
 pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
@@ -49,6 +51,7 @@ pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
         "stopped_early",
         "steps",
         "final_time",
+        "extended_from",
         "max_area_error",
         "max_length_error",
         "points",
@@ -81,6 +84,7 @@ pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
             s.stopped_early.to_string(),
             s.steps.to_string(),
             s.final_time.to_string(),
+            opt(s.extension.as_ref().map(|e| e.from)),
             s.max_area_error.to_string(),
             s.max_length_error.to_string(),
             sc.resolution.points.to_string(),
@@ -90,7 +94,8 @@ pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
     String::from_utf8(w.into_inner().map_err(|e| e.into_error())?).map_err(std::io::Error::other)
 }
 
-/// Wall-clock cost per finished point.
+/// Wall-clock cost per finished point; for an extended point also the part its extension
+/// cost and the time it reached.
 pub fn timing_csv(rows: &[Row]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
@@ -99,6 +104,9 @@ pub fn timing_csv(rows: &[Row]) -> std::io::Result<String> {
         "viscosity_ratio",
         "wall_seconds",
         "steps_per_second",
+        "extended_from",
+        "extended_to",
+        "extension_wall_seconds",
     ])?;
     for row in rows {
         let s = &row.summary;
@@ -108,6 +116,15 @@ pub fn timing_csv(rows: &[Row]) -> std::io::Result<String> {
             s.scene.viscosity_ratio.to_string(),
             format!("{:.3}", s.wall_seconds),
             format!("{:.0}", s.steps_per_second),
+            opt(s.extension.as_ref().map(|e| e.from)),
+            s.extension
+                .as_ref()
+                .map(|_| s.final_time.to_string())
+                .unwrap_or_default(),
+            s.extension
+                .as_ref()
+                .map(|e| format!("{:.3}", s.wall_seconds - e.wall_seconds_before))
+                .unwrap_or_default(),
         ])?;
     }
     String::from_utf8(w.into_inner().map_err(|e| e.into_error())?).map_err(std::io::Error::other)

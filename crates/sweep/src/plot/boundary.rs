@@ -43,6 +43,8 @@ pub struct Bracket {
     pub label_low: String,
     /// The label at `high`.
     pub label_high: String,
+    /// The start the line belongs to (0 where the file has no `start` column).
+    pub start: usize,
 }
 
 impl Bracket {
@@ -76,6 +78,7 @@ pub fn read_boundary(path: &Path) -> io::Result<Vec<Bracket>> {
         .iter()
         .map(|n| col(n))
         .collect::<io::Result<_>>()?;
+    let start = h.iter().position(|c| c == "start");
     let mut out = Vec::new();
     for rec in r.records() {
         let rec = rec.map_err(io::Error::other)?;
@@ -97,6 +100,10 @@ pub fn read_boundary(path: &Path) -> io::Result<Vec<Bracket>> {
             high,
             label_low: s(6),
             label_high: s(7),
+            start: start
+                .and_then(|i| rec.get(i))
+                .and_then(|v| v.trim().parse().ok())
+                .unwrap_or(0),
         });
     }
     Ok(out)

@@ -140,13 +140,15 @@ fn map_svg(page: &Page) -> (String, usize) {
         out.push_str(line);
         out.push('\n');
     }
-    // The boundary: a segment per bracket, a line through the midpoints per (label, axis).
+    // The boundary: a segment per bracket, and the contour through them.
     if !page.boundary.is_empty() {
         out.push_str("<g id=\"boundary\">\n");
-        // (label, axis) → (fixed value, midpoint pixel) of its brackets.
-        type Mids = Vec<(f64, (f64, f64))>;
-        let mut curves: BTreeMap<(String, String), Mids> = BTreeMap::new();
+        let phase: Vec<PhasePoint> = page.points.iter().map(|p| p.phase).collect();
+        let (cas, lambdas) = super::phase_diagram::grid_values(&phase);
         for b in page.boundary {
+            if !super::contour::shown(b, &cas, &lambdas) {
+                continue;
+            }
             let Some((a, z)) = b.ends() else { continue };
             // Migration and dynamics brackets on one line are drawn 3 px either side of it,
             // so both show.
@@ -159,11 +161,6 @@ fn map_svg(page: &Page) -> (String, usize) {
                 }
             };
             let (p, q) = (off(frame.pixel(a.0, a.1)), off(frame.pixel(z.0, z.1)));
-            let mid = off(frame.pixel((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt()));
-            curves
-                .entry((b.label.clone(), b.axis.clone()))
-                .or_default()
-                .push((b.fixed_value, mid));
             let class = if b.label == "dynamics" {
                 "dynamics"
             } else {
@@ -190,23 +187,17 @@ fn map_svg(page: &Page) -> (String, usize) {
                 q.1
             ));
         }
-        for ((label, _), mut mids) in curves {
-            if mids.len() < 2 {
-                continue;
-            }
-            mids.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let class = if label == "dynamics" {
+        // The contour through the brackets on the grid (`plot::contour`), as the figure's.
+        for seg in super::contour::contour(page.boundary, &cas, &lambdas) {
+            let class = if seg.label == "dynamics" {
                 "dynamics"
             } else {
                 "migration"
             };
-            let pts: Vec<String> = mids
-                .iter()
-                .map(|(_, (x, y))| format!("{x:.1},{y:.1}"))
-                .collect();
+            let (p, q) = (frame.pixel(seg.a.0, seg.a.1), frame.pixel(seg.b.0, seg.b.1));
             out.push_str(&format!(
-                "<polyline class=\"bcurve b-{class}\" points=\"{}\"/>\n",
-                pts.join(" ")
+                "<polyline class=\"bcurve b-{class}\" points=\"{:.1},{:.1} {:.1},{:.1}\"/>\n",
+                p.0, p.1, q.0, q.1
             ));
         }
         out.push_str("</g>\n");

@@ -5,6 +5,7 @@
 //! adds the spec's name and reduced area.
 
 pub mod boundary;
+pub mod contour;
 pub mod html;
 pub mod phase_diagram;
 pub mod point_figure;
@@ -35,6 +36,7 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
     // Written by newer sweeps only: a point that ended at the vortex centre has its time.
     let centred = headers.iter().position(|h| h == "centred_time");
     let drift = headers.iter().position(|h| h == "drift_rate");
+    let round = headers.iter().position(|h| h == "round");
     let (ca, lam, mig, dyn_, status) = (
         col("capillary")?,
         col("viscosity_ratio")?,
@@ -66,6 +68,7 @@ pub fn points_from_summary(root: &Path) -> io::Result<Vec<PhasePoint>> {
             centred: centred.is_some_and(|i| !r[i].is_empty()),
             failed: &r[status] == "failed",
             drift_rate: drift.and_then(|i| r[i].parse::<f64>().ok()),
+            round: round.and_then(|i| r[i].parse().ok()).unwrap_or(0),
         });
     }
     Ok(points)

@@ -10,6 +10,7 @@
 //! refers to them is written, so a checkpoint on disk never covers data that is not.
 
 use super::digest::Digest;
+use super::extension::Extension;
 use super::output::Outputs;
 use crate::atomic::write_json_atomic;
 use serde::{Deserialize, Serialize};
@@ -36,6 +37,9 @@ pub struct Checkpoint {
     /// Steps at which earlier sessions of this run resumed from a checkpoint.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub resumed_from: Vec<u64>,
+    /// Set when the run is a continuation past its scene's duration: where it ends.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extension: Option<Extension>,
 }
 
 /// Path of a run directory's checkpoint.
@@ -49,13 +53,14 @@ fn sync(path: &Path) -> std::io::Result<()> {
 }
 
 /// Saves the state with what the output files hold (the writer must have flushed), after
-/// fsyncing them, and the wall time spent so far.
+/// fsyncing them, the wall time spent so far and the run's extension, if it is one.
 pub fn save(
     dir: &Path,
     state: &State,
     outputs: Outputs<Digest>,
     wall_seconds: f64,
     resumed_from: &[u64],
+    extension: Option<&Extension>,
 ) -> std::io::Result<()> {
     sync(&dir.join("trajectory.csv"))?;
     sync(&dir.join("shapes.csv"))?;
@@ -66,6 +71,7 @@ pub fn save(
         outputs: Some(outputs),
         wall_seconds,
         resumed_from: resumed_from.to_vec(),
+        extension: extension.cloned(),
     };
     write_json_atomic(&path(dir), &cp)
 }
@@ -166,12 +172,14 @@ pub struct Checkpointer {
     start: std::time::Instant,
     outputs: Outputs<Rc<Cell<Digest>>>,
     resumed_from: Vec<u64>,
+    extension: Option<Extension>,
 }
 
 impl Checkpointer {
     /// Checkpoints into `dir` every `every` steps, counting from `start_step`; `wall_before` is
     /// the wall time of earlier sessions of this run; `outputs` are the writer's digests;
-    /// `resumed_from` the steps at which this run was resumed so far.
+    /// `resumed_from` the steps at which this run was resumed so far; `extension` the run's
+    /// extension, if it is one.
     pub fn new(
         dir: &Path,
         every: u64,
@@ -179,6 +187,7 @@ impl Checkpointer {
         wall_before: f64,
         outputs: Outputs<Rc<Cell<Digest>>>,
         resumed_from: Vec<u64>,
+        extension: Option<Extension>,
     ) -> Self {
         Self {
             dir: dir.to_path_buf(),
@@ -188,6 +197,7 @@ impl Checkpointer {
             start: std::time::Instant::now(),
             outputs,
             resumed_from,
+            extension,
         }
     }
 }
@@ -205,6 +215,7 @@ impl Observer for Checkpointer {
                 outputs,
                 self.wall_before + self.start.elapsed().as_secs_f64(),
                 &self.resumed_from,
+                self.extension.as_ref(),
             )?;
             self.last = state.step;
         }

@@ -5,6 +5,7 @@
 pub mod checkpoint;
 pub mod classify;
 pub mod digest;
+pub mod extension;
 pub mod interrupt;
 pub mod output;
 pub mod progress;
@@ -12,6 +13,7 @@ pub mod stored;
 pub mod summary;
 
 pub use classify::{ClassifyObserver, classifier_context, classifier_sample};
+pub use extension::Extension;
 pub use interrupt::{install_interrupt_handler, interrupted};
 pub use progress::{NoProgress, ProgressFactory, RunProgress, no_progress};
 pub use summary::PointSummary;
@@ -81,6 +83,10 @@ pub struct RunOptions<'a> {
     pub early_stop: bool,
     /// More observers (progress, heartbeat), called after the writer and the classifier.
     pub extra: Vec<&'a mut dyn Observer>,
+    /// With checkpoints: keep the final state of a run that completes (reaches its end, not
+    /// stopped early) with a summary this says yes to, as `checkpoint.json`, so that it can be
+    /// continued (a sweep's extension of an undecided point). `None`: never.
+    pub keep_final_state: Option<&'a dyn Fn(&PointSummary) -> bool>,
 }
 
 /// Runs `scene` into `dir` (which must exist) and writes `summary.json`. A failed run writes
@@ -102,6 +108,7 @@ pub fn execute(
         None
     };
     let mut classify = ClassifyObserver::new(scene, opts.early_stop);
+    let extension = restored.as_ref().and_then(|cp| cp.extension.clone());
     let (mut sim, mut writer, wall_before, resumed_from) = match restored {
         Some(cp) => {
             let mut resumed_from = cp.resumed_from.clone();
@@ -117,7 +124,10 @@ pub fn execute(
                 classify.classifier.push(r);
                 classify.pushed += 1;
             }
-            let sim = Simulation::resume(scene, cp.state)?;
+            let mut sim = Simulation::resume(scene, cp.state)?;
+            if let Some(e) = &extension {
+                sim.run_until(e.until);
+            }
             (
                 sim,
                 RunWriter::create(dir, cp.outputs).map_err(io)?,
@@ -140,6 +150,7 @@ pub fn execute(
             wall_before,
             writer.digest_handles(),
             resumed_from.clone(),
+            extension.clone(),
         )
     });
     let mut interrupt = InterruptObserver;
@@ -164,8 +175,15 @@ pub fn execute(
     let was_interrupted = interrupted() && !settled && matches!(outcome.status, Status::Stopped(_));
     if was_interrupted && opts.checkpoint_every.is_some() {
         if sim.state().step > 0 {
-            checkpoint::save(dir, sim.state(), writer.digests(), wall, &resumed_from)
-                .map_err(io)?;
+            checkpoint::save(
+                dir,
+                sim.state(),
+                writer.digests(),
+                wall,
+                &resumed_from,
+                extension.as_ref(),
+            )
+            .map_err(io)?;
         } else {
             // Nothing simulated yet: the next launch starts afresh (and rewrites the t = 0 row).
             let _ = std::fs::remove_file(checkpoint::path(dir));
@@ -224,11 +242,30 @@ pub fn execute(
         centred_time: verdict.centred,
         stopped_early,
         outputs: Some(writer.digests()),
-        resumed_from,
+        resumed_from: resumed_from.clone(),
+        extension: extension.clone(),
         classification: serde_json::to_value(&verdict).unwrap_or(serde_json::Value::Null),
     };
+    // The final state is saved before the summary that makes the run finished, so a finished
+    // run that is to be continued always has it.
+    let keep = opts.checkpoint_every.is_some()
+        && status == "completed"
+        && opts.keep_final_state.is_some_and(|keep| keep(&summary));
+    if keep {
+        checkpoint::save(
+            dir,
+            state,
+            writer.digests(),
+            wall,
+            &resumed_from,
+            extension.as_ref(),
+        )
+        .map_err(io)?;
+    }
     write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
-    let _ = std::fs::remove_file(checkpoint::path(dir));
+    if !keep {
+        let _ = std::fs::remove_file(checkpoint::path(dir));
+    }
     if status == "interrupted" {
         return Err(SweepError::Interrupted {
             t: outcome.t,

@@ -99,6 +99,11 @@ pub struct PointSummary {
     /// Steps at which the run resumed from a checkpoint (empty for a run in one go).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub resumed_from: Vec<u64>,
+    /// Set when the run was continued past its scene's duration with a label undetermined
+    /// there: from where, up to where, and why (`final_time` says how far it went,
+    /// `stopped_early` whether its labels settled before `until`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extension: Option<super::Extension>,
     /// The classifier's full verdict.
     pub classification: serde_json::Value,
 }

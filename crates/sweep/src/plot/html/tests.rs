@@ -46,6 +46,7 @@ fn point(
             centred: false,
             failed: status == "failed",
             drift_rate: None,
+            round: 0,
         },
         row,
         reason: Some("area error <b>5%</b> & \"worse\"".into()),
@@ -189,7 +190,7 @@ fn brackets_become_segments_and_a_line_through_their_midpoints() {
     std::fs::write(
         &path,
         "axis,fixed_axis,fixed_value,label,low,high,label_low,label_high,extra\n\
-         viscosity_ratio,capillary,1,migration,1,4,inward,undetermined,x\n\
+         viscosity_ratio,capillary,1,migration,4,10,inward,outward,x\n\
          viscosity_ratio,capillary,10,migration,4,10,inward,outward,x\n\
          capillary,viscosity_ratio,4,dynamics,1,10,tumbling,tank_treading,x\n\
          viscosity_ratio,capillary,oops,migration,1,4,inward,outward,x\n",

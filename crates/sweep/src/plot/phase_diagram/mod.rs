@@ -103,6 +103,22 @@ pub struct PhasePoint {
     /// Signed drift rate of the cycle-averaged dispersion (R per time unit): the colour of the
     /// chip under the marker ([`rate_scale`]); `None` draws no chip.
     pub drift_rate: Option<f64>,
+    /// 0 for a point of the grid, r for one added by the r-th refinement round: the grid's
+    /// values are the cells the boundary's contour runs through ([`super::contour`]).
+    pub round: usize,
+}
+
+/// The grid's Ca and λ values (of the points of round 0), each sorted and distinct.
+pub fn grid_values(points: &[PhasePoint]) -> (Vec<f64>, Vec<f64>) {
+    let values = |f: fn(&PhasePoint) -> f64| {
+        let mut v: Vec<f64> = (points.iter().filter(|p| p.round == 0).map(f))
+            .filter(|v| *v > 0.0 && v.is_finite())
+            .collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v
+    };
+    (values(|p| p.capillary), values(|p| p.viscosity_ratio))
 }
 
 /// Everything the figure shows.
@@ -358,28 +374,33 @@ fn edges(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     e
 }
 
-/// The boundary's lines: a bar between the two points of each bracket and, per label, a line
-/// through the brackets' geometric midpoints in order of the fixed axis, as (ink, width,
-/// points); and which labels have any.
-fn boundary_paths(brackets: &[Bracket]) -> (Vec<(RGBColor, u32, Vec<(f64, f64)>)>, [bool; 2]) {
+/// The boundary's lines: a bar between the two points of each bracket and, per label, the
+/// contour through the brackets' midpoints on the grid of `points` ([`super::contour`]), as
+/// (ink, width, points); and which labels have any.
+fn boundary_paths(
+    brackets: &[Bracket],
+    points: &[PhasePoint],
+) -> (Vec<(ShapeStyle, Vec<(f64, f64)>)>, [bool; 2]) {
     let mut paths = Vec::new();
     let mut drawn = [false; 2];
+    let (cas, lambdas) = grid_values(points);
+    let segments = super::contour::contour(brackets, &cas, &lambdas);
     for (k, label) in ["migration", "dynamics"].iter().enumerate() {
-        let mut mids: Vec<(f64, (f64, f64))> = Vec::new();
-        for b in brackets.iter().filter(|b| b.label == *label) {
+        let shown = |b: &&Bracket| super::contour::shown(b, &cas, &lambdas);
+        for b in brackets.iter().filter(|b| b.label == *label).filter(shown) {
             let Some((a, z)) = b.ends() else { continue };
             if !(plottable(a.0) && plottable(a.1) && plottable(z.0) && plottable(z.1)) {
                 continue;
             }
-            // Migration bars (drawn first) are twice as wide as dynamics bars, so where both
-            // labels change between the same two points the orange shows round the blue.
-            paths.push((BOUNDARY_INKS[k], if k == 0 { 8 } else { 4 }, vec![a, z]));
-            mids.push((b.fixed_value, ((a.0 * z.0).sqrt(), (a.1 * z.1).sqrt())));
+            // Bars faint, under the contour: a refined map has a hundred of them, most short.
+            // Migration bars (drawn first) are wider than dynamics bars, so where both labels
+            // change between the same two points the orange shows round the blue.
+            let width = if k == 0 { 5 } else { 3 };
+            paths.push((BOUNDARY_INKS[k].mix(0.35).stroke_width(width), vec![a, z]));
             drawn[k] = true;
         }
-        mids.sort_by(|x, y| x.0.total_cmp(&y.0));
-        if mids.len() >= 2 {
-            paths.push((BOUNDARY_INKS[k], 2, mids.iter().map(|m| m.1).collect()));
+        for s in segments.iter().filter(|s| s.label == *label) {
+            paths.push((BOUNDARY_INKS[k].stroke_width(3), vec![s.a, s.b]));
         }
     }
     (paths, drawn)
@@ -479,12 +500,9 @@ fn draw<DB: DrawingBackend>(
             .filter(|p| p.centred)
             .map(|p| EmptyElement::at((p.ca, p.lambda)) + ring(&INK_CENTRED)),
     )?;
-    let (paths, drawn) = boundary_paths(diagram.boundary);
-    for (ink, width, pts) in paths {
-        chart.draw_series(std::iter::once(PathElement::new(
-            pts,
-            ink.stroke_width(width),
-        )))?;
+    let (paths, drawn) = boundary_paths(diagram.boundary, diagram.points);
+    for (style, pts) in paths {
+        chart.draw_series(std::iter::once(PathElement::new(pts, style)))?;
     }
 
     let (bottom_left, top_right) = (

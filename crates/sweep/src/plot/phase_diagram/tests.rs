@@ -11,6 +11,7 @@ fn pt(ca: f64, lambda: f64, m: PlotMigration, d: PlotDynamics) -> PhasePoint {
         centred: false,
         failed: false,
         drift_rate: None,
+        round: 0,
     }
 }
 
@@ -281,17 +282,31 @@ fn boundary_brackets_centred_rings_and_the_no_migration_region_are_drawn() {
         high,
         label_low: "tank_treading".into(),
         label_high: "tumbling".into(),
+        start: 0,
     };
-    let boundary = [bracket(0.1, 1.0, 3.0), bracket(1.0, 3.0, 10.0)];
+    // Along Ca at λ = 3, tumbling at Ca = 0.1 and tank-treading at 10, the undetermined
+    // point at Ca = 1 stepped over: its crossing (Ca = 1) and the one along λ at Ca = 1
+    // (λ = √30) share the cell [1, 10] × [3, 10], so the contour joins them.
+    let along_ca = Bracket {
+        axis: "capillary".into(),
+        fixed_axis: "viscosity_ratio".into(),
+        fixed_value: 3.0,
+        low: 0.1,
+        high: 10.0,
+        label_low: "tumbling".into(),
+        label_high: "tank_treading".into(),
+        ..bracket(0.0, 0.0, 0.0)
+    };
+    let boundary = [bracket(0.1, 1.0, 3.0), bracket(1.0, 3.0, 10.0), along_ca];
     let svg = render_svg_string(&PhaseDiagram {
         points: &points,
         reduced_area: 0.6,
         title: None,
         boundary: &boundary,
     });
-    // One ring, two bars and one line through their midpoints, in their own inks.
+    // One ring, three bars and one contour segment, in their own inks.
     assert_eq!(count(&svg, "circle", "stroke", INK_CENTRED), 1);
-    assert_eq!(count(&svg, "polyline", "stroke", BOUNDARY_INKS[1]), 3);
+    assert_eq!(count(&svg, "polyline", "stroke", BOUNDARY_INKS[1]), 4);
     assert_eq!(count(&svg, "polyline", "stroke", BOUNDARY_INKS[0]), 0);
     let words = texts(&svg);
     assert!(words.iter().any(|t| t == "dynamics boundary"), "{words:?}");

@@ -1,0 +1,216 @@
+//! The regime boundary as one line through brackets along both axes: a marching-squares
+//! contour on the sweep's grid whose crossings sit where refinement put them.
+//!
+//! Each bracket of `boundary.csv` on a grid line says that a label changes between two points
+//! of that line; its crossing is the bracket's geometric midpoint (both axes are logarithmic),
+//! on the grid edge that holds it. Within each grid cell the crossings of one label are joined
+//! by the kind of change they mark (the unordered pair of labels on its two sides): two
+//! crossings of one kind make one segment; four (a saddle) make two, paired so that they are
+//! shortest in log space; an odd count (three kinds meeting, or a change whose other crossing is
+//! hidden behind an undecided corner) is joined to the cell's junction, the geometric mean of
+//! those crossings. A bracket on a line that is no grid line (two refinement points that happen
+//! to share a value) refines nothing here: it is drawn as its bar only. Cost O(brackets ·
+//! log(grid)) plus O(cells with crossings).
+
+use super::boundary::Bracket;
+use std::collections::BTreeMap;
+
+/// One piece of the boundary: from `a` to `b`, each (Ca, λ).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segment {
+    /// `migration` or `dynamics`.
+    pub label: String,
+    /// One end.
+    pub a: (f64, f64),
+    /// The other end.
+    pub b: (f64, f64),
+}
+
+/// Index of `v` among the sorted `grid` (within a relative 10⁻⁹), if it is a grid value.
+fn on_grid(grid: &[f64], v: f64) -> Option<usize> {
+    grid.iter().position(|g| (g / v - 1.0).abs() < 1e-9)
+}
+
+/// The interval [grid[k], grid[k+1]) holding `v`, if inside the grid.
+fn interval(grid: &[f64], v: f64) -> Option<usize> {
+    let k = grid.partition_point(|&g| g <= v);
+    (k >= 1 && k < grid.len()).then(|| k - 1)
+}
+
+/// Whether a bracket is worth its bar: on a grid line, or within one grid interval along its
+/// axis. Two refinement points that happen to share a value make a line of their own, whose
+/// neighbours can be a decade apart; such a bracket says little and would cross the map.
+pub fn shown(b: &Bracket, cas: &[f64], lambdas: &[f64]) -> bool {
+    let (across, along) = match b.axis.as_str() {
+        "viscosity_ratio" => (cas, lambdas),
+        _ => (lambdas, cas),
+    };
+    on_grid(across, b.fixed_value).is_some() || {
+        let k = along.partition_point(|&g| g <= b.low * (1.0 + 1e-9));
+        k == along.partition_point(|&g| g < b.high * (1.0 - 1e-9))
+    }
+}
+
+/// Distance in log space.
+fn log_dist(p: (f64, f64), q: (f64, f64)) -> f64 {
+    ((p.0 / q.0).ln().powi(2) + (p.1 / q.1).ln().powi(2)).sqrt()
+}
+
+/// The boundary's segments from `brackets` on the grid of Ca values `cas` and λ values
+/// `lambdas` (each sorted ascending, the sweep's grid before refinement).
+pub fn contour(brackets: &[Bracket], cas: &[f64], lambdas: &[f64]) -> Vec<Segment> {
+    // (label, start, cell i, cell j) → crossings (point, kind).
+    type Cells = BTreeMap<(String, usize, usize, usize), Vec<((f64, f64), (String, String))>>;
+    let mut cells: Cells = BTreeMap::new();
+    for b in brackets {
+        let Some((lo, hi)) = b.ends() else { continue };
+        let p = ((lo.0 * hi.0).sqrt(), (lo.1 * hi.1).sqrt());
+        let mut kind = (b.label_low.clone(), b.label_high.clone());
+        if kind.0 > kind.1 {
+            std::mem::swap(&mut kind.0, &mut kind.1);
+        }
+        // The two cells either side of the edge holding the crossing.
+        let sides: Vec<(usize, usize)> = match b.axis.as_str() {
+            "viscosity_ratio" => match (on_grid(cas, p.0), interval(lambdas, p.1)) {
+                (Some(i), Some(j)) => [(i.wrapping_sub(1), j), (i, j)].to_vec(),
+                _ => continue,
+            },
+            _ => match (interval(cas, p.0), on_grid(lambdas, p.1)) {
+                (Some(i), Some(j)) => [(i, j.wrapping_sub(1)), (i, j)].to_vec(),
+                _ => continue,
+            },
+        };
+        for (i, j) in sides {
+            if i + 1 < cas.len() && j + 1 < lambdas.len() {
+                cells
+                    .entry((b.label.clone(), b.start, i, j))
+                    .or_default()
+                    .push((p, kind.clone()));
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for ((label, ..), crossings) in cells {
+        let seg = |a, b| Segment {
+            label: label.clone(),
+            a,
+            b,
+        };
+        let mut kinds: BTreeMap<&(String, String), Vec<(f64, f64)>> = BTreeMap::new();
+        for (p, k) in &crossings {
+            kinds.entry(k).or_default().push(*p);
+        }
+        let mut odd: Vec<(f64, f64)> = Vec::new();
+        for ps in kinds.values() {
+            match ps.as_slice() {
+                [a, b] => out.push(seg(*a, *b)),
+                [a, b, c, d] => {
+                    let pairs = [((a, b), (c, d)), ((a, c), (b, d)), ((a, d), (b, c))];
+                    let len = |((p, q), (r, s)): &(
+                        (&(f64, f64), &(f64, f64)),
+                        (&(f64, f64), &(f64, f64)),
+                    )| { log_dist(**p, **q) + log_dist(**r, **s) };
+                    let best = pairs
+                        .iter()
+                        .min_by(|x, y| len(x).total_cmp(&len(y)))
+                        .expect("three pairings");
+                    out.push(seg(*best.0.0, *best.0.1));
+                    out.push(seg(*best.1.0, *best.1.1));
+                }
+                many => odd.extend_from_slice(many),
+            }
+        }
+        if odd.len() >= 2 {
+            let n = odd.len() as f64;
+            let junction = (
+                odd.iter().map(|p| p.0.ln()).sum::<f64>() / n,
+                odd.iter().map(|p| p.1.ln()).sum::<f64>() / n,
+            );
+            let junction = (junction.0.exp(), junction.1.exp());
+            for p in odd {
+                out.push(seg(p, junction));
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bracket(axis: &str, fixed: f64, low: f64, high: f64, kinds: (&str, &str)) -> Bracket {
+        Bracket {
+            axis: axis.into(),
+            fixed_axis: if axis == "capillary" {
+                "viscosity_ratio".into()
+            } else {
+                "capillary".into()
+            },
+            fixed_value: fixed,
+            label: "dynamics".into(),
+            low,
+            high,
+            label_low: kinds.0.into(),
+            label_high: kinds.1.into(),
+            start: 0,
+        }
+    }
+
+    #[test]
+    fn crossings_along_both_axes_join_into_one_line_through_their_cells() {
+        let (cas, lambdas) = ([1.0, 4.0, 16.0], [1.0, 4.0, 16.0]);
+        let tt = ("tank_treading", "tumbling");
+        // λ_c rising with Ca: crossings along λ at Ca = 1 (λ ≈ 2) and Ca = 4 (λ ≈ 7.9), along Ca
+        // at λ = 4 (Ca ≈ 2) and λ = 16 (Ca ≈ 5.9).
+        let b = [
+            bracket("viscosity_ratio", 1.0, 1.9, 2.1, tt),
+            bracket("capillary", 4.0, 1.9, 2.1, ("tumbling", "tank_treading")),
+            bracket("viscosity_ratio", 4.0, 7.0, 9.0, tt),
+            bracket("capillary", 16.0, 5.0, 7.0, ("tumbling", "tank_treading")),
+        ];
+        let s = contour(&b, &cas, &lambdas);
+        // Cells (0, 0), (0, 1) and (1, 1) each hold two crossings of one kind (the order of
+        // the two labels does not matter): three segments, one connected line.
+        assert_eq!(s.len(), 3, "{s:?}");
+        let p = |b: &Bracket| {
+            let (lo, hi) = b.ends().unwrap();
+            ((lo.0 * hi.0).sqrt(), (lo.1 * hi.1).sqrt())
+        };
+        let has = |x: (f64, f64), y: (f64, f64)| {
+            s.iter()
+                .any(|g| (g.a == x && g.b == y) || (g.a == y && g.b == x))
+        };
+        assert!(has(p(&b[0]), p(&b[1])));
+        assert!(has(p(&b[1]), p(&b[2])));
+        assert!(has(p(&b[2]), p(&b[3])));
+    }
+
+    #[test]
+    fn three_kinds_meet_at_a_junction_and_off_grid_brackets_are_left_out() {
+        let (cas, lambdas) = ([1.0, 4.0], [1.0, 4.0]);
+        let mut b = [
+            bracket("viscosity_ratio", 1.0, 1.5, 2.5, ("inward", "none")),
+            bracket("capillary", 4.0, 1.5, 2.5, ("none", "outward")),
+            bracket("viscosity_ratio", 4.0, 1.5, 2.5, ("inward", "outward")),
+            // On the line λ = 3, which is no grid line.
+            bracket("capillary", 3.0, 1.5, 2.5, ("inward", "none")),
+        ];
+        for x in &mut b {
+            x.label = "migration".into();
+        }
+        let s = contour(&b, &cas, &lambdas);
+        assert_eq!(s.len(), 3, "{s:?}");
+        // The off-grid bracket spans no more than one grid interval: its bar is drawn.
+        assert!(shown(&b[3], &cas, &lambdas));
+        let long = bracket("capillary", 3.0, 1.0, 16.0, ("inward", "none"));
+        assert!(
+            !shown(&long, &[1.0, 4.0, 16.0], &lambdas),
+            "off the grid and long"
+        );
+        assert!(shown(&b[0], &cas, &lambdas));
+        let j = s[0].b;
+        assert!(s.iter().all(|g| g.b == j), "one junction: {s:?}");
+        assert!(j.0 > 1.0 && j.0 < 4.0 && j.1 > 1.0 && j.1 < 4.0, "{j:?}");
+    }
+}
