@@ -339,8 +339,16 @@ def rates_folder(shot):
         if row["migration"] == "none" and row["drift_bound"]:
             close(numbers(tip_field("drift_bound"))[0], float(row["drift_bound"]))
 
+    def topmost(row):
+        # On a refined map neighbours' markers overlap: hover a point no other marker covers.
+        return driver.execute_script(
+            "var r = arguments[0].getBoundingClientRect();"
+            "var e = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);"
+            "var g = e && e.closest('.pt'); return g ? g.getAttribute('data-key') : null;",
+            marker(row["key"])) == row["key"]
+
     for label in ["inward", "outward", "none"]:
-        row = next((r for r in ROWS if r["migration"] == label and r["drift_rate"]), None)
+        row = next((r for r in ROWS if r["migration"] == label and r["drift_rate"] and topmost(r)), None)
         if row:
             check(f"{label} point {row['key']} shows its rate, σ and significance",
                   lambda row=row: shows_rate(row))
