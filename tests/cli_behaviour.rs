@@ -69,7 +69,8 @@ fn a_sweep_with_failed_points_finishes_the_rest_and_exits_3() {
     // The failure climbed the escalation ladder (16 → 64 → 96) before it was recorded: the
     // table says it failed at N = 96; the earlier attempts are kept.
     let failed_row = csv.lines().find(|l| l.contains(",failed,")).unwrap();
-    assert!(failed_row.ends_with(",96,0"), "{failed_row}");
+    // (`points`, `round`, then `build`.)
+    assert!(failed_row.contains(",96,0,"), "{failed_row}");
     assert_eq!(
         err.matches("rerun from its start at the next N").count(),
         2,

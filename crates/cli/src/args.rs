@@ -6,7 +6,7 @@ use vesphase_study::paper::FigureName;
 
 /// vesphase: a 2D vesicle in Taylor–Green, shear and Taylor–Couette Stokes flows.
 #[derive(Parser)]
-#[command(name = "vesphase", version, about)]
+#[command(name = "vesphase", version = vesphase_sweep::run::provenance::CURRENT_LABEL, about)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,

@@ -68,7 +68,8 @@ pub fn due(spec: &SweepSpec, dir: &Path, s: &PointSummary) -> Option<Extension> 
     }
     let cp = read_checkpoint(dir)?;
     // (A checkpoint that already records this extension is a `begin` cut short by a crash.)
-    if cp.state.step != s.steps {
+    // Another build's final state is not continued (`run::provenance`): the point stands.
+    if cp.state.step != s.steps || cp.build != Some(crate::run::provenance::Build::current()) {
         return None;
     }
     Some(Extension {

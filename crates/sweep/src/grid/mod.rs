@@ -10,6 +10,7 @@
 pub mod boundary;
 pub mod claims;
 pub mod cost;
+pub mod current;
 pub mod escalate;
 pub mod extend;
 pub mod figure;

@@ -41,6 +41,9 @@ pub struct SweepStatus {
     pub failed: Vec<(Point, String)>,
     /// Points whose stored files do not check out, and what is wrong, in grid order.
     pub damaged: Vec<(Point, String)>,
+    /// Finished points made by another build than the running one, with its label
+    /// (`run::provenance`), in grid order.
+    pub other_builds: Vec<(Point, String)>,
     /// Points nobody holds and nobody has finished.
     pub pending: usize,
     /// Of those, points with a checkpoint to resume from.
@@ -128,6 +131,26 @@ impl SweepStatus {
             String::new()
         };
         let _ = writeln!(s, "  pending  {}{resumable}", self.pending);
+        if !self.other_builds.is_empty() {
+            let mut builds: Vec<(&str, usize)> = Vec::new();
+            for (_, b) in &self.other_builds {
+                match builds.iter_mut().find(|(l, _)| *l == b.as_str()) {
+                    Some((_, n)) => *n += 1,
+                    None => builds.push((b.as_str(), 1)),
+                }
+            }
+            let list: Vec<String> = builds
+                .iter()
+                .map(|(l, n)| format!("{n} by vesphase {l}"))
+                .collect();
+            let _ = writeln!(
+                s,
+                "  made by another build: {} of the done and failed points ({}; this is vesphase {}); kept as they are, rerun them by removing their folders",
+                self.other_builds.len(),
+                list.join(", "),
+                crate::run::provenance::Build::current().label()
+            );
+        }
         if self.outside_grid > 0 {
             let _ = writeln!(
                 s,
@@ -252,6 +275,7 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
         running: Vec::new(),
         failed: Vec::new(),
         damaged: Vec::new(),
+        other_builds: Vec::new(),
         pending: 0,
         pending_checkpointed: 0,
         outside_grid: 0,
@@ -292,6 +316,15 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
             // Failed at an N below the ladder's top: the next sweep reruns it at the next N.
             st.pending += 1;
             continue;
+        }
+        if let Stored::Finished(s) = &standing.stored {
+            let current = crate::run::provenance::Build::current();
+            if s.build.as_ref() != Some(&current) {
+                st.other_builds.push((
+                    p.clone(),
+                    crate::run::provenance::label_of(s.build.as_ref()),
+                ));
+            }
         }
         match standing.stored {
             Stored::Finished(s) if s.status == "failed" => st.failed.push((

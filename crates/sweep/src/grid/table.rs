@@ -24,7 +24,7 @@ fn opt(v: Option<f64>) -> String {
 /// The rows, in order (the grid's, then each refinement round's), as CSV text. `points` is the
 /// N the point finished at (above the scene's after escalation); `round` its refinement round;
 /// `extended_from` the scene's duration where the run was continued past it (`final_time`
-/// is where it ended).
+/// is where it ended); `build` the build that made it (`run::provenance`).
 pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
@@ -56,6 +56,7 @@ pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
         "max_length_error",
         "points",
         "round",
+        "build",
     ])?;
     for row in rows {
         let (start, s) = (row.start, &row.summary);
@@ -89,6 +90,7 @@ pub fn summary_csv(rows: &[Row]) -> std::io::Result<String> {
             s.max_length_error.to_string(),
             sc.resolution.points.to_string(),
             row.round.to_string(),
+            crate::run::provenance::label_of(s.build.as_ref()),
         ])?;
     }
     String::from_utf8(w.into_inner().map_err(|e| e.into_error())?).map_err(std::io::Error::other)

@@ -9,12 +9,13 @@
 //! Write order (crash consistency): the output files are fsynced before the checkpoint that
 //! refers to them is written, so a checkpoint on disk never covers data that is not.
 
-use super::digest::Digest;
+use super::digest::{Digest, Hasher};
 use super::extension::Extension;
 use super::output::Outputs;
+use super::provenance::{Build, label_of};
 use crate::atomic::write_json_atomic;
 use serde::{Deserialize, Serialize};
-use std::cell::Cell;
+use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use vesphase_solver::{Observer, ObserverError, Sample, Scene, State};
@@ -40,6 +41,9 @@ pub struct Checkpoint {
     /// Set when the run is a continuation past its scene's duration: where it ends.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub extension: Option<Extension>,
+    /// The build that wrote it ([`super::provenance`]): only that build continues it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub build: Option<Build>,
 }
 
 /// Path of a run directory's checkpoint.
@@ -72,6 +76,7 @@ pub fn save(
         wall_seconds,
         resumed_from: resumed_from.to_vec(),
         extension: extension.cloned(),
+        build: Some(Build::current()),
     };
     write_json_atomic(&path(dir), &cp)
 }
@@ -94,8 +99,9 @@ impl std::fmt::Display for Damage {
 impl std::error::Error for Damage {}
 
 /// Reads and checks the checkpoint of `dir` for `scene`, changing nothing: `Ok(None)` without
-/// one, `Err` naming the file when it cannot be resumed from (unreadable, of another scene,
-/// or an output file missing, shorter than it records, or with other bytes). Cost: one read of
+/// one, `Err` naming the file when it cannot be resumed from (unreadable, written by another
+/// build — the resume policy of [`super::provenance`] —, of another scene, or an output file
+/// missing, shorter than it records, or with other bytes). Cost: one read of
 /// the covered bytes.
 pub fn inspect(dir: &Path, scene: &Scene) -> Result<Option<Checkpoint>, Damage> {
     let p = path(dir);
@@ -117,6 +123,17 @@ pub fn inspect(dir: &Path, scene: &Scene) -> Result<Option<Checkpoint>, Damage> 
         return Err(damaged(
             p,
             "records two different lengths of one file".into(),
+        ));
+    }
+    let current = Build::current();
+    if cp.build.as_ref() != Some(&current) {
+        return Err(damaged(
+            p,
+            format!(
+                "was written by vesphase {}, and this is vesphase {}: a run is continued only by the build that started it (its result would be two codes'), so it is rerun from its start",
+                label_of(cp.build.as_ref()),
+                current.label()
+            ),
         ));
     }
     let n = scene.resolution.points;
@@ -170,7 +187,7 @@ pub struct Checkpointer {
     last: u64,
     wall_before: f64,
     start: std::time::Instant,
-    outputs: Outputs<Rc<Cell<Digest>>>,
+    outputs: Outputs<Rc<RefCell<Hasher>>>,
     resumed_from: Vec<u64>,
     extension: Option<Extension>,
 }
@@ -185,7 +202,7 @@ impl Checkpointer {
         every: u64,
         start_step: u64,
         wall_before: f64,
-        outputs: Outputs<Rc<Cell<Digest>>>,
+        outputs: Outputs<Rc<RefCell<Hasher>>>,
         resumed_from: Vec<u64>,
         extension: Option<Extension>,
     ) -> Self {
@@ -206,8 +223,8 @@ impl Observer for Checkpointer {
     fn observe(&mut self, _: &Sample, state: &State) -> Result<bool, ObserverError> {
         if state.step >= self.last + self.every {
             let outputs = Outputs {
-                trajectory: self.outputs.trajectory.get(),
-                shapes: self.outputs.shapes.get(),
+                trajectory: self.outputs.trajectory.borrow().digest(),
+                shapes: self.outputs.shapes.borrow().digest(),
             };
             save(
                 &self.dir,

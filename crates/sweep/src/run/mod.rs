@@ -9,6 +9,7 @@ pub mod extension;
 pub mod interrupt;
 pub mod output;
 pub mod progress;
+pub mod provenance;
 pub mod stored;
 pub mod summary;
 
@@ -244,6 +245,7 @@ pub fn execute(
         outputs: Some(writer.digests()),
         resumed_from: resumed_from.clone(),
         extension: extension.clone(),
+        build: Some(provenance::Build::current()),
         classification: serde_json::to_value(&verdict).unwrap_or(serde_json::Value::Null),
     };
     // The final state is saved before the summary that makes the run finished, so a finished

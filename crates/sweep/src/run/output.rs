@@ -2,9 +2,9 @@
 //! coordinates per sample, long format) and `summary.json`. Files are written as the run goes
 //! (a crash keeps every row so far) and the summary is written to a temporary name and renamed.
 
-use super::digest::{Digest, Digesting};
+use super::digest::{Digest, Digesting, Hasher};
 use serde::Serialize;
-use std::cell::Cell;
+use std::cell::RefCell;
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
 use std::path::Path;
@@ -59,7 +59,7 @@ impl From<&Sample> for TrajectoryRow {
 pub struct RunWriter {
     trajectory: csv::Writer<BufWriter<Digesting<File>>>,
     shapes: BufWriter<Digesting<File>>,
-    digests: Outputs<Rc<Cell<Digest>>>,
+    digests: Outputs<Rc<RefCell<Hasher>>>,
     /// Rows written.
     pub rows: usize,
 }
@@ -79,16 +79,29 @@ impl RunWriter {
     /// cut back to them), and writes no header.
     pub fn create(dir: &Path, resume: Option<Outputs<Digest>>) -> io::Result<Self> {
         let open = |name: &str, from: Option<Digest>| -> io::Result<Digesting<File>> {
+            let path = dir.join(name);
             Ok(match from {
-                Some(d) => Digesting::new(File::options().append(true).open(dir.join(name))?, d),
-                None => Digesting::new(File::create(dir.join(name))?, Digest::default()),
+                // The hash goes on from the file's verified prefix, read once more.
+                Some(d) => match Hasher::of_prefix(&path, d.bytes)? {
+                    Some((h, _)) if h.digest() == d => {
+                        Digesting::new(File::options().append(true).open(&path)?, h)
+                    }
+                    _ => {
+                        return Err(io::Error::other(format!(
+                            "{}: does not begin with the {} bytes its checkpoint records",
+                            path.display(),
+                            d.bytes
+                        )));
+                    }
+                },
+                None => Digesting::new(File::create(&path)?, Hasher::default()),
             })
         };
         let traj = open("trajectory.csv", resume.map(|r| r.trajectory))?;
         let shp = open("shapes.csv", resume.map(|r| r.shapes))?;
         let digests = Outputs {
-            trajectory: traj.digest(),
-            shapes: shp.digest(),
+            trajectory: traj.hasher(),
+            shapes: shp.hasher(),
         };
         let trajectory = csv::WriterBuilder::new()
             .has_headers(resume.is_none())
@@ -114,13 +127,13 @@ impl RunWriter {
     /// The digests of what has reached the files so far (after [`RunWriter::flush`]: all).
     pub fn digests(&self) -> Outputs<Digest> {
         Outputs {
-            trajectory: self.digests.trajectory.get(),
-            shapes: self.digests.shapes.get(),
+            trajectory: self.digests.trajectory.borrow().digest(),
+            shapes: self.digests.shapes.borrow().digest(),
         }
     }
 
     /// Shared handles on the digests, for an observer that records them (the checkpointer).
-    pub fn digest_handles(&self) -> Outputs<Rc<Cell<Digest>>> {
+    pub fn digest_handles(&self) -> Outputs<Rc<RefCell<Hasher>>> {
         Outputs {
             trajectory: Rc::clone(&self.digests.trajectory),
             shapes: Rc::clone(&self.digests.shapes),

@@ -104,6 +104,10 @@ pub struct PointSummary {
     /// `stopped_early` whether its labels settled before `until`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub extension: Option<super::Extension>,
+    /// The build that made this result ([`super::provenance`]); absent in results made before
+    /// provenance.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub build: Option<super::provenance::Build>,
     /// The classifier's full verdict.
     pub classification: serde_json::Value,
 }

@@ -1,0 +1,64 @@
+//! The committed results are current: each committed sweep table's keys are the keys today's
+//! code makes of the sweep file that produced it, and each run of `results/paper/summary.json`
+//! has the key today's code makes of its scene file (`grid::current`). A change that alters
+//! what a shipped sweep or scene file means — a scene default, a new field, a preset — fails
+//! here until the results are regenerated. `.ci/run` runs it with the rest of the tests.
+
+use std::path::Path;
+use vesphase_sweep::grid::current::stale_rows;
+use vesphase_sweep::grid::spec::scene_key;
+use vesphase_sweep::run::load_scene;
+
+fn repo() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn text(p: &str) -> String {
+    std::fs::read_to_string(repo().join(p)).unwrap_or_else(|e| panic!("{p}: {e}"))
+}
+
+#[test]
+fn the_committed_sweep_tables_are_of_todays_scenes() {
+    for (spec, table) in [
+        (
+            "sweeps/tg-phase-paper.json",
+            "results/paper/fig4-sweep/summary.csv",
+        ),
+        (
+            "sweeps/tg-phase-paper-numerics.json",
+            "results/paper/fig4-numerics-sweep/summary.csv",
+        ),
+    ] {
+        let stale = stale_rows(&text(spec), &text(table)).unwrap();
+        assert!(
+            stale.is_empty(),
+            "{table} is stale against {spec}: regenerate it ({} rows):\n{}",
+            stale.len(),
+            stale.join("\n")
+        );
+    }
+}
+
+#[test]
+fn the_paper_runs_are_of_todays_scene_files() {
+    let summary: serde_json::Value =
+        serde_json::from_str(&text("results/paper/summary.json")).unwrap();
+    let runs = summary["runs"].as_array().expect("runs");
+    assert!(runs.len() >= 5, "{} runs", runs.len());
+    let mut stale = Vec::new();
+    for r in runs {
+        let file = r["scene_file"].as_str().unwrap();
+        let scene = load_scene(&repo().join(file)).unwrap();
+        let today = scene_key(&scene);
+        match r["scene_key"].as_str() {
+            Some(k) if k == today => {}
+            k => stale.push(format!("{}: recorded {k:?}, today {today}", r["name"])),
+        }
+        assert!(r["build"].as_str().is_some_and(|b| !b.is_empty()), "{r}");
+    }
+    assert!(
+        stale.is_empty(),
+        "results/paper/summary.json is stale: rerun `vesphase figure all`:\n{}",
+        stale.join("\n")
+    );
+}
