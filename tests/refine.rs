@@ -90,10 +90,17 @@ fn refinement_brackets_the_shear_transition_within_a_tenth() {
     );
     // 4 grid points and 4 rounds of one point each, every one settled and labelled.
     let csv = String::from_utf8(read(&root.join("summary.csv"))).unwrap();
+    let round = csv
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|c| c == "round")
+        .expect("a round column");
     let rounds: Vec<&str> = csv
         .lines()
         .skip(1)
-        .map(|l| l.rsplit(',').next().unwrap())
+        .map(|l| l.split(',').nth(round).unwrap())
         .collect();
     assert_eq!(rounds, ["0", "0", "0", "0", "1", "2", "3", "4"], "{csv}");
     assert!(!csv.contains(",undetermined,undetermined,"), "{csv}");
