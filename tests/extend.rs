@@ -13,7 +13,7 @@ use std::time::Instant;
 
 mod common;
 use common::{
-    kill_when, point_dirs, read, resume_to_the_same_results, scratch, spawn_sweep, sweep,
+    kill_when, point_dirs, read, resume_to_the_same_results, scratch, spawn_sweep, sweep, vesphase,
     write_spec,
 };
 
@@ -190,5 +190,12 @@ fn a_refining_sweep_killed_during_an_extension_resumes_to_the_same_results() {
             cp.contains("\"extension\"") && !d.join("summary.json").exists()
         })
     });
+    // `vesphase status` says where the killed continuation was going, and why.
+    let o = vesphase(&["status", root.to_str().unwrap()]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains(" of 400 (extended from 100: dynamics undetermined"),
+        "{out}"
+    );
     resume_to_the_same_results(&spec, &dir, &root, reference);
 }

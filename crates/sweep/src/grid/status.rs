@@ -65,6 +65,8 @@ pub struct Running {
     pub stale: Option<String>,
     /// Time of the last complete row of the point's trajectory.
     pub t: Option<f64>,
+    /// Where the run continues to when it is an extension (its checkpoint says so).
+    pub extension: Option<crate::run::Extension>,
 }
 
 impl SweepStatus {
@@ -207,12 +209,22 @@ fn running_detail(r: &Running, now: f64, timeout: f64) -> String {
         None => "unreadable claim.json".to_string(),
     };
     if let Some(t) = r.t {
-        let _ = write!(
-            s,
-            ", at t = {} of {}",
-            short(t),
-            short(r.point.scene.duration)
-        );
+        let _ = match &r.extension {
+            Some(e) => write!(
+                s,
+                ", at t = {} of {} (extended from {}: {})",
+                short(t),
+                short(e.until),
+                short(e.from),
+                e.reason
+            ),
+            None => write!(
+                s,
+                ", at t = {} of {}",
+                short(t),
+                short(r.point.scene.duration)
+            ),
+        };
     }
     if let Some(why) = &r.stale {
         let _ = write!(s, " — STALE ({why}): the next sweep takes it over");
@@ -308,6 +320,13 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
                 claim,
                 stale,
                 t: last_time(&dir.join("trajectory.csv")),
+                // Written atomically by its holder: whole or absent, never half.
+                extension: std::fs::read_to_string(dir.join("checkpoint.json"))
+                    .ok()
+                    .and_then(|t| {
+                        serde_json::from_str::<crate::run::checkpoint::Checkpoint>(&t).ok()
+                    })
+                    .and_then(|cp| cp.extension),
             });
             continue;
         }
