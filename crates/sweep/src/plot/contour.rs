@@ -70,17 +70,18 @@ pub fn contour(brackets: &[Bracket], cas: &[f64], lambdas: &[f64]) -> Vec<Segmen
             std::mem::swap(&mut kind.0, &mut kind.1);
         }
         // The two cells either side of the edge holding the crossing.
-        let sides: Vec<(usize, usize)> = match b.axis.as_str() {
+        let sides: Vec<Option<(usize, usize)>> = match b.axis.as_str() {
             "viscosity_ratio" => match (on_grid(cas, p.0), interval(lambdas, p.1)) {
-                (Some(i), Some(j)) => [(i.wrapping_sub(1), j), (i, j)].to_vec(),
+                (Some(i), Some(j)) => [i.checked_sub(1).map(|l| (l, j)), Some((i, j))].to_vec(),
                 _ => continue,
             },
             _ => match (interval(cas, p.0), on_grid(lambdas, p.1)) {
-                (Some(i), Some(j)) => [(i, j.wrapping_sub(1)), (i, j)].to_vec(),
+                (Some(i), Some(j)) => [j.checked_sub(1).map(|b| (i, b)), Some((i, j))].to_vec(),
                 _ => continue,
             },
         };
-        for (i, j) in sides {
+        // A crossing on the grid's outer edge has one cell, inside.
+        for (i, j) in sides.into_iter().flatten() {
             if i + 1 < cas.len() && j + 1 < lambdas.len() {
                 cells
                     .entry((b.label.clone(), b.start, i, j))
@@ -212,5 +213,22 @@ mod tests {
         let j = s[0].b;
         assert!(s.iter().all(|g| g.b == j), "one junction: {s:?}");
         assert!(j.0 > 1.0 && j.0 < 4.0 && j.1 > 1.0 && j.1 < 4.0, "{j:?}");
+    }
+
+    #[test]
+    fn crossings_on_the_grids_outer_edge_belong_to_the_one_cell_inside() {
+        // Two changes on the left edge (Ca = 1) of the only cell: they meet at a junction inside
+        // it, and no cell beyond the grid is formed (nor does its index underflow).
+        let (cas, lambdas) = ([1.0, 4.0], [1.0, 4.0]);
+        let mut b = [
+            bracket("viscosity_ratio", 1.0, 1.2, 1.6, ("inward", "none")),
+            bracket("viscosity_ratio", 1.0, 2.6, 3.5, ("none", "outward")),
+        ];
+        for x in &mut b {
+            x.label = "migration".into();
+        }
+        let s = contour(&b, &cas, &lambdas);
+        assert_eq!(s.len(), 2, "{s:?}");
+        assert!(s.iter().all(|g| g.b.0 >= 1.0 && g.b.0 <= 4.0), "{s:?}");
     }
 }
