@@ -1,0 +1,280 @@
+//! Refinement on synthetic outcomes: rounds halve brackets along λ, along Ca and along both;
+//! undecided points are stepped over; the spec's axis field reads both forms.
+
+use super::*;
+
+fn grid(lambdas: &[f64]) -> Vec<Point> {
+    let base = vesphase_solver::Scene::from_json(
+        r#"{"flow": {"kind": "shear"}, "capillary": 2, "vesicle": {"reduced_area": 0.6, "center": [0, 0]}, "duration": 1}"#,
+    )
+    .unwrap();
+    lambdas
+        .iter()
+        .map(|&l| {
+            let mut scene = base.clone();
+            scene.viscosity_ratio = l;
+            grid_point(scene)
+        })
+        .collect()
+}
+
+fn grid_point(scene: vesphase_solver::Scene) -> Point {
+    Point {
+        key: scene_key(&scene),
+        scene,
+        start_index: 0,
+        round: 0,
+    }
+}
+
+/// Tank-treading below `critical`, tumbling above.
+fn outcome(critical: f64) -> impl Fn(&Point) -> Option<Outcome> {
+    move |p: &Point| {
+        Some(Outcome {
+            migration: "undetermined".into(),
+            dynamics: if p.scene.viscosity_ratio < critical {
+                "tank_treading".into()
+            } else {
+                "tumbling".into()
+            },
+            failed: false,
+        })
+    }
+}
+
+#[test]
+fn rounds_halve_the_bracket_in_log_around_the_transition() {
+    let refine = Refine {
+        axis: RefineAxes(vec![RefineAxis::ViscosityRatio]),
+        levels: 4,
+        labels: vec![Label::Dynamics],
+    };
+    let mut points = grid(&[2.0, 3.0, 4.0, 5.0]);
+    let critical = 3.3;
+    for round in 1..=4 {
+        let new = next_round(&refine, &points, &outcome(critical), round).unwrap();
+        assert_eq!(new.len(), 1, "one bracket, one new point a round");
+        points.extend(new);
+    }
+    let line = &lines(&points, RefineAxis::ViscosityRatio)[0];
+    let below = line
+        .iter()
+        .map(|p| p.scene.viscosity_ratio)
+        .filter(|&l| l < critical);
+    let above = line
+        .iter()
+        .map(|p| p.scene.viscosity_ratio)
+        .filter(|&l| l >= critical);
+    let (lo, hi) = (
+        below.fold(0.0, f64::max),
+        above.fold(f64::INFINITY, f64::min),
+    );
+    // (4/3)^(1/16) = 1.0181: the bracket is 1.8 % wide after four rounds.
+    assert!(
+        (hi / lo - (4.0f64 / 3.0).powf(1.0 / 16.0)).abs() < 1e-12,
+        "{lo} {hi}"
+    );
+    assert!(lo < critical && critical <= hi);
+    // Not computable while a point is unfinished; nothing to add without a change.
+    assert!(next_round(&refine, &points, &|_| None, 5).is_none());
+    let flat = grid(&[2.0, 3.0]);
+    assert!(
+        next_round(&refine, &flat, &outcome(10.0), 1)
+            .unwrap()
+            .is_empty()
+    );
+    // An undetermined or failed end is no bracket.
+    let undecided = |p: &Point| {
+        Some(Outcome {
+            migration: "undetermined".into(),
+            dynamics: if p.scene.viscosity_ratio < 2.5 {
+                "undetermined".into()
+            } else {
+                "tumbling".into()
+            },
+            failed: false,
+        })
+    };
+    assert!(
+        next_round(&refine, &flat, &undecided, 1)
+            .unwrap()
+            .is_empty()
+    );
+}
+
+#[test]
+fn changes_step_over_undecided_points() {
+    let (tt, tu) = (Some("tank_treading"), Some("tumbling"));
+    assert_eq!(changes(&[tt, tt, tu]), vec![(1, 2, 0)]);
+    assert_eq!(changes(&[tt, None, None, tu, tu]), vec![(0, 3, 2)]);
+    assert_eq!(changes(&[None, tt, None, tt]), vec![]);
+    assert_eq!(changes(&[tu, tt, None, tu]), vec![(0, 1, 0), (1, 3, 1)]);
+}
+
+#[test]
+fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
+    let refine = Refine {
+        axis: RefineAxes(vec![RefineAxis::ViscosityRatio]),
+        levels: 3,
+        labels: vec![Label::Dynamics],
+    };
+    // Tank-treading below 5, tumbling above; the point at `failed` failed.
+    let with_failure = |failed: f64| {
+        move |p: &Point| {
+            let mut o = outcome(5.0)(p)?;
+            o.failed = p.scene.viscosity_ratio == failed;
+            Some(o)
+        }
+    };
+    // The failed point is the bracket's geometric midpoint (√(2·8) = 4): nothing to add,
+    // and boundary.csv keeps the bracket [2, 8] with one undecided point inside.
+    let points = grid(&[2.0, 4.0, 8.0]);
+    let of = with_failure(4.0);
+    assert!(next_round(&refine, &points, &of, 1).unwrap().is_empty());
+    let b = super::super::boundary::brackets(
+        &points,
+        RefineAxis::ViscosityRatio,
+        &[Label::Dynamics],
+        &of,
+    );
+    assert_eq!(b.len(), 1);
+    assert_eq!(
+        (b[0].low.0, b[0].high.0, b[0].undecided_between),
+        (2.0, 8.0, 1)
+    );
+    assert_eq!(
+        (b[0].low.1.as_str(), b[0].high.1.as_str()),
+        ("tank_treading", "tumbling")
+    );
+    // Elsewhere in the bracket the midpoint is new, and is added.
+    let points = grid(&[2.0, 3.0, 8.0]);
+    let new = next_round(&refine, &points, &with_failure(3.0), 1).unwrap();
+    assert_eq!(new.len(), 1);
+    assert!((new[0].scene.viscosity_ratio - 4.0).abs() < 1e-12);
+}
+
+/// A (Ca, λ) grid of shear points.
+fn plane(cas: &[f64], lambdas: &[f64]) -> Vec<Point> {
+    let line = grid(lambdas);
+    cas.iter()
+        .flat_map(|&ca| {
+            line.iter().map(move |p| {
+                let mut scene = p.scene.clone();
+                scene.capillary = Some(ca);
+                grid_point(scene)
+            })
+        })
+        .collect()
+}
+
+#[test]
+fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_axis() {
+    // Tumbling above the line λ = 3 Ca (a boundary crossing both axes).
+    let of = |p: &Point| {
+        Some(Outcome {
+            migration: "undetermined".into(),
+            dynamics: if p.scene.viscosity_ratio > 3.0 * p.scene.capillary_or_zero() {
+                "tumbling".into()
+            } else {
+                "tank_treading".into()
+            },
+            failed: false,
+        })
+    };
+    let both = Refine {
+        axis: RefineAxes(vec![RefineAxis::Capillary, RefineAxis::ViscosityRatio]),
+        levels: 3,
+        labels: vec![Label::Dynamics],
+    };
+    let mut points = plane(&[1.0, 4.0], &[1.0, 16.0]);
+    for round in 1..=3 {
+        points.extend(next_round(&both, &points, &of, round).unwrap());
+    }
+    // Every bracket along either axis holds the line λ = 3 Ca; those along λ on the grid's
+    // lines (Ca = 1, critical 3; Ca = 4, critical 12) are 16^(1/8) wide.
+    let along = |axis| super::super::boundary::brackets(&points, axis, &[Label::Dynamics], &of);
+    let by_lambda = along(RefineAxis::ViscosityRatio);
+    for br in &by_lambda {
+        let critical = 3.0 * br.fixed_value;
+        assert!(br.low.0 < critical && critical <= br.high.0, "{br:?}");
+        if br.fixed_value == 1.0 || br.fixed_value == 4.0 {
+            assert!(
+                (br.high.0 / br.low.0 - 16f64.powf(0.125)).abs() < 1e-12,
+                "{br:?}"
+            );
+        }
+    }
+    assert_eq!(
+        by_lambda
+            .iter()
+            .filter(|b| b.fixed_value == 1.0 || b.fixed_value == 4.0)
+            .count(),
+        2
+    );
+    // The round-1 points at λ = 4 (midpoint of [1, 16] on both lines) make a line along
+    // Ca whose change (tumbling at Ca = 1, not at 4) is refined towards Ca = 4/3.
+    let by_ca = along(RefineAxis::Capillary);
+    assert!(!by_ca.is_empty());
+    for br in &by_ca {
+        let critical = br.fixed_value / 3.0;
+        assert!(br.low.0 < critical && critical <= br.high.0, "{br:?}");
+        assert_eq!(br.low.1, "tumbling", "{br:?}");
+    }
+    // Along Ca alone: the change at λ = 8 between Ca = 1 (tumbling: 8 > 3) and Ca = 4 (not:
+    // 8 ≤ 12) is halved towards Ca = 8/3; nothing is added along λ.
+    let along_ca = Refine {
+        axis: RefineAxes(vec![RefineAxis::Capillary]),
+        levels: 4,
+        labels: vec![Label::Dynamics],
+    };
+    let mut points = plane(&[1.0, 4.0], &[8.0]);
+    for round in 1..=4 {
+        let new = next_round(&along_ca, &points, &of, round).unwrap();
+        assert_eq!(new.len(), 1, "one bracket along Ca, one point a round");
+        assert_eq!(new[0].scene.viscosity_ratio, 8.0);
+        points.extend(new);
+    }
+    let b =
+        super::super::boundary::brackets(&points, RefineAxis::Capillary, &[Label::Dynamics], &of);
+    assert_eq!(b.len(), 1, "{b:?}");
+    let (lo, hi) = (b[0].low.0, b[0].high.0);
+    assert!(lo < 8.0 / 3.0 && 8.0 / 3.0 <= hi, "[{lo}, {hi}]");
+    assert!(
+        (hi / lo - 4f64.powf(1.0 / 16.0)).abs() < 1e-12,
+        "[{lo}, {hi}]"
+    );
+    assert_eq!(
+        (b[0].low.1.as_str(), b[0].high.1.as_str()),
+        ("tumbling", "tank_treading")
+    );
+}
+
+#[test]
+fn the_axis_field_reads_a_name_or_a_list_and_writes_one_name_back_as_a_name() {
+    let one: Refine =
+        serde_json::from_str(r#"{"axis": "viscosity_ratio", "levels": 2, "labels": ["dynamics"]}"#)
+            .unwrap();
+    assert_eq!(one.axis.0, [RefineAxis::ViscosityRatio]);
+    assert!(
+        serde_json::to_string(&one)
+            .unwrap()
+            .contains(r#""axis":"viscosity_ratio""#)
+    );
+    let two: Refine = serde_json::from_str(
+        r#"{"axes": ["capillary", "viscosity_ratio"], "levels": 2, "labels": ["dynamics"]}"#,
+    )
+    .unwrap();
+    assert_eq!(
+        two.axis.0,
+        [RefineAxis::Capillary, RefineAxis::ViscosityRatio]
+    );
+    let twice = Refine {
+        axis: RefineAxes(vec![RefineAxis::Capillary, RefineAxis::Capillary]),
+        ..two.clone()
+    };
+    assert_eq!(twice.validate().unwrap_err().field, "refine.axis");
+    assert!(
+        serde_json::from_str::<Refine>(r#"{"axis": "ca", "levels": 2, "labels": ["dynamics"]}"#)
+            .is_err()
+    );
+}
