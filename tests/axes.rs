@@ -174,7 +174,7 @@ fn the_committed_fig4_sweep_said_with_axes_keeps_its_keys() {
         "viscosity_ratio": o.remove("viscosity_ratio").unwrap(),
     });
     o.insert("axes".into(), axes);
-    let (_, points) = vesphase_sweep::grid::SweepSpec::from_json(&v.to_string()).unwrap();
+    let (_, points) = vesphase_sweep::spec::SweepSpec::from_json(&v.to_string()).unwrap();
     let table = rows(&repo.join("results/paper/fig4-sweep/summary.csv"));
     let grid_keys: Vec<&str> = table
         .iter()

@@ -5,9 +5,9 @@
 //! here until the results are regenerated. `.ci/run` runs it with the rest of the tests.
 
 use std::path::Path;
-use vesphase_sweep::grid::current::stale_rows;
-use vesphase_sweep::grid::spec::scene_key;
 use vesphase_sweep::run::load_scene;
+use vesphase_sweep::spec::scene_key;
+use vesphase_sweep::tables::current::stale_rows;
 
 fn repo() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))

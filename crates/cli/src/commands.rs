@@ -6,11 +6,11 @@ use crate::progress::{RunBar, SweepBars};
 use vesphase_study::accuracy::plot::Metric;
 use vesphase_study::accuracy::{self, RungResult, ladder, run_ladder, step_rungs, write_outputs};
 use vesphase_study::paper::{self, FigureOptions};
-use vesphase_sweep::grid::{SweepArgs, run_sweep};
 use vesphase_sweep::run::{
     PointSummary, RunOptions, classifier_context, execute, install_interrupt_handler, load_scene,
     prepare_output_dir,
 };
+use vesphase_sweep::schedule::{SweepArgs, run_sweep};
 
 /// Exit code of `vesphase sweep` when every point finished but some failed (diverged): the
 /// sweep ran to its end, the failures are recorded in their summaries. Other codes: 0 all
@@ -143,7 +143,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             beside: Some(other),
             out: Some(out),
         } => {
-            vesphase_sweep::grid::render_side_by_side(&dir, &other, &out).map_err(|e| {
+            vesphase_sweep::plot::folder::render_side_by_side(&dir, &other, &out).map_err(|e| {
                 CliError::input(format!("{} beside {}: {e}", dir.display(), other.display()))
             })?;
             eprintln!("wrote {}", out.display());
@@ -153,14 +153,14 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             if dir.join("spec.json").exists() && !dir.join("summary.csv").exists() {
                 let total = std::fs::read_to_string(dir.join("spec.json"))
                     .ok()
-                    .and_then(|t| vesphase_sweep::grid::SweepSpec::from_json(&t).ok())
+                    .and_then(|t| vesphase_sweep::spec::SweepSpec::from_json(&t).ok())
                     .map_or("?".to_string(), |(_, points)| points.len().to_string());
                 eprintln!(
                     "no point has finished yet (0 of {total}; `vesphase status {}` lists the running ones): drawing the empty map",
                     dir.display()
                 );
             }
-            let out = vesphase_sweep::grid::render_figure(&dir)
+            let out = vesphase_sweep::plot::folder::render_figure(&dir)
                 .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
             eprintln!(
                 "wrote {} and {}",
@@ -192,7 +192,7 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             Ok(())
         }
         Command::Status { dir } => {
-            print_out(&vesphase_sweep::grid::status::status_report(&dir)?);
+            print_out(&vesphase_sweep::status::status_report(&dir)?);
             Ok(())
         }
         Command::Accuracy(args) => accuracy_command(args),

@@ -9,8 +9,8 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 use vesphase_solver::{Observer, ObserverError, Sample, State};
-use vesphase_sweep::grid::{Point, Reporter};
 use vesphase_sweep::run::RunProgress;
+use vesphase_sweep::{schedule::Reporter, spec::Point};
 
 /// Observer that moves a bar in simulated time.
 pub struct RunBar {

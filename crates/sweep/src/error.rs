@@ -5,12 +5,28 @@
 //! line a user reads. Which variants are bad input and which are failed runs is for the
 //! caller to decide (the command line maps them to exit codes).
 
-use crate::run::checkpoint::Damage;
 use std::fmt;
 use std::path::PathBuf;
 use vesphase_solver::SceneError;
 
-/// A failure of [`run`](crate::run) or [`grid`](crate::grid).
+/// Why stored files cannot be trusted: which file, and what is wrong with it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Damage {
+    /// The file at fault.
+    pub file: PathBuf,
+    /// What is wrong, in words.
+    pub problem: String,
+}
+
+impl std::fmt::Display for Damage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.file.display(), self.problem)
+    }
+}
+
+impl std::error::Error for Damage {}
+
+/// A failure of [`run`](crate::run) or of a sweep ([`schedule`](crate::schedule)).
 #[derive(Debug)]
 pub enum SweepError {
     /// A file or folder given as input could not be read.

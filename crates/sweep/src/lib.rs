@@ -1,21 +1,29 @@
 //! # vesphase-sweep
 //!
-//! Runs scenes and grids of them, and draws the phase diagram. Three jobs, one folder each:
+//! Runs scenes and grids of them, and draws the phase diagram. Data flows one way, and the
+//! modules follow it:
 //!
+//! - [`spec`]: the sweep file — a base scene, axes over Ca, λ and any further scene field named
+//!   by its path (one map per value of every axis beyond the map's two: facets), starts, and
+//!   the `refine` section — expanded into [`spec::Point`]s, each a full scene keyed by its JSON.
 //! - [`run`]: one scene in one directory — the simulation with its observers (trajectory and
 //!   shape writer, checkpoints, the classifier with early stop, Ctrl-C) and its `summary.json`.
 //!   `vesphase run` is [`run::execute`]; so is every point of a sweep.
-//! - [`grid`]: a sweep over Ca, λ and any further scene field named by its path (one map per
-//!   value of every axis beyond the map's two: facets) — the spec and its points, scheduling
-//!   across cores, claims that let several processes (a Slurm array) share one results folder,
-//!   `summary.csv`, refinement, and [`grid::status`]. `vesphase sweep` is [`grid::run_sweep`].
-//! - [`plot`]: the phase diagram as SVG from stored results alone, and the SVG helpers
-//!   (fonts, colour bars, ticks, rasters) every figure of the project shares.
+//! - [`policy`]: what a sweep does with a point beyond one run: escalate a failure to a finer
+//!   N, extend an undecided run past its duration, refine a regime boundary.
+//! - [`folder`]: a sweep's results folder — where each point lives and where it stands.
+//! - [`schedule`]: `vesphase sweep` ([`schedule::run_sweep`]) — points longest first on a pool
+//!   of threads, claims that let several processes (a Slurm array) share one folder.
+//! - [`tables`]: `summary.csv`, `timing.csv` and `boundary.csv`, each file's schema written and
+//!   read in one place.
+//! - [`status`]: `vesphase status`, where every point of a folder stands.
+//! - [`plot`]: the phase diagram and its page from stored results alone (`vesphase plot` is
+//!   [`plot::folder::render_figure`]), and the SVG helpers every figure of the project shares.
 //!
-//! Data flows one way: the solver produces samples; observers in [`run`] write them,
-//! checkpoint the state and feed the classifier; [`grid`] collects per-point summaries into
-//! `summary.csv`; [`plot`] reads `summary.csv`. The studies (`vesphase-study`) and the command
-//! line (`vesphase-cli`) build on this crate; it knows neither.
+//! The solver produces samples; observers in [`run`] write them, checkpoint the state and
+//! feed the classifier; [`tables`] collects per-point summaries into `summary.csv`; [`plot`]
+//! reads it. The studies (`vesphase-study`) and the command line (`vesphase-cli`) build on
+//! this crate; it knows neither.
 //!
 //! Errors are [`SweepError`]s: each variant says what went wrong as data (the path at fault,
 //! the field of a bad scene, the time an interrupted run reached) and displays as one line.
@@ -25,7 +33,7 @@
 //! A sweep file expands into its points, each a full scene keyed by a hash of its JSON:
 //!
 //! ```
-//! use vesphase_sweep::grid::SweepSpec;
+//! use vesphase_sweep::spec::SweepSpec;
 //!
 //! let (spec, points) = SweepSpec::from_json(
 //!     r#"{
@@ -89,7 +97,7 @@
 //! A whole sweep, resumable, into `results/<name>/` (minutes per point at the file's N):
 //!
 //! ```no_run
-//! use vesphase_sweep::grid::{SweepArgs, Silent, run_sweep};
+//! use vesphase_sweep::schedule::{SweepArgs, Silent, run_sweep};
 //! let report = run_sweep(
 //!     &SweepArgs {
 //!         spec_path: "sweeps/tg-phase-quick.json".into(),
@@ -104,9 +112,14 @@
 
 pub mod atomic;
 pub mod error;
-pub mod grid;
+pub mod folder;
 pub mod json;
 pub mod plot;
+pub mod policy;
 pub mod run;
+pub mod schedule;
+pub mod spec;
+pub mod status;
+pub mod tables;
 
 pub use error::SweepError;

@@ -8,9 +8,9 @@ use vesphase_classify::Verdict;
 use vesphase_solver::{
     Observer, ObserverError, Preset, Resolution, Sample, Scene, Simulation, State, Status,
 };
-use vesphase_sweep::grid::spec::scene_key;
 use vesphase_sweep::run::ClassifyObserver;
 use vesphase_sweep::run::provenance::Build;
+use vesphase_sweep::spec::scene_key;
 
 /// One resolution of the ladder.
 #[derive(Clone, Debug)]
@@ -127,7 +127,7 @@ pub struct RungResult {
     /// The resolution the rung ran at, in full (absent in results written before provenance).
     #[serde(default)]
     pub resolution: Option<Resolution>,
-    /// The key of the scene the rung ran ([`vesphase_sweep::grid::spec::scene_key`]): the
+    /// The key of the scene the rung ran ([`vesphase_sweep::spec::scene_key`]): the
     /// staleness check compares it with what today's code makes of the scene file.
     #[serde(default)]
     pub scene_key: Option<String>,

@@ -18,7 +18,7 @@ pub struct RunRecord {
     pub figures: Vec<String>,
     /// Its scene file.
     pub scene_file: String,
-    /// The key of the scene as run (`vesphase_sweep::grid::spec::scene_key`): the committed-results
+    /// The key of the scene as run (`vesphase_sweep::spec::scene_key`): the committed-results
     /// check compares it with the key today's code gives the scene file.
     pub scene_key: String,
     /// The build that ran it (`vesphase_sweep::run::provenance`).
@@ -89,7 +89,7 @@ pub(crate) fn record(def: &RunDef, scene_file: &Path, run: &RunData) -> RunRecor
         purpose: def.purpose.into(),
         figures,
         scene_file: scene_file.display().to_string(),
-        scene_key: vesphase_sweep::grid::spec::scene_key(&s.scene),
+        scene_key: vesphase_sweep::spec::scene_key(&s.scene),
         build: vesphase_sweep::run::provenance::label_of(s.build.as_ref()),
         early_stop: def.early_stop,
         flow: s.scene.flow.kind().into(),

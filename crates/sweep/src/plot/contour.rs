@@ -12,7 +12,7 @@
 //! to share a value) refines nothing here: it is drawn as its bar only. Cost O(brackets ·
 //! log(grid)) plus O(cells with crossings).
 
-use super::boundary::Bracket;
+use crate::tables::boundary::Bracket;
 use std::collections::BTreeMap;
 
 /// One piece of the boundary: from `a` to `b`, each (Ca, λ).

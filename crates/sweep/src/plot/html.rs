@@ -25,7 +25,7 @@
 
 mod data;
 
-pub use super::boundary::{Bracket, read_boundary};
+pub use crate::tables::boundary::{Bracket, read_boundary};
 pub use data::{POINT_FIGURE, PagePoint, read_points, sig};
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -519,7 +519,10 @@ pub fn write_page_from(
     for p in &mut points {
         p.figure = write_point_figure(root, p)?;
     }
-    let boundary = super::boundary::read_boundary_on(&table_dir.join("boundary.csv"), axes)?;
+    let boundary = crate::tables::boundary::read_boundary_on(
+        &table_dir.join("boundary.csv"),
+        (&axes.x, &axes.y),
+    )?;
     let base = (table_dir != root).then(|| {
         let depth = table_dir
             .strip_prefix(root)

@@ -1,12 +1,12 @@
 //! The phase diagram from a sweep's stored labels (`summary.csv`), no simulation: the points
 //! read back here, the drawing in [`phase_diagram`], the interactive page `phase-diagram.html`
 //! in [`html`] with each point's trajectory figure from [`point_figure`]; [`svg`] holds what
-//! every figure of the project shares. `vesphase plot` is `crate::grid::render_figure`, which
+//! every figure of the project shares. `vesphase plot` is [`folder::render_figure`], which
 //! adds the spec's name and reduced area.
 
-pub mod boundary;
 pub mod contour;
 pub mod facet_page;
+pub mod folder;
 pub mod html;
 pub mod phase_diagram;
 pub mod point_figure;

@@ -81,22 +81,7 @@ pub fn save(
     write_json_atomic(&path(dir), &cp)
 }
 
-/// Why stored files cannot be trusted: which file, and what is wrong with it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Damage {
-    /// The file at fault.
-    pub file: PathBuf,
-    /// What is wrong, in words.
-    pub problem: String,
-}
-
-impl std::fmt::Display for Damage {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.file.display(), self.problem)
-    }
-}
-
-impl std::error::Error for Damage {}
+pub use crate::error::Damage;
 
 /// Reads and checks the checkpoint of `dir` for `scene`, changing nothing: `Ok(None)` without
 /// one, `Err` naming the file when it cannot be resumed from (unreadable, written by another

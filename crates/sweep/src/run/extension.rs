@@ -1,5 +1,5 @@
 //! The record of a run continued past its scene's duration (a sweep's extension, see
-//! `grid::extend`): kept in the checkpoint while the continuation runs, so a resumed run knows
+//! `policy::extend`): kept in the checkpoint while the continuation runs, so a resumed run knows
 //! where it ends, and copied into `summary.json`, so the result says how far it went and why.
 
 use serde::{Deserialize, Serialize};

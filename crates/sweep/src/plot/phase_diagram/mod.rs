@@ -53,9 +53,9 @@ use std::path::Path;
 mod marks;
 pub mod rate_scale;
 
-use super::boundary::Bracket;
 use super::svg::FONT;
 use super::svg::ticks::{format_tick, log_ticks};
+use crate::tables::boundary::Bracket;
 use marks::*;
 pub use marks::{BOUNDARY_INKS, INK_CENTRED, MARKER_INKS};
 use plotters::coord::Shift;

@@ -131,7 +131,7 @@ fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
     let points = grid(&[2.0, 4.0, 8.0]);
     let of = with_failure(4.0);
     assert!(next_round(&refine, &points, &of, 1).unwrap().is_empty());
-    let b = super::super::boundary::brackets(
+    let b = crate::tables::boundary::brackets(
         &points,
         &RefineAxis::viscosity_ratio(),
         &RefineAxis::capillary(),
@@ -196,7 +196,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
     // lines (Ca = 1, critical 3; Ca = 4, critical 12) are 16^(1/8) wide.
     let (ca, lambda) = (RefineAxis::capillary(), RefineAxis::viscosity_ratio());
     let along = |axis: &RefineAxis, fixed: &RefineAxis| {
-        super::super::boundary::brackets(&points, axis, fixed, &[], &[Label::Dynamics], &of)
+        crate::tables::boundary::brackets(&points, axis, fixed, &[], &[Label::Dynamics], &of)
     };
     let by_lambda = along(&lambda, &ca);
     for br in &by_lambda {
@@ -239,7 +239,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
         assert_eq!(new[0].scene.viscosity_ratio, 8.0);
         points.extend(new);
     }
-    let b = super::super::boundary::brackets(
+    let b = crate::tables::boundary::brackets(
         &points,
         &RefineAxis::capillary(),
         &RefineAxis::viscosity_ratio(),
@@ -293,7 +293,7 @@ fn the_axis_field_reads_a_name_or_a_list_and_writes_one_name_back_as_a_name() {
         "center": [0, 0]}, "duration": 1, "resolution": {"points": 16, "dt": 0.01}},
         "capillary": [1], "viscosity_ratio": [1, 2],
         "refine": {"axis": "ca", "levels": 2, "labels": ["dynamics"]}}"#;
-    let e = crate::grid::SweepSpec::from_json(spec).unwrap_err();
+    let e = crate::spec::SweepSpec::from_json(spec).unwrap_err();
     assert_eq!(e.field, "refine.axis", "{e}");
     assert!(
         e.message.contains("\"ca\" is not an axis of the map"),

@@ -7,31 +7,20 @@
 //! result depends only on its scene, so results are bitwise identical whatever `--jobs` is and
 //! however often the sweep was interrupted.
 
-pub mod axes;
-pub mod axis;
-pub mod boundary;
 pub mod claims;
 pub mod cost;
-pub mod current;
-pub mod escalate;
-pub mod extend;
-pub mod figure;
-pub mod point;
-pub mod refine;
 pub mod report;
-pub mod spec;
-pub mod status;
-pub mod table;
-pub mod tables;
 
-pub use figure::{render_figure, render_side_by_side};
 pub use report::{Reporter, Silent};
-pub use spec::{Point, SweepSpec};
-pub use tables::write_table;
 
 use crate::atomic::write_json_atomic;
 use crate::error::SweepError;
+pub use crate::folder::{all_points, is_settled, load_spec, point_dir, standing};
+use crate::plot::folder::render_figure;
+use crate::policy::{escalate, extend};
 use crate::run::{RunOptions, execute, interrupted, stored};
+use crate::spec::{Point, SweepSpec};
+use crate::tables::write_table;
 use claims::Attempt;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
@@ -68,18 +57,6 @@ pub struct SweepReport {
     pub interrupted: bool,
     /// The phase diagram written at the end (not when interrupted).
     pub figure: Option<PathBuf>,
-}
-
-/// Reads and checks a sweep file: every error names the file and the field.
-pub fn load_spec(path: &Path) -> Result<(SweepSpec, Vec<Point>), SweepError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    SweepSpec::from_json(&text).map_err(|source| SweepError::Spec {
-        path: path.to_path_buf(),
-        source,
-    })
 }
 
 /// Refuses to mix two different sweeps of one name in one results folder: the stored
@@ -174,53 +151,6 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
     }
     Ok(report)
-}
-
-/// Where a point stands: its current attempt on the escalation ladder and what is stored.
-/// A finished, undecided point is due its extension ([`extend::due`]).
-pub fn standing(root: &Path, p: &Point, spec: &SweepSpec) -> escalate::Current {
-    let dir = point_dir(root, p);
-    let mut c = escalate::current(&dir, &p.scene, &spec.escalation);
-    if let stored::Stored::Finished(s) = &c.stored {
-        c.extend = extend::due(spec, &dir, s);
-    }
-    c
-}
-
-/// Whether nothing is left to run for a point: finished, not a failure with a larger N left
-/// on the ladder, and not an undecided run due its extension.
-pub fn is_settled(c: &escalate::Current) -> bool {
-    match &c.stored {
-        stored::Stored::Finished(s) => {
-            !(s.status == "failed" && c.can_escalate) && c.extend.is_none()
-        }
-        _ => false,
-    }
-}
-
-/// A settled point's outcome, as refinement and `boundary.csv` read it.
-fn outcome_of(c: &escalate::Current) -> Option<refine::Outcome> {
-    match &c.stored {
-        stored::Stored::Finished(s) if is_settled(c) => Some(refine::Outcome::of(s)),
-        _ => None,
-    }
-}
-
-/// The sweep's points: the grid, then every refinement round that can be computed from the
-/// settled points before it (see [`refine::next_round`]). The same for every process and
-/// every resume, since it depends only on stored, verified results.
-pub fn all_points(spec: &SweepSpec, grid: &[Point], root: &Path) -> Vec<Point> {
-    let mut points = grid.to_vec();
-    if let Some(r) = &spec.refine {
-        for round in 1..=r.levels {
-            let outcome = |p: &Point| outcome_of(&standing(root, p, spec));
-            match refine::next_round(r, &points, &outcome, round) {
-                Some(new) if !new.is_empty() => points.extend(new),
-                _ => break,
-            }
-        }
-    }
-    points
 }
 
 /// Runs every unsettled point of `points` on a pool of `jobs` threads, longest first; returns
@@ -491,33 +421,6 @@ fn wait_message(point: &Point, claim: &claims::Claim, timeout: f64) -> String {
         point.scene.capillary_or_zero(),
         point.scene.viscosity_ratio
     )
-}
-
-/// `points/<key>/` of a point.
-pub fn point_dir(root: &Path, p: &Point) -> PathBuf {
-    root.join("points").join(&p.key)
-}
-
-/// The settled points' summaries, in order, as table rows.
-pub fn finished_points(root: &Path, spec: &SweepSpec, points: &[Point]) -> Vec<table::Row> {
-    points
-        .iter()
-        .filter_map(|p| {
-            let c = standing(root, p, spec);
-            if !is_settled(&c) {
-                return None;
-            }
-            match c.stored {
-                stored::Stored::Finished(s) => Some(table::Row {
-                    key: p.key.clone(),
-                    start: p.start_index,
-                    round: p.round,
-                    summary: *s,
-                }),
-                _ => None,
-            }
-        })
-        .collect()
 }
 
 /// Heartbeat of the claim and the point's progress, as an observer of the run.

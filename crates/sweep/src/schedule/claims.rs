@@ -19,10 +19,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
-/// Heartbeats older than this mark a claim from another host as abandoned (seconds), unless the
-/// sweep's spec sets `claim_timeout`. A running point beats every tenth of the timeout
-/// ([`beat_every`]), so this is ten missed beats.
-pub const STALE_AFTER: f64 = 300.0;
+pub use crate::spec::STALE_AFTER;
 
 /// Seconds between heartbeats of a running point under `timeout`: ten beats per timeout, at
 /// most every 30 s.

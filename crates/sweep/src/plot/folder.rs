@@ -5,11 +5,11 @@
 //! (`phase-diagram.svg`, three to a row) and a page that selects among them
 //! (`phase-diagram.html`, [`plot::facet_page`]).
 
-use super::axes::{self, Facet};
-use super::spec::SweepSpec;
-use super::tables::facet_dir;
 use crate::atomic::write_bytes_atomic;
 use crate::plot::{self, PlotAxes};
+use crate::spec::SweepSpec;
+use crate::spec::fields::{self as axes, Facet};
+use crate::tables::facet_dir;
 use std::path::{Path, PathBuf};
 
 /// Facets to a row in the overview.
@@ -70,7 +70,8 @@ fn draw_map(
 ) -> std::io::Result<(String, usize)> {
     let axes = plot_axes(spec);
     let points = plot::points_from_table(dir, &axes)?;
-    let boundary = plot::boundary::read_boundary_on(&dir.join("boundary.csv"), &axes)?;
+    let boundary =
+        crate::tables::boundary::read_boundary_on(&dir.join("boundary.csv"), (&axes.x, &axes.y))?;
     // ν is in every title already: a facet over ν says it there.
     // The facet's ν where ν is a facet axis, none where it is a map axis, else the base's.
     let nu_path = "vesicle.reduced_area";

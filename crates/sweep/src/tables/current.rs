@@ -6,7 +6,8 @@
 //! another scene than the one the sweep file now means. `tests/results_current.rs` runs this on
 //! every committed sweep, so a change that makes them stale fails in the same submission.
 
-use super::spec::{SweepSpec, scene_key};
+use crate::spec::fields;
+use crate::spec::{SweepSpec, scene_key};
 
 /// The rows of `summary_csv` (a sweep's table) whose key is not what today's code makes of
 /// `spec_text` (the sweep file) at their Ca, λ and start, and the grid points that have no row,
@@ -45,8 +46,8 @@ pub fn stale_rows(spec_text: &str, summary_csv: &str) -> Result<Vec<String>, Str
             let v: f64 = row[i]
                 .parse()
                 .map_err(|e| format!("{e} in {:?}", &row[i]))?;
-            scene = super::axes::with_field(&scene, path, v, path).map_err(|e| e.to_string())?;
-            at.push(format!("{} = {}", super::axes::symbol(path), &row[i]));
+            scene = fields::with_field(&scene, path, v, path).map_err(|e| e.to_string())?;
+            at.push(format!("{} = {}", fields::symbol(path), &row[i]));
         }
         let today = scene_key(&scene);
         if today != row[key] {

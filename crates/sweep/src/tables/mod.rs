@@ -4,11 +4,19 @@
 //! value of every facet axis: one map). Each file is written whole to a temporary name and
 //! renamed, so a reader never sees half a table.
 
-use super::axes::Facet;
-use super::{SweepSpec, boundary, finished_points, refine, table};
+pub mod boundary;
+pub mod current;
+pub mod summary;
+
+use crate::folder::{is_settled, standing};
+use crate::policy::refine;
+use crate::run::stored;
+use crate::spec::SweepSpec;
+use crate::spec::fields::{self, Facet};
+
 use crate::atomic::write_bytes_atomic;
-use crate::grid::Point;
 use crate::run::PointSummary;
+use crate::spec::Point;
 use std::path::{Path, PathBuf};
 
 /// `facets/<label>/` of a facet.
@@ -29,7 +37,7 @@ pub fn write_table(
     let extra: Vec<String> = axes
         .iter()
         .map(|a| a.path.clone())
-        .filter(|p| p != super::axes::CAPILLARY && p != super::axes::VISCOSITY_RATIO)
+        .filter(|p| p != fields::CAPILLARY && p != fields::VISCOSITY_RATIO)
         .collect();
     // Brackets along both map axes (a refined one's narrowed, the other's at the grid's
     // spacing), for the refined labels, or both without refinement.
@@ -44,21 +52,21 @@ pub fn write_table(
     };
     let map = spec.map_axes();
     let (x, y) = (refine::RefineAxis(map.x), refine::RefineAxis(map.y));
-    let brackets: Vec<boundary::Bracket> = [(&y, &x), (&x, &y)]
+    let brackets: Vec<boundary::LabelChange> = [(&y, &x), (&x, &y)]
         .into_iter()
         .flat_map(|(along, fixed)| {
             boundary::brackets(points, along, fixed, &facet_paths, &labels, &outcome)
         })
         .collect();
-    let write = |dir: &Path, rows: &[table::Row], brackets: &[boundary::Bracket]| {
+    let write = |dir: &Path, rows: &[summary::Row], brackets: &[boundary::LabelChange]| {
         std::fs::create_dir_all(dir)?;
         write_bytes_atomic(
             &dir.join("summary.csv"),
-            table::summary_csv(rows, &extra)?.as_bytes(),
+            summary::summary_csv(rows, &extra)?.as_bytes(),
         )?;
         write_bytes_atomic(
             &dir.join("timing.csv"),
-            table::timing_csv(rows, &extra)?.as_bytes(),
+            summary::timing_csv(rows, &extra)?.as_bytes(),
         )?;
         write_bytes_atomic(
             &dir.join("boundary.csv"),
@@ -68,12 +76,12 @@ pub fn write_table(
     write(root, &rows, &brackets)?;
     if !facet_paths.is_empty() {
         for facet in spec.facets().map_err(std::io::Error::other)? {
-            let in_facet: Vec<table::Row> = rows
+            let in_facet: Vec<summary::Row> = rows
                 .iter()
                 .filter(|r| facet.holds(&r.summary.scene))
                 .cloned()
                 .collect();
-            let facet_brackets: Vec<boundary::Bracket> = brackets
+            let facet_brackets: Vec<boundary::LabelChange> = brackets
                 .iter()
                 .filter(|b| b.facet == facet)
                 .cloned()
@@ -82,4 +90,26 @@ pub fn write_table(
         }
     }
     Ok(rows.into_iter().map(|r| r.summary).collect())
+}
+
+/// The settled points' summaries, in order, as table rows.
+pub fn finished_points(root: &Path, spec: &SweepSpec, points: &[Point]) -> Vec<summary::Row> {
+    points
+        .iter()
+        .filter_map(|p| {
+            let c = standing(root, p, spec);
+            if !is_settled(&c) {
+                return None;
+            }
+            match c.stored {
+                stored::Stored::Finished(s) => Some(summary::Row {
+                    key: p.key.clone(),
+                    start: p.start_index,
+                    round: p.round,
+                    summary: *s,
+                }),
+                _ => None,
+            }
+        })
+        .collect()
 }

@@ -7,8 +7,8 @@
 //! — and otherwise from the scene: its duration over its largest step (early stop makes most
 //! points cheaper than this, all alike).
 
-use super::point::Point;
-use super::refine::RefineAxis;
+use crate::spec::Point;
+use crate::spec::refine::RefineAxis;
 use std::collections::HashMap;
 
 /// A finished point and the steps it took.
@@ -76,7 +76,7 @@ impl<'a> Neighbours<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grid::point::scene_key;
+    use crate::spec::scene_key;
     use vesphase_solver::Scene;
 
     fn point(ca: f64, lambda: f64) -> Point {

@@ -1,14 +1,19 @@
 //! The sweep file (`sweeps/*.json`): a base scene and axes — Ca and λ, and any other scene
 //! field named by its path (`"axes": {"vesicle.reduced_area": [0.6, 0.8]}`, see
-//! [`super::axes`]) — optionally a list of starts. [`SweepSpec::points`] expands it into
+//! [`fields`]) — optionally a list of starts. [`SweepSpec::points`] expands it into
 //! scenes, each keyed by a hash of its full JSON (as signac keys its jobs by state point):
 //! change any physics field and the key changes, so a stale result is never reused; a spec
 //! that says the same with `"axes"` as an older one with top-level `capillary` and
 //! `viscosity_ratio` makes the same scenes, so the same keys.
 
-use super::axes::{self, Facet, MapAxes};
-pub use super::axis::{Axis, AxisValues, Spacing};
-pub use super::point::{Point, scene_key};
+pub mod fields;
+pub mod point;
+pub mod range;
+pub mod refine;
+
+use fields::{Facet, MapAxes};
+pub use point::{Point, scene_key};
+pub use range::{Axis, AxisValues, Spacing};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vesphase_solver::{Scene, SceneError};
@@ -45,32 +50,46 @@ pub struct SweepSpec {
     #[serde(default = "default_true")]
     pub early_stop: bool,
     /// Seconds without a sign of life after which another process's claim on a point is
-    /// abandoned and taken over (see `grid::claims`); in [1, 86400].
+    /// abandoned and taken over (see `schedule::claims`); in [1, 86400].
     #[serde(default = "default_claim_timeout")]
     pub claim_timeout: f64,
-    /// Refinement of the regime boundary after the grid ([`super::refine`]); none by default.
+    /// Refinement of the regime boundary after the grid ([`crate::policy::refine`]); none by default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub refine: Option<super::refine::Refine>,
+    pub refine: Option<refine::Refine>,
     /// Node counts a failed point is rerun at, in order, above its own N
-    /// ([`super::escalate`]); `[]` turns escalation off.
+    /// ([`crate::policy::escalate`]); `[]` turns escalation off.
     #[serde(default = "default_escalation")]
     pub escalation: Vec<usize>,
     /// A point undetermined at its scene's duration is continued from its last state up to
-    /// this many times the duration ([`super::extend`]); in [1, 64], 1 turns it off.
+    /// this many times the duration ([`crate::policy::extend`]); in [1, 64], 1 turns it off.
     #[serde(default = "default_extend_up_to")]
     pub extend_up_to: f64,
 }
 
+/// `extend_up_to` by default: a continuation to four times the scene's duration.
+pub const DEFAULT_UP_TO: f64 = 4.0;
+
+/// Largest `extend_up_to`.
+pub const MAX_UP_TO: f64 = 64.0;
+
+/// The default escalation ladder above a point's own N.
+pub const DEFAULT_LADDER: [usize; 2] = [64, 96];
+
+/// Heartbeats older than this mark a claim from another host as abandoned (seconds), unless the
+/// sweep's spec sets `claim_timeout`. A running point beats every tenth of the timeout
+/// (`schedule::claims::beat_every`), so this is ten missed beats.
+pub const STALE_AFTER: f64 = 300.0;
+
 fn default_extend_up_to() -> f64 {
-    super::extend::DEFAULT_UP_TO
+    DEFAULT_UP_TO
 }
 
 fn default_escalation() -> Vec<usize> {
-    super::escalate::DEFAULT_LADDER.to_vec()
+    DEFAULT_LADDER.to_vec()
 }
 
 fn default_claim_timeout() -> f64 {
-    super::claims::STALE_AFTER
+    STALE_AFTER
 }
 
 fn default_checkpoint_every() -> u64 {
@@ -140,7 +159,7 @@ impl SweepSpec {
         if let Some(r) = &self.refine {
             r.validate()?;
         }
-        let up_to = super::extend::MAX_UP_TO;
+        let up_to = MAX_UP_TO;
         if !(1.0..=up_to).contains(&self.extend_up_to) {
             return Err(SceneError {
                 field: "extend_up_to".into(),
@@ -195,7 +214,7 @@ impl SweepSpec {
         if total > MAX_GRID_POINTS {
             let sizes: Vec<String> = axes
                 .iter()
-                .map(|a| format!("{} {}", a.values.len(), axes::symbol(&a.path)))
+                .map(|a| format!("{} {}", a.values.len(), fields::symbol(&a.path)))
                 .collect();
             return Err(SceneError {
                 field: "sweep".into(),
@@ -222,7 +241,7 @@ impl SweepSpec {
         if base.capillary.is_none() {
             base.capillary = axes
                 .iter()
-                .find(|a| a.path == axes::CAPILLARY)
+                .find(|a| a.path == fields::CAPILLARY)
                 .map(|a| a.values[0]);
         }
         base.validate().map_err(|e| SceneError {
@@ -246,7 +265,7 @@ impl SweepSpec {
         'grid: loop {
             let mut scene = self.base.clone();
             for (a, &i) in order.iter().zip(&index) {
-                scene = axes::with_field(&scene, &a.path, a.values[i], &a.field)?;
+                scene = fields::with_field(&scene, &a.path, a.values[i], &a.field)?;
             }
             for (i, start) in starts.iter().enumerate() {
                 let mut scene = scene.clone();
@@ -299,8 +318,8 @@ impl SweepSpec {
         let map = self.map_axes();
         let mut out: Vec<AxisValues> = Vec::new();
         let top = [
-            (axes::CAPILLARY, &self.capillary),
-            (axes::VISCOSITY_RATIO, &self.viscosity_ratio),
+            (fields::CAPILLARY, &self.capillary),
+            (fields::VISCOSITY_RATIO, &self.viscosity_ratio),
         ];
         let listed = top
             .iter()
@@ -319,15 +338,15 @@ impl SweepSpec {
                     ),
                 });
             }
-            let on_log = path == axes::CAPILLARY
-                || path == axes::VISCOSITY_RATIO
+            let on_log = path == fields::CAPILLARY
+                || path == fields::VISCOSITY_RATIO
                 || path == map.x
                 || path == map.y;
             let values = axis.values(&field, on_log)?;
             // The path must name a numeric field of the scene: try the first value.
             let mut probe = self.base.clone();
             probe.capillary = probe.capillary.or(Some(1.0));
-            axes::with_field(&probe, &path, values[0], &field)?;
+            fields::with_field(&probe, &path, values[0], &field)?;
             out.push(AxisValues {
                 path,
                 field,

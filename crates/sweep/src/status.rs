@@ -5,19 +5,19 @@
 //! pid, claim age, heartbeat, how far its trajectory got; a stale claim is flagged), damaged
 //! (stored files that do not check out: the next sweep sets them aside and reruns the point) or
 //! pending (nothing yet, or a checkpoint a later sweep resumes from). Points are judged by the
-//! same functions as `vesphase sweep` ([`super::standing`]: the current attempt on the
+//! same functions as `vesphase sweep` ([`standing`]: the current attempt on the
 //! escalation ladder, judged by [`crate::run::stored::inspect`]); the points are the grid and
-//! the refinement rounds computable from finished points ([`super::all_points`]). A failed
+//! the refinement rounds computable from finished points ([`all_points`]). A failed
 //! point with a larger N left on its ladder is pending. Nothing is written.
 //!
 //! DIR is a sweep's results folder (`results/<name>`, holding `spec.json`) or the folder given
 //! to `vesphase sweep --results`, in which case every sweep in it is reported.
 
-use super::claims::{self, Claim, UNREADABLE_AFTER};
-use super::point_dir;
-use super::spec::Point;
 use crate::error::SweepError;
 use crate::run::stored::Stored;
+use crate::schedule::claims::{self, Claim, UNREADABLE_AFTER};
+use crate::schedule::{all_points, is_settled, load_spec, point_dir, standing};
+use crate::spec::Point;
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -274,9 +274,9 @@ fn last_time(path: &Path) -> Option<f64> {
 
 /// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
 pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
-    let (spec, grid) = super::load_spec(&root.join("spec.json"))?;
+    let (spec, grid) = load_spec(&root.join("spec.json"))?;
     let timeout = spec.claim_timeout;
-    let points = super::all_points(&spec, &grid, root);
+    let points = all_points(&spec, &grid, root);
     let now = claims::now();
     let mut st = SweepStatus {
         name: spec.name.clone(),
@@ -309,7 +309,7 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
             };
             // Its holder is gone, so its files are at rest and can be judged.
             if let Some(why) = &stale {
-                if let Stored::Damaged(d) = super::standing(root, p, &spec).stored {
+                if let Stored::Damaged(d) = standing(root, p, &spec).stored {
                     st.damaged
                         .push((p.clone(), format!("{d} (its claim is stale: {why})")));
                     continue;
@@ -330,8 +330,8 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
             });
             continue;
         }
-        let standing = super::standing(root, p, &spec);
-        if !super::is_settled(&standing) && matches!(standing.stored, Stored::Finished(_)) {
+        let standing = standing(root, p, &spec);
+        if !is_settled(&standing) && matches!(standing.stored, Stored::Finished(_)) {
             // Failed at an N below the ladder's top: the next sweep reruns it at the next N.
             st.pending += 1;
             continue;

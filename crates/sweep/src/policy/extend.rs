@@ -18,18 +18,14 @@
 //! point is then still due, and [`begin`] is idempotent. A result without its final state (made
 //! before extension existed, or by a run that kept none) stands as it is.
 
-use super::spec::SweepSpec;
 use crate::atomic::write_json_atomic;
 use crate::run::checkpoint::{self, Checkpoint};
 use crate::run::{Extension, PointSummary};
+use crate::spec::SweepSpec;
 use std::path::Path;
 use vesphase_solver::FlowSpec;
 
-/// `extend_up_to` by default: a continuation to four times the scene's duration.
-pub const DEFAULT_UP_TO: f64 = 4.0;
-
-/// Largest `extend_up_to`.
-pub const MAX_UP_TO: f64 = 64.0;
+pub use crate::spec::{DEFAULT_UP_TO, MAX_UP_TO};
 
 /// The labels of `s` that are undetermined and could be decided, each with the classifier's
 /// reason where it gives one. Empty for a decided point.

@@ -1,7 +1,7 @@
 //! Where a sweep tells how it is going. The grid runner calls a [`Reporter`] and does not know
 //! who draws: the command line's progress bars, a log, or nothing in a test.
 
-use super::point::Point;
+use crate::spec::Point;
 
 /// Receives a sweep's progress. Called from the worker threads, so it must be `Sync`; every
 /// method has a do-nothing default except [`Reporter::log`], which goes to stderr.

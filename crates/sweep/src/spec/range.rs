@@ -1,7 +1,7 @@
 //! One axis of a sweep: its values, given as a list or as a range spaced in log or linearly,
 //! and checked before anything runs (the error names the axis as the spec spells it).
 
-use super::spec::MAX_AXIS_VALUES;
+use super::MAX_AXIS_VALUES;
 use serde::{Deserialize, Serialize};
 use vesphase_solver::SceneError;
 

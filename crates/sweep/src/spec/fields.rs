@@ -221,7 +221,7 @@ mod tests {
 
     #[test]
     fn a_spec_said_with_axes_makes_the_same_points_and_keys() {
-        use crate::grid::SweepSpec;
+        use crate::spec::SweepSpec;
         let (_, old) = SweepSpec::from_json(SPEC).unwrap();
         let said = SPEC.replace(
             r#""capillary": [1, 4], "viscosity_ratio": [1, 10]"#,
@@ -233,7 +233,7 @@ mod tests {
 
     #[test]
     fn a_third_axis_makes_facets_outermost() {
-        use crate::grid::SweepSpec;
+        use crate::spec::SweepSpec;
         let spec = SPEC.replace(
             r#""viscosity_ratio": [1, 10]"#,
             r#""viscosity_ratio": [1, 10], "axes": {"vesicle.reduced_area": {"min": 0.6, "max": 0.9, "count": 3, "spacing": "linear"}}"#,
@@ -247,11 +247,11 @@ mod tests {
         assert_eq!(&nu[..4], [0.6; 4]);
         assert_eq!((nu[4], nu[11]), (0.75, 0.9), "{nu:?}");
         // Linear values are as a user writes them: 0.6 + 0.3·5/6 is 0.85.
-        let seven = crate::grid::spec::Axis::Range {
+        let seven = crate::spec::Axis::Range {
             min: 0.6,
             max: 0.9,
             count: 7,
-            spacing: crate::grid::spec::Spacing::Linear,
+            spacing: crate::spec::Spacing::Linear,
         };
         assert_eq!(
             seven.values("v", true).unwrap(),
@@ -278,7 +278,7 @@ mod tests {
 
     #[test]
     fn bad_axes_and_maps_name_their_field() {
-        use crate::grid::SweepSpec;
+        use crate::spec::SweepSpec;
         let with = |axes: &str| SPEC.replace(r#""viscosity_ratio": [1, 10]"#, axes);
         let cases = [
             (

@@ -15,8 +15,7 @@ use crate::run::stored::{self, Stored};
 use std::path::{Path, PathBuf};
 use vesphase_solver::Scene;
 
-/// The default ladder above a point's own N.
-pub const DEFAULT_LADDER: [usize; 2] = [64, 96];
+pub use crate::spec::DEFAULT_LADDER;
 
 /// The node counts a point is tried at: its scene's N, then the ladder's larger ones.
 pub fn attempts(scene: &Scene, ladder: &[usize]) -> Vec<usize> {
@@ -55,7 +54,7 @@ pub struct Current {
     pub stored: Stored,
     /// Whether a larger N remains on the ladder after this one.
     pub can_escalate: bool,
-    /// The extension a finished, undecided attempt is due (set by `grid::standing`).
+    /// The extension a finished, undecided attempt is due (set by `folder::standing`).
     pub extend: Option<crate::run::Extension>,
 }
 

@@ -115,7 +115,7 @@ fn with_axes<S: AsRef<str>, T: AsRef<str>>(record: &[S], at: usize, extra: &[T])
 fn axis_values(scene: &vesphase_solver::Scene, paths: &[String]) -> Vec<String> {
     paths
         .iter()
-        .map(|p| opt(super::axes::field_value(scene, p)))
+        .map(|p| opt(crate::spec::fields::field_value(scene, p)))
         .collect()
 }
 
