@@ -11,8 +11,8 @@
 
 use std::time::Instant;
 use vesphase_solver::Simulation;
-use vesphase_solver::shape::ellipse_geometry;
-use vesphase_solver::stepper::Stepper;
+use vesphase_solver::curve::shape::ellipse_geometry;
+use vesphase_solver::stepping::stepper::Stepper;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());

@@ -1,7 +1,7 @@
 //! Diagnostic for issue #12: runs a Taylor–Green corner scene and prints, per redistribution
 //! and every `every` steps, the shape's high-mode energy, spacing ratio and area/length errors.
 //! `cargo run --release -p vesphase-solver --example corner_diag -- CA LAMBDA N DT REDIST [T] [EXTRA_JSON]`
-use vesphase_solver::spectral::Spectral;
+use vesphase_solver::curve::spectral::Spectral;
 use vesphase_solver::{Geometry, Scene, Simulation};
 
 /// Fraction of the shape's non-mean Fourier energy in |k| ≥ N/4, and in the top 4 modes.

@@ -57,45 +57,37 @@
 //! assert_eq!(err.field, "vesicle.reduced_area");
 //! ```
 //!
-//! Where things are:
-//! - curve geometry: [`geometry`]; spectral derivatives: [`spectral`]; initial shapes: [`shape`];
-//! - layer potentials: [`single_layer`] (with the log-singular rule in [`log_quadrature`]) and
-//!   [`double_layer`]; membrane forces and inextensibility: [`membrane`];
-//!   area and length correction: [`correction`]; arclength redistribution: [`redistribute`];
-//!   the 2/3 cut after it and the smooth filter after every step: [`filter`];
-//! - imposed flows: [`flows`]; one time step: [`stepper`] (its linear system solved directly or
-//!   by the GMRES of [`krylov`], preconditioned with an earlier step's LU); the run: [`simulation`];
-//! - what is measured: [`measure`]; who listens: [`observer`], and what it is given: [`state`]; numerical knobs: [`params`];
-//!   the scene file: [`scene`], its discretisation: [`resolution`].
+//! Where things are (the split of Ves2D's: geometry, potentials, forces, stepping, monitoring):
+//! - [`curve`]: the membrane as a closed curve — [`curve::geometry`], the FFT derivatives of
+//!   [`curve::spectral`], initial [`curve::shape`]s, and what keeps a coarse curve faithful:
+//!   [`curve::redistribute`], [`curve::filter`], [`curve::antialias`], [`curve::correction`];
+//! - [`potentials`]: Stokes layer potentials — [`potentials::single_layer`] with the
+//!   log-singular rule of [`potentials::log_quadrature`], and [`potentials::double_layer`];
+//! - [`membrane`]: bending and tension forces, inextensibility; [`flows`]: the imposed flows;
+//! - [`stepping`]: one implicit step's system ([`stepping::stepper`]), its GMRES
+//!   ([`stepping::krylov`]) and the step-size controller ([`stepping::adaptive`]);
+//! - [`simulation`]: the run — the step as a pipeline of stages and the time loop — and its
+//!   [`state`] (what a checkpoint holds and an observer is given);
+//! - [`measure`]: what is measured on each output step; [`observer`]: who listens;
+//! - [`scene`]: the scene file, its discretisation ([`scene::resolution`]) and the numerical
+//!   knobs derived from it ([`scene::params`]).
 
-pub mod adaptive;
-pub mod antialias;
-pub mod correction;
-pub mod double_layer;
-pub mod filter;
+pub mod curve;
 pub mod flows;
-pub mod geometry;
-pub mod krylov;
-pub mod log_quadrature;
 pub mod measure;
 pub mod membrane;
 pub mod observer;
-pub mod params;
-pub mod redistribute;
-pub mod resolution;
+pub mod potentials;
 pub mod scene;
-pub mod shape;
 pub mod simulation;
-pub mod single_layer;
-pub mod spectral;
 pub mod state;
-pub mod stepper;
+pub mod stepping;
 
+pub use curve::geometry::Geometry;
 pub use flows::{Flow, FlowSpec};
-pub use geometry::Geometry;
 pub use measure::Sample;
 pub use observer::{Fanout, Observer, ObserverError};
-pub use params::Numerics;
+pub use scene::params::Numerics;
 pub use scene::{Preset, Resolution, Scene, SceneError};
 pub use simulation::{Outcome, Simulation, Status};
 pub use state::State;

@@ -4,12 +4,12 @@
 //! θ is the angle from the imposed velocity direction at the centre to the main axis, modulo π;
 //! α is the angle of the material marker about the centre, in the same rotated frame. The marker is
 //! node 0 (the tip of the long axis at t = 0): nodes move with the membrane velocity and
-//! arclength redistribution keeps node 0 in place ([`crate::redistribute`]), so it stays one
+//! arclength redistribution keeps node 0 in place ([`crate::curve::redistribute`]), so it stays one
 //! material point. Both are unwrapped
 //! every time step, where increments are far below the wrapping ambiguity (π/2 for θ, π for α).
 
+use crate::curve::geometry::{Geometry, wrap_full_turn, wrap_half_turn};
 use crate::flows::Flow;
-use crate::geometry::{Geometry, wrap_full_turn, wrap_half_turn};
 use serde::{Deserialize, Serialize};
 
 /// Unwrapping state carried from step to step (part of a checkpoint).

@@ -8,8 +8,8 @@
 //! Arclength derivatives are ∂_s = |X_α|⁻¹ ∂_α, spectral in α. The dense forms below are what
 //! the implicit step assembles; the FFT forms are what everything else evaluates.
 
-use crate::geometry::Geometry;
-use crate::spectral::Spectral;
+use crate::curve::geometry::Geometry;
+use crate::curve::spectral::Spectral;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 
@@ -90,7 +90,7 @@ pub fn surface_divergence(geom: &Geometry, sp: &Spectral, ux: &[f64], uy: &[f64]
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::nodes;
+    use crate::curve::spectral::nodes;
 
     #[test]
     fn circle_forces() {

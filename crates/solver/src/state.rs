@@ -50,7 +50,7 @@ pub struct State {
     #[serde(default)]
     pub rejected_steps: u64,
     /// Adaptive stepping: the relative area/length change per time unit that does not fall
-    /// with Δt (the spatial discretisation's; see [`crate::adaptive`]), as last measured; 0
+    /// with Δt (the spatial discretisation's; see [`crate::stepping::adaptive`]), as last measured; 0
     /// where none showed.
     #[serde(default)]
     pub spatial_error_rate: f64,
@@ -62,9 +62,9 @@ pub struct State {
     #[serde(default)]
     pub steps_at_min_dt: u64,
     /// `linear_solver: gmres`: the system whose LU preconditions the steps
-    /// ([`crate::stepper::Anchor`]); `None` before the first step.
+    /// ([`crate::stepping::stepper::Anchor`]); `None` before the first step.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub anchor: Option<crate::stepper::Anchor>,
+    pub anchor: Option<crate::stepping::stepper::Anchor>,
     /// `linear_solver: gmres`: GMRES iterations over all solves (rejected attempts included).
     #[serde(default)]
     pub krylov_iterations: u64,

@@ -4,7 +4,7 @@
 //! resolved by 48 nodes: `redistribute` module docs); redistributing to the curvature density
 //! it completes. Release mode.
 
-use vesphase_solver::redistribute::Density;
+use vesphase_solver::curve::redistribute::Density;
 use vesphase_solver::{Scene, Simulation, Status};
 
 /// The corner scene; `shape_filter` off gives the behaviour these fixes were measured in

@@ -3,10 +3,10 @@
 //! tank-treading angle), and against the energetics of relaxation. Release mode: these run the
 //! real time stepper for thousands of steps.
 
-use vesphase_solver::geometry::Geometry;
-use vesphase_solver::shape;
-use vesphase_solver::spectral::Spectral;
-use vesphase_solver::stepper::Stepper;
+use vesphase_solver::curve::geometry::Geometry;
+use vesphase_solver::curve::shape;
+use vesphase_solver::curve::spectral::Spectral;
+use vesphase_solver::stepping::stepper::Stepper;
 use vesphase_solver::{ObserverError, Sample, Scene, Simulation, State, Status};
 
 fn scene(json: &str) -> Scene {
@@ -113,7 +113,7 @@ fn circle_in_shear_rotates_rigidly_at_half_the_shear_rate_in_the_limit() {
 fn relax(dt: f64, order: u8, correction: bool) -> (Vec<f64>, Sample) {
     let g3 = {
         let n = 256;
-        let t = vesphase_solver::spectral::nodes(n);
+        let t = vesphase_solver::curve::spectral::nodes(n);
         let x: Vec<f64> = t.iter().map(|&t| 3.0 * t.cos()).collect();
         let y: Vec<f64> = t.iter().map(|&t| t.sin()).collect();
         Geometry::new(&x, &y, &Spectral::new(n))

@@ -2,7 +2,7 @@
 //! observer, and says how the run ended ([`Outcome`], [`Status`]).
 
 use super::Simulation;
-use crate::geometry::Geometry;
+use crate::curve::geometry::Geometry;
 use crate::measure::Sample;
 use crate::observer::Observer;
 use serde::{Deserialize, Serialize};

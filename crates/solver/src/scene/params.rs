@@ -1,7 +1,7 @@
 //! Every numerical knob of a run, in one place, with the reason for each default.
 
-use crate::adaptive::Controller;
 use crate::scene::Scene;
+use crate::stepping::adaptive::Controller;
 use serde::{Deserialize, Serialize};
 
 /// The numerical parameters of one run.
@@ -11,7 +11,7 @@ pub struct Numerics {
     pub points: usize,
     /// Time step in the flow's time unit: the fixed step, or the largest adaptive one.
     pub dt: f64,
-    /// Adaptive stepping ([`crate::adaptive`]); `None` for the fixed step `dt`.
+    /// Adaptive stepping ([`crate::stepping::adaptive`]); `None` for the fixed step `dt`.
     pub adaptive: Option<Controller>,
     /// 1: semi-implicit Euler; 2: SBDF2 (first step by order 1).
     pub order: u8,
@@ -28,12 +28,12 @@ pub struct Numerics {
     /// up. With 2 and 200 steps both run.
     pub redistribute_ratio: f64,
     /// The node density redistribution moves to, and against which the spacing ratio is
-    /// measured ([`crate::redistribute::Density`]).
-    pub redistribute_density: crate::redistribute::Density,
+    /// measured ([`crate::curve::redistribute::Density`]).
+    pub redistribute_density: crate::curve::redistribute::Density,
     /// Low-pass filter every resampled field after a redistribution
-    /// ([`crate::filter::low_pass`]).
+    /// ([`crate::curve::filter::low_pass`]).
     pub redistribute_filter: bool,
-    /// Damp the top modes of the nodes after every step ([`crate::filter::smooth`]).
+    /// Damp the top modes of the nodes after every step ([`crate::curve::filter::smooth`]).
     pub shape_filter: bool,
     /// Fewest steps between two redistributions.
     pub redistribute_interval: u64,

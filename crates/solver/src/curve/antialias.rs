@@ -13,7 +13,7 @@
 //! D_s = R diag(1/|P X_α|) P D_α (and so B = D_s⁴), the tension operator D_s R diag(P t) P and
 //! the divergence R diag(P t) P D_s.
 
-use crate::spectral::Spectral;
+use crate::curve::spectral::Spectral;
 use faer::Mat;
 use rustfft::num_complex::Complex64;
 
@@ -109,7 +109,7 @@ impl AntiAlias {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::nodes;
+    use crate::curve::spectral::nodes;
 
     #[test]
     fn removes_the_folding_of_a_product() {

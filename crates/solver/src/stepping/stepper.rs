@@ -20,13 +20,13 @@
 //!
 //! For λ = 1, P = I: no double-layer matrix is built and no D term is formed.
 
-use crate::antialias::AntiAlias;
-use crate::double_layer;
-use crate::geometry::Geometry;
-use crate::log_quadrature::LogQuadrature;
+use crate::curve::antialias::AntiAlias;
+use crate::curve::geometry::Geometry;
+use crate::curve::spectral::Spectral;
 use crate::membrane;
-use crate::single_layer;
-use crate::spectral::Spectral;
+use crate::potentials::double_layer;
+use crate::potentials::log_quadrature::LogQuadrature;
+use crate::potentials::single_layer;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::linalg::matmul::matmul;
@@ -60,7 +60,7 @@ pub struct Stepper {
     tension: Mat<f64>,
     /// Div = [diag(t_x) D_s, diag(t_y) D_s] (N × 2N; anti-aliased: R diag(P t) P D_s).
     div: Mat<f64>,
-    /// Products formed on an upsampled grid ([`crate::antialias`]); `None`: at the nodes.
+    /// Products formed on an upsampled grid ([`crate::curve::antialias`]); `None`: at the nodes.
     antialias: Option<AntiAlias>,
     /// Dα as a matrix, and the N × N multiplication matrices of the anti-aliased path.
     d_alpha_mat: Mat<f64>,
@@ -90,7 +90,7 @@ impl Stepper {
     }
 
     /// As [`Stepper::new`], with the geometry's products formed on `rate`·N points
-    /// ([`crate::antialias`]; 1: at the nodes). Extra cost per step with rate r > 1:
+    /// ([`crate::curve::antialias`]; 1: at the nodes). Extra cost per step with rate r > 1:
     /// 3 products of 2rN³ flops and 4 of 2N³, against ≈ 20N³ for the rest of the assembly.
     pub fn with_antialias(n: usize, lambda: f64, rate: usize) -> Self {
         let spectral = Spectral::new(n);
@@ -228,7 +228,7 @@ impl Stepper {
     }
 
     /// D_s, the tension blocks D_s diag(t) and the divergence blocks diag(t) D_s at X*, at the
-    /// nodes or anti-aliased ([`crate::antialias`]). Cost O(N²) at the nodes; anti-aliased
+    /// nodes or anti-aliased ([`crate::curve::antialias`]). Cost O(N²) at the nodes; anti-aliased
     /// 3 products R diag(·) P (2N²M flops each) and 5 N × N products (2N³ each).
     fn geometry_operators(&mut self, star: &Geometry) {
         let n = self.n;
@@ -321,7 +321,7 @@ impl Stepper {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shape::ellipse_geometry;
+    use crate::curve::shape::ellipse_geometry;
 
     #[test]
     fn lu_solution_satisfies_the_assembled_system() {

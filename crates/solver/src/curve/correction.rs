@@ -9,8 +9,8 @@
 //! because the errors it removes are those of one step. On a circle the Jacobian is singular
 //! (n and c n are parallel) and the minimum-norm solution is used.
 
-use crate::geometry::Geometry;
-use crate::spectral::Spectral;
+use crate::curve::geometry::Geometry;
+use crate::curve::spectral::Spectral;
 
 /// Returns the corrected nodes and the number of Newton iterations, or `None` when the
 /// correction does not converge in 8 iterations or would move a node by more than a tenth of
@@ -73,7 +73,7 @@ fn solve_symmetric_2x2(p: f64, q: f64, r: f64, u: f64, v: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shape::ellipse;
+    use crate::curve::shape::ellipse;
 
     #[test]
     fn restores_area_and_length_of_a_perturbed_shape() {

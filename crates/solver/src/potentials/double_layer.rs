@@ -5,13 +5,13 @@
 //! diagonal limit is −(c/2) t⊗t / π, with c the curvature. The trapezoidal rule is then
 //! spectrally accurate. With these signs D\[const\] = −const/2 on the curve.
 
-use crate::geometry::Geometry;
-use crate::single_layer;
+use crate::curve::geometry::Geometry;
+use crate::potentials::single_layer;
 use faer::MatMut;
 use faer::prelude::ReborrowMut;
 use std::f64::consts::PI;
 
-/// Writes D into `out` (2N × 2N), same layout as [`crate::single_layer::assemble`].
+/// Writes D into `out` (2N × 2N), same layout as [`crate::potentials::single_layer::assemble`].
 /// Cost O(N²) flops, no transcendental functions.
 pub fn assemble(geom: &Geometry, mut out: MatMut<'_, f64>) {
     let n = geom.len();
@@ -42,7 +42,7 @@ pub fn assemble(geom: &Geometry, mut out: MatMut<'_, f64>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::{Spectral, nodes};
+    use crate::curve::spectral::{Spectral, nodes};
     use faer::Mat;
 
     fn ellipse(n: usize) -> Geometry {

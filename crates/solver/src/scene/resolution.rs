@@ -8,7 +8,7 @@
 //! assert_eq!(r.tolerance, Preset::Fast.resolution().tolerance);
 //! ```
 
-use crate::redistribute::Density;
+use crate::curve::redistribute::Density;
 use serde::{Deserialize, Serialize};
 
 /// Discretisation of one run.
@@ -29,33 +29,33 @@ pub struct Resolution {
     /// Time step, in the flow's time unit: the fixed step, or with `tolerance` the largest
     /// step the adaptive control may take.
     pub dt: f64,
-    /// Adaptive time stepping ([`crate::adaptive`]): the area and length error a run may
+    /// Adaptive time stepping ([`crate::stepping::adaptive`]): the area and length error a run may
     /// accumulate over its whole duration. `None`: the fixed step `dt`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
     /// Time-stepping order: 1 (semi-implicit Euler) or 2 (SBDF2 with extrapolated geometry).
     pub order: u8,
     /// After each step, restore the initial area and length by the smallest normal
-    /// displacement ([`crate::correction`]). Off by default.
+    /// displacement ([`crate::curve::correction`]). Off by default.
     pub area_length_correction: bool,
     /// After each step, move the nodes along the membrane to equal arclength
-    /// ([`crate::redistribute`]); the material marker is tracked through it. On by default:
+    /// ([`crate::curve::redistribute`]); the material marker is tracked through it. On by default:
     /// without it tank-treading bunches the nodes and coarse runs blow up.
     pub redistribute: bool,
-    /// The node density redistribution moves to ([`crate::redistribute::Density`]):
+    /// The node density redistribution moves to ([`crate::curve::redistribute::Density`]):
     /// `curvature` (default; nodes denser where the membrane is curved, as on the start
     /// ellipse) or `arclength` (equal spacing, the behaviour before issue #12).
     pub redistribute_density: Density,
     /// After a redistribution, remove the Fourier modes above N/3 of the resampled nodes
-    /// ([`crate::filter::low_pass`]); on by default (`false`: the behaviour before
+    /// ([`crate::curve::filter::low_pass`]); on by default (`false`: the behaviour before
     /// issue #12).
     pub redistribute_filter: bool,
     /// After every step, damp the top Fourier modes of the nodes with the exponential filter
-    /// of Hou & Li ([`crate::filter::smooth`]): grid-scale zig-zags are not physics, and at high
+    /// of Hou & Li ([`crate::curve::filter::smooth`]): grid-scale zig-zags are not physics, and at high
     /// Ca nothing else damps them. On by default (`false`: the behaviour before issue #12).
     pub shape_filter: bool,
     /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
-    /// points and truncate back ([`crate::antialias`]); 1 (default): at the nodes.
+    /// points and truncate back ([`crate::curve::antialias`]); 1 (default): at the nodes.
     pub anti_alias: usize,
     /// How the implicit step's 3N × 3N system is solved ([`LinearSolver`]): `gmres` (default)
     /// or `direct`, the reference. Written only when not the default, so the keys of scenes
@@ -64,13 +64,13 @@ pub struct Resolution {
     pub linear_solver: LinearSolver,
 }
 
-/// The solve of the implicit step's block system ([`crate::stepper`]).
+/// The solve of the implicit step's block system ([`crate::stepping::stepper`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum LinearSolver {
     /// GMRES preconditioned by the LU of an earlier step's system, refactorised when GMRES
-    /// needs more than [`crate::stepper::MAX_ITERATIONS`] iterations
-    /// ([`crate::stepper::Stepper::solve_preconditioned`]); agrees with `direct` to 10⁻¹² of a
+    /// needs more than [`crate::stepping::stepper::MAX_ITERATIONS`] iterations
+    /// ([`crate::stepping::stepper::Stepper::solve_preconditioned`]); agrees with `direct` to 10⁻¹² of a
     /// step's displacement.
     #[default]
     Gmres,

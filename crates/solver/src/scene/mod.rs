@@ -14,13 +14,16 @@
 //! ```
 //! `duration` and `dt` are in the flow's time unit ([`crate::flows::Flow::time_unit`]).
 
+pub mod params;
+pub mod resolution;
+
+use crate::curve::shape::semi_major_axis;
 use crate::flows::FlowSpec;
-use crate::shape::semi_major_axis;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The discretisation, in its own module; also reachable here, where it used to live.
-pub use crate::resolution::{DEFAULT_MAX_DT, Preset, Resolution};
+pub use crate::scene::resolution::{DEFAULT_MAX_DT, Preset, Resolution};
 
 /// One run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

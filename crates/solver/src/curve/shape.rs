@@ -7,8 +7,8 @@
 //! but that parameterisation is not band-limited: at ν = 0.6 and N = 64 its reduced area is off
 //! by about 1e-5, and at ν = 0.4 by 4e-4.) The uniform parameter puts more nodes where the
 //! curvature is largest, which is where bending needs them.
-use crate::geometry::Geometry;
-use crate::spectral::{Spectral, nodes};
+use crate::curve::geometry::Geometry;
+use crate::curve::spectral::{Spectral, nodes};
 use std::f64::consts::PI;
 
 /// Perimeter of the ellipse with semi-axes (a, b), by the trapezoidal rule on 256 nodes

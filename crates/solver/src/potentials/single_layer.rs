@@ -1,14 +1,14 @@
 //! The Stokes single-layer potential on the membrane, assembled as a dense 2N × 2N matrix.
 //!
 //! S\[f\](x) = 1/(4π η0) ∮ (−log ρ I + r⊗r/ρ²) f(y) ds(y), r = x − y, ρ = |r| (physics contract,
-//! "Membrane force and flow"; η0 = 1). The log term uses Kress's rule ([`crate::log_quadrature`]);
+//! "Membrane force and flow"; η0 = 1). The log term uses Kress's rule ([`crate::potentials::log_quadrature`]);
 //! r⊗r/ρ² is bounded and smooth, with diagonal limit t⊗t, and uses the trapezoidal rule.
 //!
 //! Layout: unknown index j is the x-component at node j, N + j the y-component; the matrix
 //! maps nodal force densities (force per length) to nodal velocities.
 
-use crate::geometry::Geometry;
-use crate::log_quadrature::LogQuadrature;
+use crate::curve::geometry::Geometry;
+use crate::potentials::log_quadrature::LogQuadrature;
 use faer::MatMut;
 use faer::prelude::ReborrowMut;
 use std::f64::consts::PI;
@@ -94,7 +94,7 @@ pub(crate) fn write_node_columns(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::{Spectral, nodes};
+    use crate::curve::spectral::{Spectral, nodes};
     use faer::Mat;
 
     /// Ellipse with semi-axes (2, 1) and the smooth density f = (cos 3α + 0.5, sin α · e^{cos α}).

@@ -5,7 +5,7 @@
 //! c = x_s y_ss − y_s x_ss, so a circle of radius r has c = +1/r and X_ss = −c n.
 //! All integrals are the periodic trapezoidal rule in α, which is spectrally accurate.
 
-use crate::spectral::Spectral;
+use crate::curve::spectral::Spectral;
 
 /// A closed curve and its spectrally computed differential geometry.
 #[derive(Clone, Debug)]
@@ -206,7 +206,7 @@ pub fn wrap_full_turn(a: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::nodes;
+    use crate::curve::spectral::nodes;
     use std::f64::consts::PI;
 
     fn ellipse(n: usize, a: f64, b: f64, phi: f64) -> Geometry {

@@ -7,7 +7,7 @@
 //! preconditioner, so GMRES needs a few matrix-free applications of the current operator,
 //! O(N²) each, where the direct solve needs ≈ 40 N³ flops.
 //!
-//! **The increment form.** With U = X^{n+1} − X_h the system of [`crate::stepper`] reads
+//! **The increment form.** With U = X^{n+1} − X_h the system of [`crate::stepping::stepper`] reads
 //!
 //! ```text
 //! | P + (κ/β) S B   −(1/β) S T | |U|   | (v∞ − κ S B X_h)/β |
@@ -38,9 +38,9 @@
 //! checkpoint): a resumed run refactorises the same anchor and continues bit for bit.
 
 use super::Stepper;
-use crate::geometry::Geometry;
-use crate::krylov::Gmres;
+use crate::curve::geometry::Geometry;
 use crate::membrane;
+use crate::stepping::krylov::Gmres;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use serde::{Deserialize, Serialize};
@@ -439,8 +439,8 @@ fn gemv(m: MatRef<'_, f64>, x: &[f64], y: &mut [f64], c: f64, add: bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shape::ellipse_geometry;
-    use crate::spectral::Spectral;
+    use crate::curve::shape::ellipse_geometry;
+    use crate::curve::spectral::Spectral;
 
     /// A shear-like v∞ and the step's X_h = X*: what a first-order step solves.
     fn step_inputs(g: &Geometry) -> (Vec<f64>, Vec<f64>) {

@@ -8,7 +8,7 @@
 //! interpolant is evaluated at the old parameters α_k where M(α_k) = k M(2π)/N, counted from
 //! node 0, which stays where it is: node 0 is the material marker of the tank-treading angle,
 //! and since it is not moved here, only by the membrane velocity, the correction's normal
-//! displacement and the shape filter's removal of grid-scale modes ([`crate::filter`]), it
+//! displacement and the shape filter's removal of grid-scale modes ([`crate::curve::filter`]), it
 //! stays one material point.
 //!
 //! **Which density** ([`Density`]). Equal arclength (ρ = 1) is the textbook target, but it is
@@ -40,9 +40,9 @@
 //! restores what the filter changes of A and L; where it cannot (the cut removed part of a
 //! sharp fold: Ca = 80, λ = 7.2, N = 48, 0.8 % of the length), the simulation redoes the
 //! resampling without the cut, or keeps the old nodes ([`crate::simulation`]).
-use crate::filter::low_pass;
-use crate::geometry::Geometry;
-use crate::spectral::Spectral;
+use crate::curve::filter::low_pass;
+use crate::curve::geometry::Geometry;
+use crate::curve::spectral::Spectral;
 use rustfft::num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -155,7 +155,7 @@ pub struct Redistributed {
 }
 
 /// Redistributes `x, y` to the node density `density` (module docs), then, with `filter`,
-/// removes the modes above [`crate::filter::FILTER_FRACTION`]·N/2 of every resampled field; `fields` (the previous
+/// removes the modes above [`crate::curve::filter::FILTER_FRACTION`]·N/2 of every resampled field; `fields` (the previous
 /// step of a two-step scheme, the tension) are re-evaluated at the same parameters so nodal
 /// histories stay consistent. Node 0 is kept in place. The new parameters solve
 /// M(α_k) = k M(2π)/N with M(α) = ∫₀^α ρ|X_α| dα by Newton's method on the interpolant of
@@ -208,8 +208,8 @@ pub fn redistribute(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::Geometry;
-    use crate::spectral::nodes;
+    use crate::curve::geometry::Geometry;
+    use crate::curve::spectral::nodes;
 
     #[test]
     fn equalises_spacing_and_keeps_the_curve() {
@@ -254,7 +254,7 @@ mod tests {
         // curvature density 3.6e-8, 330 × less (measured).
         let n = 48;
         let sp = Spectral::new(n);
-        let (x, y) = crate::shape::ellipse(0.6, (0.0, 0.0), 0.0, n);
+        let (x, y) = crate::curve::shape::ellipse(0.6, (0.0, 0.0), 0.0, n);
         let high = |x: &[f64], y: &[f64]| {
             let (cx, cy) = (sp.coefficients(x), sp.coefficients(y));
             let (mut tot, mut hi) = (0.0, 0.0);

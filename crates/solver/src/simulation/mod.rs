@@ -2,22 +2,22 @@
 //! that steps to the duration and hands samples to observers is [`Simulation::run`].
 //!
 //! The pipeline per step: frozen geometry X* → v∞(X*) → assemble and solve
-//! ([`crate::stepper`]) → new nodes → checks (finite, area and length errors) → measures
+//! ([`crate::stepping::stepper`]) → new nodes → checks (finite, area and length errors) → measures
 //! ([`crate::measure`]) → every `output.every` steps a sample to the observer.
 
-use crate::adaptive;
-use crate::correction;
-use crate::filter;
+use crate::curve::correction;
+use crate::curve::filter;
+use crate::curve::geometry::Geometry;
+use crate::curve::redistribute;
+use crate::curve::shape;
 use crate::flows::Flow;
-use crate::geometry::Geometry;
 use crate::measure::{self, Angles, Monitor, Sample};
-use crate::params::Numerics;
-use crate::redistribute;
-use crate::resolution::LinearSolver;
+use crate::scene::params::Numerics;
+use crate::scene::resolution::LinearSolver;
 use crate::scene::{Scene, SceneError};
-use crate::shape;
 use crate::state::State;
-use crate::stepper::{Anchor, StepSolution, Stepper};
+use crate::stepping::adaptive;
+use crate::stepping::stepper::{Anchor, StepSolution, Stepper};
 
 mod run_loop;
 
@@ -236,7 +236,7 @@ impl Simulation {
     /// otherwise the angles are measured against it without changing it.
     fn angles(&mut self, geom: &Geometry, advance: bool) -> Angles {
         let centre = geom.centroid();
-        // Node 0 is the material marker (see [`crate::redistribute`]).
+        // Node 0 is the material marker (see [`crate::curve::redistribute`]).
         let marker = (geom.x[0], geom.y[0]);
         let threshold = self.numerics.frame_threshold;
         if advance {
@@ -553,7 +553,7 @@ fn solve_linear(
                 stepper.solve_preconditioned(star, hist, vinf, beta, anchor, &state.tension)
             {
                 state.krylov_iterations += iterations as u64;
-                if iterations > crate::stepper::REFRESH_ITERATIONS {
+                if iterations > crate::stepping::stepper::REFRESH_ITERATIONS {
                     state.anchor.as_mut().unwrap().stale = true;
                 }
                 return sol;

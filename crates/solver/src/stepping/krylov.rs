@@ -1,5 +1,5 @@
 //! GMRES with right preconditioning: the iterative solve of the implicit step's block system
-//! ([`crate::stepper`]) when a factorisation of a nearby system is at hand.
+//! ([`crate::stepping::stepper`]) when a factorisation of a nearby system is at hand.
 //!
 //! Saad & Schultz, SIAM J. Sci. Stat. Comput. 7 (1986) 856; right preconditioning as in Saad,
 //! *Iterative Methods for Sparse Linear Systems* (2003), §9.3.2, in its flexible form (the
@@ -13,7 +13,7 @@
 //! Everything is sequential and in a fixed order, so the result is bitwise reproducible.
 //!
 //! ```
-//! use vesphase_solver::krylov::Gmres;
+//! use vesphase_solver::stepping::krylov::Gmres;
 //! // A = [[4, 1], [2, 3]], b = [1, 2]: x = [0.1, 0.6]; M = diag(A) as the preconditioner.
 //! let a = [[4.0, 1.0], [2.0, 3.0]];
 //! let mut gmres = Gmres::new(2, 10);

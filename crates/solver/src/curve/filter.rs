@@ -29,7 +29,7 @@
 //! modes it damps, and before the area/length correction, which restores what it changes of
 //! A and L; the step controller measures the step's own error, before either.
 
-use crate::spectral::Spectral;
+use crate::curve::spectral::Spectral;
 use rustfft::num_complex::Complex64;
 
 /// Fraction of the N/2 resolved wavenumbers [`low_pass`] keeps: the "2/3 rule" (Orszag), the
@@ -81,7 +81,7 @@ pub fn smooth(f: &[f64], dt: f64, sp: &Spectral) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::nodes;
+    use crate::curve::spectral::nodes;
 
     /// Each mode of a sum of cosines comes out scaled by its own σ(k), and two half steps
     /// filter as one whole step.

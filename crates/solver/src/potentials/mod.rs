@@ -1,0 +1,7 @@
+//! Layer potentials of Stokes flow on a curve and their quadratures: the [`single_layer`]
+//! (log-singular on the curve, integrated by the rule of [`log_quadrature`]) and the
+//! [`double_layer`] (smooth on the curve, its diagonal from the curvature).
+
+pub mod double_layer;
+pub mod log_quadrature;
+pub mod single_layer;

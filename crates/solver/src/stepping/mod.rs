@@ -1,0 +1,6 @@
+//! Time stepping: one semi-implicit step's linear system ([`stepper`]), solved directly or by
+//! the preconditioned GMRES of [`krylov`], and the step-size controller ([`adaptive`]).
+
+pub mod adaptive;
+pub mod krylov;
+pub mod stepper;
