@@ -5,11 +5,11 @@ use crate::sample::{Context, FlowKind, Sample};
 use crate::stats::{
     Primitive, fit_line, upward_crossings, weighted_mean_std, wrap_full_turn, wrap_half_turn,
 };
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Dynamics label.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Dynamics {
     /// θ winds through half-turns in one sense.
@@ -20,14 +20,25 @@ pub enum Dynamics {
     Undetermined,
 }
 
-impl std::fmt::Display for Dynamics {
-    /// The serialized (snake_case) name.
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
+impl Dynamics {
+    /// The serialized (snake_case) name, as `summary.csv` and `summary.json` hold it.
+    pub fn name(self) -> &'static str {
+        match self {
             Self::Tumbling => "tumbling",
             Self::TankTreading => "tank_treading",
             Self::Undetermined => "undetermined",
-        })
+        }
+    }
+
+    /// Whether the label says something (not `undetermined`).
+    pub fn is_decided(self) -> bool {
+        self != Self::Undetermined
+    }
+}
+
+impl std::fmt::Display for Dynamics {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 

@@ -3,10 +3,10 @@
 
 use crate::sample::{Context, FlowKind, Sample, Thresholds};
 use crate::stats::{Primitive, TrendFit, fit_trend, quadratic_residuals, upward_crossings};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Migration label.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Migration {
     /// Cycle-averaged d trends down, or the vesicle sits at the vortex centre.
@@ -21,15 +21,26 @@ pub enum Migration {
     Undetermined,
 }
 
-impl std::fmt::Display for Migration {
-    /// The serialized (snake_case) name.
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
+impl Migration {
+    /// The serialized (snake_case) name, as `summary.csv` and `summary.json` hold it.
+    pub fn name(self) -> &'static str {
+        match self {
             Self::Inward => "inward",
             Self::Outward => "outward",
             Self::None => "none",
             Self::Undetermined => "undetermined",
-        })
+        }
+    }
+
+    /// Whether the label says something (not `undetermined`).
+    pub fn is_decided(self) -> bool {
+        self != Self::Undetermined
+    }
+}
+
+impl std::fmt::Display for Migration {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 

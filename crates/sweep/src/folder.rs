@@ -5,6 +5,7 @@
 
 use crate::error::SweepError;
 use crate::policy::{escalate, extend, refine};
+use crate::run::PointStatus;
 use crate::run::stored;
 use crate::spec::{Point, SweepSpec};
 use std::path::{Path, PathBuf};
@@ -42,7 +43,7 @@ pub fn standing(root: &Path, p: &Point, spec: &SweepSpec) -> escalate::Current {
 pub fn is_settled(c: &escalate::Current) -> bool {
     match &c.stored {
         stored::Stored::Finished(s) => {
-            !(s.status == "failed" && c.can_escalate) && c.extend.is_none()
+            !(s.status == PointStatus::Failed && c.can_escalate) && c.extend.is_none()
         }
         _ => false,
     }

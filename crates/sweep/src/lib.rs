@@ -84,7 +84,7 @@
 //!     keep_final_state: None,
 //! };
 //! let summary = execute(&scene, &dir, options)?;
-//! assert_eq!(summary.status, "completed");
+//! assert_eq!(summary.status, vesphase_sweep::run::PointStatus::Completed);
 //! assert_eq!(summary.steps, 10);
 //! assert!(dir.join("summary.json").exists() && dir.join("trajectory.csv").exists());
 //! // A second run into the same folder is refused unless forced: bad input, said as data.

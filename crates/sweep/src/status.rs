@@ -14,6 +14,7 @@
 //! to `vesphase sweep --results`, in which case every sweep in it is reported.
 
 use crate::error::SweepError;
+use crate::run::PointStatus;
 use crate::run::stored::Stored;
 use crate::schedule::claims::{self, Claim, UNREADABLE_AFTER};
 use crate::schedule::{all_points, is_settled, load_spec, point_dir, standing};
@@ -346,7 +347,7 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
             }
         }
         match standing.stored {
-            Stored::Finished(s) if s.status == "failed" => st.failed.push((
+            Stored::Finished(s) if s.status == PointStatus::Failed => st.failed.push((
                 p.clone(),
                 s.reason.unwrap_or_else(|| "no reason given".into()),
             )),

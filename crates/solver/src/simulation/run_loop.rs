@@ -1,22 +1,21 @@
 //! The time loop of a [`Simulation`]: steps to the scene's duration, hands samples to the
 //! observer, and says how the run ended ([`Outcome`], [`Status`]).
 
-use super::Simulation;
+use super::{Failure, Simulation};
 use crate::curve::geometry::Geometry;
 use crate::measure::Sample;
 use crate::observer::Observer;
-use serde::{Deserialize, Serialize};
 
 /// How a run ended.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "status", content = "reason", rename_all = "snake_case")]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Status {
     /// Reached the scene's duration.
     Completed,
     /// An observer stopped it (e.g. the classifier: the answer is settled).
     Stopped(String),
-    /// Blew up: the reason says how. Samples up to the failure were delivered.
-    Failed(String),
+    /// Blew up, or an observer failed: the reason says how, with its numbers. Samples up to
+    /// the failure were delivered.
+    Failed(Failure),
 }
 
 /// The end of a run.
@@ -45,10 +44,10 @@ impl Simulation {
             steps_this_run: sim.state.step - start_step,
         };
         let deliver =
-            |sim: &Self, observer: &mut dyn Observer, sample: &Sample| -> Result<bool, String> {
+            |sim: &Self, observer: &mut dyn Observer, sample: &Sample| -> Result<bool, Failure> {
                 observer
                     .observe(sample, &sim.state)
-                    .map_err(|e| format!("observer failed: {e}"))
+                    .map_err(|e| Failure::Observer(e.to_string()))
             };
         if self.state.step == 0 {
             let geom = Geometry::new(&self.state.x, &self.state.y, self.stepper.spectral());
@@ -89,10 +88,7 @@ impl Simulation {
             let angles = self.angles(&geom, failure.is_none());
             let at_output = self.at_output();
             if failure.is_none() && at_output && geom.self_intersects() {
-                failure = Some(format!(
-                    "membrane self-intersects at t = {:.4}",
-                    self.state.t
-                ));
+                failure = Some(Failure::SelfIntersection { t: self.state.t });
             }
             let deliver_now = if advanced {
                 at_output || failure.is_some()

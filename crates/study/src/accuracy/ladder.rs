@@ -221,7 +221,8 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
     let state = sim.state();
     result.status = match &outcome.status {
         Status::Completed => "completed".into(),
-        Status::Stopped(r) | Status::Failed(r) => format!("failed: {r}"),
+        Status::Stopped(r) => format!("failed: {r}"),
+        Status::Failed(f) => format!("failed: {f}"),
     };
     result.steps = outcome.steps;
     result.rejected_steps = state.rejected_steps;

@@ -48,8 +48,8 @@ impl RunData {
     pub fn labels(&self) -> String {
         format!(
             "{}, {}",
-            self.summary.migration.replace('_', "-"),
-            self.summary.dynamics.replace('_', "-")
+            self.summary.migration.name().replace('_', "-"),
+            self.summary.dynamics.name().replace('_', "-")
         )
     }
     /// (first, last) dispersion, where defined.
@@ -157,7 +157,7 @@ pub fn fig5_window(run: &RunData) -> (f64, f64, String) {
     let t_end = run.t_end();
     let s = &run.summary;
     let (span, why) = match (
-        s.dynamics.as_str(),
+        s.dynamics.name(),
         s.tank_treading_frequency,
         s.tumbling_period,
     ) {

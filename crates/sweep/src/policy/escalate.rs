@@ -11,6 +11,7 @@
 //! current follows from those folders alone, so a resumed sweep, another process or
 //! `vesphase status` all find the same one, and the result is the same whatever the schedule.
 
+use crate::run::PointStatus;
 use crate::run::stored::{self, Stored};
 use std::path::{Path, PathBuf};
 use vesphase_solver::Scene;
@@ -41,7 +42,7 @@ fn failed_at(dir: &Path, n: usize) -> bool {
     std::fs::read_to_string(attempt_dir(dir, n).join("summary.json"))
         .ok()
         .and_then(|t| serde_json::from_str::<crate::run::PointSummary>(&t).ok())
-        .is_some_and(|s| s.status == "failed" && s.scene.resolution.points == n)
+        .is_some_and(|s| s.status == PointStatus::Failed && s.scene.resolution.points == n)
 }
 
 /// The current attempt of the point in `dir`: its N, its scene, and what its files hold.

@@ -19,6 +19,7 @@
 //! before extension existed, or by a run that kept none) stands as it is.
 
 use crate::atomic::write_json_atomic;
+use crate::run::PointStatus;
 use crate::run::checkpoint::{self, Checkpoint};
 use crate::run::{Extension, PointSummary};
 use crate::spec::SweepSpec;
@@ -39,10 +40,10 @@ pub fn undetermined(s: &PointSummary) -> Vec<String> {
             .unwrap_or_else(|| format!("{label} undetermined"))
     };
     let mut out = Vec::new();
-    if s.migration == "undetermined" && !matches!(s.scene.flow, FlowSpec::Shear) {
+    if !s.migration.is_decided() && !matches!(s.scene.flow, FlowSpec::Shear) {
         out.push(reason("migration"));
     }
-    if s.dynamics == "undetermined" {
+    if !s.dynamics.is_decided() {
         out.push(reason("dynamics"));
     }
     out
@@ -59,7 +60,7 @@ pub fn wants_final_state(spec: &SweepSpec, s: &PointSummary) -> bool {
 /// undetermined, and with its final state in `checkpoint.json` (the step of its summary).
 /// Cost: one read of the checkpoint, only for an undecided point.
 pub fn due(spec: &SweepSpec, dir: &Path, s: &PointSummary) -> Option<Extension> {
-    if s.status != "completed" || s.stopped_early || !wants_final_state(spec, s) {
+    if s.status != PointStatus::Completed || s.stopped_early || !wants_final_state(spec, s) {
         return None;
     }
     let cp = read_checkpoint(dir)?;

@@ -22,17 +22,19 @@
 //! undecided point itself; it is not added again (a point is new only if no point of its line
 //! sits within a relative 10⁻⁹ of it), so a failed point ends the refinement of its bracket.
 
+use crate::run::PointStatus;
 use crate::spec::fields;
 pub use crate::spec::refine::{Label, MAX_LEVELS, Refine, RefineAxes, RefineAxis};
 use crate::spec::{Point, scene_key};
+use vesphase_classify::{Dynamics, Migration};
 
 /// What refinement needs of a finished point: its labels, and whether it failed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
     /// `migration` of its summary.
-    pub migration: String,
+    pub migration: Migration,
     /// `dynamics` of its summary.
-    pub dynamics: String,
+    pub dynamics: Dynamics,
     /// Whether its run failed (at the top of the escalation ladder).
     pub failed: bool,
 }
@@ -41,22 +43,21 @@ impl Outcome {
     /// The outcome a finished run's summary records.
     pub fn of(s: &crate::run::PointSummary) -> Self {
         Self {
-            migration: s.migration.clone(),
-            dynamics: s.dynamics.clone(),
-            failed: s.status == "failed",
+            migration: s.migration,
+            dynamics: s.dynamics,
+            failed: s.status == PointStatus::Failed,
         }
     }
 
-    /// The decided value of `label`, if any.
-    pub fn decided(&self, label: Label) -> Option<&str> {
+    /// The decided value of `label` (its serialized name), if any.
+    pub fn decided(&self, label: Label) -> Option<&'static str> {
         if self.failed {
             return None;
         }
-        let v = match label {
-            Label::Migration => &self.migration,
-            Label::Dynamics => &self.dynamics,
-        };
-        (v != "undetermined").then_some(v.as_str())
+        match label {
+            Label::Migration => self.migration.is_decided().then(|| self.migration.name()),
+            Label::Dynamics => self.dynamics.is_decided().then(|| self.dynamics.name()),
+        }
     }
 }
 

@@ -17,17 +17,16 @@ pub use classify::{ClassifyObserver, classifier_context, classifier_sample};
 pub use extension::Extension;
 pub use interrupt::{install_interrupt_handler, interrupted};
 pub use progress::{NoProgress, ProgressFactory, RunProgress, no_progress};
-pub use summary::PointSummary;
+pub use summary::{PointStatus, PointSummary};
 
 use crate::atomic::write_json_atomic;
 use crate::error::SweepError;
 use checkpoint::Checkpointer;
 use interrupt::InterruptObserver;
 use output::{RUN_FILES, RunWriter};
-use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
-use vesphase_solver::{Fanout, Observer, Scene, Simulation, Status};
+use vesphase_solver::{Fanout, Observer, Outcome, Scene, Simulation, Status};
 
 /// Reads and validates a scene file; every error names its field (JSON path) and, for values,
 /// the allowed range.
@@ -93,7 +92,8 @@ pub struct RunOptions<'a> {
 /// Runs `scene` into `dir` (which must exist) and writes `summary.json`. A failed run writes
 /// its summary and returns [`SweepError::RunFailed`]; an interrupted one writes a checkpoint
 /// (with `checkpoint_every`) or its summary (without), and returns
-/// [`SweepError::Interrupted`].
+/// [`SweepError::Interrupted`]. The pipeline: [`start`] (fresh or from the checkpoint), the
+/// time loop with its observers, then [`summarise`] and [`store`].
 pub fn execute(
     scene: &Scene,
     dir: &Path,
@@ -103,47 +103,22 @@ pub fn execute(
         path: dir.to_path_buf(),
         source,
     };
-    let restored = if opts.resume {
-        checkpoint::restore(dir, scene)?
-    } else {
-        None
-    };
-    let mut classify = ClassifyObserver::new(scene, opts.early_stop);
-    let extension = restored.as_ref().and_then(|cp| cp.extension.clone());
-    let (mut sim, mut writer, wall_before, resumed_from) = match restored {
-        Some(cp) => {
-            let mut resumed_from = cp.resumed_from.clone();
-            resumed_from.push(cp.state.step);
-            let text = std::fs::read_to_string(dir.join("trajectory.csv")).map_err(io)?;
-            let rows = vesphase_classify::parse_trajectory(&text).map_err(|source| {
-                SweepError::Trajectory {
-                    dir: dir.to_path_buf(),
-                    source,
-                }
-            })?;
-            for r in rows {
-                classify.classifier.push(r);
-                classify.pushed += 1;
-            }
-            let mut sim = Simulation::resume(scene, cp.state)?;
-            if let Some(e) = &extension {
-                sim.run_until(e.until);
-            }
-            (
-                sim,
-                RunWriter::create(dir, cp.outputs).map_err(io)?,
-                cp.wall_seconds,
-                resumed_from,
-            )
-        }
-        None => (
-            Simulation::new(scene)?,
-            RunWriter::create(dir, None).map_err(io)?,
-            0.0,
-            Vec::new(),
-        ),
-    };
-    let mut checkpointer = opts.checkpoint_every.map(|k| {
+    let RunOptions {
+        resume,
+        checkpoint_every,
+        early_stop,
+        mut extra,
+        keep_final_state,
+    } = opts;
+    let mut classify = ClassifyObserver::new(scene, early_stop);
+    let Started {
+        mut sim,
+        mut writer,
+        wall_before,
+        resumed_from,
+        extension,
+    } = start(scene, dir, resume, &mut classify)?;
+    let mut checkpointer = checkpoint_every.map(|k| {
         Checkpointer::new(
             dir,
             k,
@@ -154,10 +129,9 @@ pub fn execute(
             extension.clone(),
         )
     });
-    let mut interrupt = InterruptObserver;
-    let mut extra = opts.extra;
-    let start = Instant::now();
+    let start_time = Instant::now();
     let outcome = {
+        let mut interrupt = InterruptObserver;
         let mut observers: Vec<&mut dyn Observer> = vec![&mut writer];
         if let Some(c) = checkpointer.as_mut() {
             observers.push(c);
@@ -169,53 +143,162 @@ pub fn execute(
         }
         sim.run(&mut Fanout(observers))
     };
-    let wall = wall_before + start.elapsed().as_secs_f64();
+    let wall = wall_before + start_time.elapsed().as_secs_f64();
     writer.flush().map_err(io)?;
     // Ctrl-C, unless the classifier settled at the same sample (then the run is finished).
     let settled = classify.stop_reason().is_some();
     let was_interrupted = interrupted() && !settled && matches!(outcome.status, Status::Stopped(_));
-    if was_interrupted && opts.checkpoint_every.is_some() {
-        if sim.state().step > 0 {
-            checkpoint::save(
-                dir,
-                sim.state(),
-                writer.digests(),
-                wall,
-                &resumed_from,
-                extension.as_ref(),
-            )
-            .map_err(io)?;
-        } else {
-            // Nothing simulated yet: the next launch starts afresh (and rewrites the t = 0 row).
-            let _ = std::fs::remove_file(checkpoint::path(dir));
-        }
-        return Err(SweepError::Interrupted {
-            t: outcome.t,
-            kept_in: None,
-        });
+    let record = Record {
+        dir,
+        wall,
+        resumed_from: &resumed_from,
+        extension: extension.as_ref(),
+    };
+    if was_interrupted && checkpoint_every.is_some() {
+        return Err(keep_interrupted(&sim, &writer, &record, outcome.t));
     }
     let verdict = classify.classifier.verdict();
+    let summary = summarise(
+        scene,
+        &sim,
+        &writer,
+        &outcome,
+        was_interrupted,
+        &verdict,
+        &record,
+    );
+    let keep = checkpoint_every.is_some()
+        && summary.status == PointStatus::Completed
+        && keep_final_state.is_some_and(|keep| keep(&summary));
+    store(&summary, &sim, &writer, &record, keep)
+}
+
+/// A run ready to go: the simulation (fresh, or restored from the checkpoint with the
+/// classifier fed the stored trajectory), its writer, and what the checkpoint recorded.
+struct Started {
+    sim: Simulation,
+    writer: RunWriter,
+    wall_before: f64,
+    resumed_from: Vec<u64>,
+    extension: Option<Extension>,
+}
+
+/// Starts a run in `dir`: from its checkpoint when `resume` and there is one (every stored
+/// file checked first), else from the scene's start.
+fn start(
+    scene: &Scene,
+    dir: &Path,
+    resume: bool,
+    classify: &mut ClassifyObserver,
+) -> Result<Started, SweepError> {
+    let io = |source: std::io::Error| SweepError::Io {
+        path: dir.to_path_buf(),
+        source,
+    };
+    let restored = if resume {
+        checkpoint::restore(dir, scene)?
+    } else {
+        None
+    };
+    let Some(cp) = restored else {
+        return Ok(Started {
+            sim: Simulation::new(scene)?,
+            writer: RunWriter::create(dir, None).map_err(io)?,
+            wall_before: 0.0,
+            resumed_from: Vec::new(),
+            extension: None,
+        });
+    };
+    let extension = cp.extension.clone();
+    let mut resumed_from = cp.resumed_from.clone();
+    resumed_from.push(cp.state.step);
+    let text = std::fs::read_to_string(dir.join("trajectory.csv")).map_err(io)?;
+    let rows =
+        vesphase_classify::parse_trajectory(&text).map_err(|source| SweepError::Trajectory {
+            dir: dir.to_path_buf(),
+            source,
+        })?;
+    for r in rows {
+        classify.classifier.push(r);
+        classify.pushed += 1;
+    }
+    let mut sim = Simulation::resume(scene, cp.state)?;
+    if let Some(e) = &extension {
+        sim.run_until(e.until);
+    }
+    Ok(Started {
+        sim,
+        writer: RunWriter::create(dir, cp.outputs).map_err(io)?,
+        wall_before: cp.wall_seconds,
+        resumed_from,
+        extension,
+    })
+}
+
+/// What a run's records carry beside its state: where, how long, its resumes and extension.
+struct Record<'a> {
+    dir: &'a Path,
+    wall: f64,
+    resumed_from: &'a [u64],
+    extension: Option<&'a Extension>,
+}
+
+/// A sweep point interrupted by Ctrl-C: its checkpoint (nothing to keep before the first step:
+/// the next launch starts afresh). Returns the error that says so.
+fn keep_interrupted(sim: &Simulation, writer: &RunWriter, r: &Record, t: f64) -> SweepError {
+    let io = |source: std::io::Error| SweepError::Io {
+        path: r.dir.to_path_buf(),
+        source,
+    };
+    if sim.state().step > 0 {
+        let saved = checkpoint::save(
+            r.dir,
+            sim.state(),
+            writer.digests(),
+            r.wall,
+            r.resumed_from,
+            r.extension,
+        );
+        if let Err(e) = saved {
+            return io(e);
+        }
+    } else {
+        let _ = std::fs::remove_file(checkpoint::path(r.dir));
+    }
+    SweepError::Interrupted { t, kept_in: None }
+}
+
+/// The run's `summary.json`: how it ended, its counters, its labels and the numbers behind them.
+fn summarise(
+    scene: &Scene,
+    sim: &Simulation,
+    writer: &RunWriter,
+    outcome: &Outcome,
+    was_interrupted: bool,
+    verdict: &vesphase_classify::Verdict,
+    r: &Record,
+) -> PointSummary {
     let state = sim.state();
     let (status, reason, stopped_early) = match &outcome.status {
         // Without checkpoints (`vesphase run`) an interrupted run ends like a failed one: its
         // summary says so, its outputs are kept and `vesphase classify` reads them.
         _ if was_interrupted => (
-            "interrupted",
+            PointStatus::Interrupted,
             Some(format!("interrupted (Ctrl-C) at t = {:.3}", outcome.t)),
             false,
         ),
-        Status::Completed => ("completed", None, false),
-        Status::Stopped(r) => ("stopped", Some(r.clone()), true),
-        Status::Failed(r) => ("failed", Some(r.clone()), false),
+        Status::Completed => (PointStatus::Completed, None, false),
+        Status::Stopped(r) => (PointStatus::Stopped, Some(r.clone()), true),
+        Status::Failed(f) => (PointStatus::Failed, Some(f.to_string()), false),
     };
-    let summary = PointSummary {
+    PointSummary {
         scene: scene.clone(),
-        status: status.into(),
-        reason: reason.clone(),
+        status,
+        reason,
         steps: outcome.steps,
         final_time: outcome.t,
-        wall_seconds: wall,
-        steps_per_second: outcome.steps as f64 / wall.max(1e-9),
+        wall_seconds: r.wall,
+        steps_per_second: outcome.steps as f64 / r.wall.max(1e-9),
         max_area_error: state.max_area_error,
         max_length_error: state.max_length_error,
         corrections_refused: state.corrections_refused,
@@ -229,8 +312,8 @@ pub fn execute(
         tension_convention:
             "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2"
                 .into(),
-        migration: label_of(&verdict.migration),
-        dynamics: label_of(&verdict.dynamics),
+        migration: verdict.migration,
+        dynamics: verdict.dynamics,
         mean_inclination_deg: verdict.dynamics_report.inclination_deg,
         tumbling_period: verdict.dynamics_report.tumbling_period,
         tank_treading_frequency: verdict.dynamics_report.tank_treading_frequency,
@@ -243,50 +326,50 @@ pub fn execute(
         centred_time: verdict.centred,
         stopped_early,
         outputs: Some(writer.digests()),
-        resumed_from: resumed_from.clone(),
-        extension: extension.clone(),
+        resumed_from: r.resumed_from.to_vec(),
+        extension: r.extension.cloned(),
         build: Some(provenance::Build::current()),
-        classification: serde_json::to_value(&verdict).unwrap_or(serde_json::Value::Null),
+        classification: serde_json::to_value(verdict).unwrap_or(serde_json::Value::Null),
+    }
+}
+
+/// Writes `summary.json` — after the final state where `keep` (a run to be continued: so a
+/// finished run that is to be continued always has it) — and says how the run ended.
+fn store(
+    summary: &PointSummary,
+    sim: &Simulation,
+    writer: &RunWriter,
+    r: &Record,
+    keep: bool,
+) -> Result<PointSummary, SweepError> {
+    let io = |source: std::io::Error| SweepError::Io {
+        path: r.dir.to_path_buf(),
+        source,
     };
-    // The final state is saved before the summary that makes the run finished, so a finished
-    // run that is to be continued always has it.
-    let keep = opts.checkpoint_every.is_some()
-        && status == "completed"
-        && opts.keep_final_state.is_some_and(|keep| keep(&summary));
     if keep {
         checkpoint::save(
-            dir,
-            state,
+            r.dir,
+            sim.state(),
             writer.digests(),
-            wall,
-            &resumed_from,
-            extension.as_ref(),
+            r.wall,
+            r.resumed_from,
+            r.extension,
         )
         .map_err(io)?;
     }
-    write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
+    write_json_atomic(&r.dir.join("summary.json"), summary).map_err(io)?;
     if !keep {
-        let _ = std::fs::remove_file(checkpoint::path(dir));
+        let _ = std::fs::remove_file(checkpoint::path(r.dir));
     }
-    if status == "interrupted" {
-        return Err(SweepError::Interrupted {
-            t: outcome.t,
-            kept_in: Some(dir.to_path_buf()),
-        });
-    }
-    if status == "failed" {
-        return Err(SweepError::RunFailed {
-            reason: reason.unwrap_or_default(),
-            dir: dir.to_path_buf(),
-        });
-    }
-    Ok(summary)
-}
-
-/// A label's snake_case name, as it serialises.
-fn label_of<T: Serialize>(v: &T) -> String {
-    match serde_json::to_value(v) {
-        Ok(serde_json::Value::String(s)) => s,
-        _ => "undetermined".into(),
+    match summary.status {
+        PointStatus::Interrupted => Err(SweepError::Interrupted {
+            t: summary.final_time,
+            kept_in: Some(r.dir.to_path_buf()),
+        }),
+        PointStatus::Failed => Err(SweepError::RunFailed {
+            reason: summary.reason.clone().unwrap_or_default(),
+            dir: r.dir.to_path_buf(),
+        }),
+        _ => Ok(summary.clone()),
     }
 }

@@ -5,6 +5,7 @@
 //! start rather than padded, skipped or counted done. `vesphase sweep` and `vesphase status`
 //! both judge a point by [`inspect`].
 
+use super::PointStatus;
 use super::checkpoint::{self, Damage};
 use super::summary::PointSummary;
 use std::path::{Path, PathBuf};
@@ -62,7 +63,7 @@ pub fn inspect(dir: &Path, scene: &Scene) -> Stored {
                     return damaged(f, problem);
                 }
             }
-            if s.status == "interrupted" {
+            if s.status == PointStatus::Interrupted {
                 return damaged(
                     summary_path,
                     "records an interrupted run, which has no checkpoint to continue from".into(),

@@ -3,16 +3,48 @@
 use super::digest::Digest;
 use super::output::Outputs;
 use serde::{Deserialize, Serialize};
+use vesphase_classify::{Dynamics, Migration};
 use vesphase_solver::Scene;
+
+/// How a run ended, as `summary.json` and `summary.csv` say it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PointStatus {
+    /// Reached its end.
+    Completed,
+    /// Stopped early: its labels were settled.
+    Stopped,
+    /// The solver failed (`reason` says why, with its numbers).
+    Failed,
+    /// Ctrl-C during a `vesphase run`, which keeps no checkpoint.
+    Interrupted,
+}
+
+impl PointStatus {
+    /// The serialized (snake_case) name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Completed => "completed",
+            Self::Stopped => "stopped",
+            Self::Failed => "failed",
+            Self::Interrupted => "interrupted",
+        }
+    }
+}
+
+impl std::fmt::Display for PointStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// `summary.json` of one run (a sweep point's too).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct PointSummary {
     /// The scene exactly as run.
     pub scene: Scene,
-    /// `completed`, `stopped` (early, labels settled), `failed`, or `interrupted` (Ctrl-C
-    /// during a `vesphase run`, which keeps no checkpoint).
-    pub status: String,
+    /// How the run ended.
+    pub status: PointStatus,
     /// Why it stopped or failed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reason: Option<String>,
@@ -58,10 +90,10 @@ pub struct PointSummary {
     pub tension_convention: String,
     /// `inward`, `outward`, `none` (no net migration, bounded by `drift_bound`) or
     /// `undetermined`.
-    pub migration: String,
+    pub migration: Migration,
     /// `tumbling`, `tank_treading` or `undetermined`; in Taylor–Green the regime while the
     /// vesicle orbits, before it reaches the centre.
-    pub dynamics: String,
+    pub dynamics: Dynamics,
     /// Time at which the vesicle reached the vortex centre and stayed (Taylor–Green); none
     /// when it did not.
     #[serde(default)]

@@ -18,6 +18,7 @@ use crate::error::SweepError;
 pub use crate::folder::{all_points, is_settled, load_spec, point_dir, standing};
 use crate::plot::folder::render_figure;
 use crate::policy::{escalate, extend};
+use crate::run::PointStatus;
 use crate::run::{RunOptions, execute, interrupted, stored};
 use crate::spec::{Point, SweepSpec};
 use crate::tables::write_table;
@@ -146,7 +147,10 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     report.ran = ran.into_inner();
     report.damaged = damaged.into_inner();
     report.interrupted = interrupted();
-    report.failed = finished.iter().filter(|s| s.status == "failed").count();
+    report.failed = finished
+        .iter()
+        .filter(|s| s.status == PointStatus::Failed)
+        .count();
     if !report.interrupted {
         report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
     }
@@ -302,7 +306,9 @@ fn run_point(
     loop {
         let current = standing(root, point, spec);
         match &current.stored {
-            stored::Stored::Finished(s) if s.status == "failed" && current.can_escalate => {
+            stored::Stored::Finished(s)
+                if s.status == PointStatus::Failed && current.can_escalate =>
+            {
                 match escalate::set_aside_failed(dir, current.points) {
                     Ok(to) => progress.log(&format!(
                         "{}: failed ({}); kept in {}, rerun from its start at the next N",
@@ -339,7 +345,7 @@ fn run_point(
                 continue;
             }
             stored::Stored::Finished(s) => {
-                return match (ran, s.status == "failed") {
+                return match (ran, s.status == PointStatus::Failed) {
                     (false, _) => PointRun::AlreadySettled,
                     (true, true) => PointRun::Failed,
                     (true, false) => PointRun::Ran,

@@ -273,7 +273,7 @@ pub fn fig5(title_text: &str, runs: &[&RunData]) -> String {
     document((1400, height), &[dash_ink(GRID_INK)], |root| {
         let labels: Vec<(f64, &str)> = runs
             .iter()
-            .map(|r| (r.summary.scene.viscosity_ratio, r.summary.dynamics.as_str()))
+            .map(|r| (r.summary.scene.viscosity_ratio, r.summary.dynamics.name()))
             .collect();
         let bracket = match critical_bracket(&labels) {
             Some((a, b)) => format!(
@@ -304,7 +304,7 @@ pub fn fig5(title_text: &str, runs: &[&RunData]) -> String {
             let lines = vec![format!(
                 "λ = {}: {} ({}{}); t = {:.1} … {:.1}, {}",
                 num(run.summary.scene.viscosity_ratio),
-                run.summary.dynamics.replace('_', "-"),
+                run.summary.dynamics.name().replace('_', "-"),
                 run.summary.status,
                 if detail.is_empty() {
                     String::new()

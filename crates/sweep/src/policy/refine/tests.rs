@@ -2,6 +2,7 @@
 //! undecided points are stepped over; the spec's axis field reads both forms.
 
 use super::*;
+use vesphase_classify::{Dynamics, Migration};
 
 fn grid(lambdas: &[f64]) -> Vec<Point> {
     let base = vesphase_solver::Scene::from_json(
@@ -31,11 +32,11 @@ fn grid_point(scene: vesphase_solver::Scene) -> Point {
 fn outcome(critical: f64) -> impl Fn(&Point) -> Option<Outcome> {
     move |p: &Point| {
         Some(Outcome {
-            migration: "undetermined".into(),
+            migration: Migration::Undetermined,
             dynamics: if p.scene.viscosity_ratio < critical {
-                "tank_treading".into()
+                Dynamics::TankTreading
             } else {
-                "tumbling".into()
+                Dynamics::Tumbling
             },
             failed: false,
         })
@@ -86,11 +87,11 @@ fn rounds_halve_the_bracket_in_log_around_the_transition() {
     // An undetermined or failed end is no bracket.
     let undecided = |p: &Point| {
         Some(Outcome {
-            migration: "undetermined".into(),
+            migration: Migration::Undetermined,
             dynamics: if p.scene.viscosity_ratio < 2.5 {
-                "undetermined".into()
+                Dynamics::Undetermined
             } else {
-                "tumbling".into()
+                Dynamics::Tumbling
             },
             failed: false,
         })
@@ -174,11 +175,11 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
     // Tumbling above the line λ = 3 Ca (a boundary crossing both axes).
     let of = |p: &Point| {
         Some(Outcome {
-            migration: "undetermined".into(),
+            migration: Migration::Undetermined,
             dynamics: if p.scene.viscosity_ratio > 3.0 * p.scene.capillary_or_zero() {
-                "tumbling".into()
+                Dynamics::Tumbling
             } else {
-                "tank_treading".into()
+                Dynamics::TankTreading
             },
             failed: false,
         })
