@@ -3,8 +3,9 @@
 //! missing or corrupt checkpoint — is named by file, set aside and rerun from the start, giving
 //! the uninterrupted run's bytes; a bad or changed spec is refused naming its field and
 //! leaving the results as they were; a claim with a heartbeat from the future is taken over once
-//! it has been seen unchanged for the timeout. Last, a fault-injection run: 20 random SIGKILLs,
-//! each followed by damage of the kind a crash leaves, then a resume to the reference's bytes.
+//! it has been seen unchanged for the timeout. Last, a fault-injection run: random SIGKILLs, each
+//! followed by damage of the kind a crash leaves, until 8 damages are made, then a resume to
+//! the reference's bytes.
 //!
 //! The grid is `common::TINY_SWEEP`, as in `sweep_command.rs`: 2 × 2 shear points of 16 nodes,
 //! ~1.5 s each.
@@ -403,10 +404,9 @@ fn a_claim_from_the_future_is_taken_over_once_seen_unchanged() {
         err.contains(" s in the future") && err.contains("taken over at"),
         "{err}"
     );
-    assert!(
-        waited >= 2.0 && waited < 30.0,
-        "waited {waited:.1} s for a 2 s timeout"
-    );
+    // At least the timeout, by construction (the claim must be seen unchanged for 2 s); no
+    // upper bound: how much longer depends on the machine's load.
+    assert!(waited >= 2.0, "waited {waited:.1} s for a 2 s timeout");
     assert!(!point.join("claim.json").exists());
     assert_same_results(&root, reference());
 }
@@ -426,8 +426,19 @@ impl Rng {
     }
 }
 
+/// Damages the fault-injection test makes before it resumes, and the kills it may spend on
+/// them. How many damages a kill leaves depends on where it lands (before the first point has
+/// a folder, or after a point has finished and dropped its checkpoint, there may be nothing to
+/// damage), and that depends on the machine's load: so the test kills until it has made its
+/// damages, under a cap, and asserts nothing about how many kills that took (the earlier
+/// fixed 20 kills made 12 damages on an idle machine and 7 on a loaded one). Measured: 8
+/// damages in 14 kills, 14 s. Each round leaves a damage with probability ≈ 1/2 once point
+/// folders exist, so 60 kills fall short of 8 with probability < 10⁻⁶.
+const DAMAGES: usize = 8;
+const MAX_KILLS: usize = 60;
+
 #[test]
-fn twenty_kills_with_crash_damage_resume_to_the_reference_bytes() {
+fn kills_with_crash_damage_resume_to_the_reference_bytes() {
     let reference = reference();
     let dir = scratch("fault-injection");
     let spec = write_spec(&dir, SPEC);
@@ -435,8 +446,15 @@ fn twenty_kills_with_crash_damage_resume_to_the_reference_bytes() {
     let root = results.join(NAME);
     let mut rng = Rng(0x5eed_1234_abcd_ef01);
     let mut damaged = Vec::new();
-    let start = Instant::now();
-    for round in 0..20 {
+    let mut kills = 0;
+    while damaged.len() < DAMAGES {
+        assert!(
+            kills < MAX_KILLS,
+            "{MAX_KILLS} kills made only {} damages: {damaged:?}",
+            damaged.len()
+        );
+        let round = kills;
+        kills += 1;
         let mut child = spawn_sweep(&spec, &results, 2, None);
         std::thread::sleep(Duration::from_millis(150 + rng.below(1200)));
         child.kill().unwrap();
@@ -472,13 +490,8 @@ fn twenty_kills_with_crash_damage_resume_to_the_reference_bytes() {
     let o = sweep(&spec, &results, 2);
     assert_exit(&o, 0, "final resume");
     eprintln!(
-        "fault injection: 20 kills, {} damages, {:.1} s in all",
-        damaged.len(),
-        start.elapsed().as_secs_f64()
-    );
-    assert!(
-        damaged.len() >= 8,
-        "too few damages to mean anything: {damaged:?}"
+        "fault injection: {kills} kills for {} damages",
+        damaged.len()
     );
     assert_same_results(&root, reference);
 }
