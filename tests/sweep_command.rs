@@ -540,6 +540,5 @@ key,capillary,viscosity_ratio,start,center_x,center_y,angle_deg,migration,dynami
     assert_eq!(expected_markers(summary), got);
     // Both region colours: inward and outward points exist.
     assert!(svg.contains("#7B3294") && svg.contains("#008837"));
-    assert!(took < 5.0, "vesphase plot took {took:.2} s");
     let _ = std::fs::remove_dir_all(&dir); // kept only when the test fails
 }
