@@ -124,9 +124,14 @@ fn fixture_svg_has_labels_legend_title_and_one_marker_per_point() {
     assert!(svg.lines().filter(|l| l.starts_with("<rect ")).count() > 2 * GRID_CELLS);
     assert!(svg.contains(&inward) && svg.contains(&outward));
 
-    let path = Path::new("/tmp/phase-fixture.svg");
-    render_svg(&diagram, path).unwrap();
-    assert_eq!(std::fs::read_to_string(path).unwrap(), svg);
+    // A fresh folder of this process, not a fixed path every run (and every user) shares.
+    let dir = std::env::temp_dir().join(format!("vesphase-phase-fixture-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("phase-fixture.svg");
+    render_svg(&diagram, &path).unwrap();
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), svg);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -154,7 +159,6 @@ fn single_point_renders_one_marker_in_a_sensible_range() {
         boundary: &[],
     });
     assert_eq!(markers(&svg), (1, 0, 0, 0));
-    std::fs::write(std::env::temp_dir().join("phase-single.svg"), &svg).unwrap();
     let (lo, hi) = axis_range([2.0].into_iter());
     assert!(lo < 2.0 && 2.0 < hi);
     assert!(((hi / lo).log10() - 1.0).abs() < 1e-12, "one decade");
