@@ -163,7 +163,15 @@ fn ctrl_c_ends_a_run_like_a_failure_with_its_summary() {
     let c = vesphase(&["classify", out.to_str().unwrap()]);
     assert!(c.status.success(), "{}", stderr(&c));
     let verdict: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
-    assert!(verdict["migration"].is_string(), "{verdict}");
+    // Shear has no reference point, so migration is `undetermined` however far the run got
+    // (docs/labels.md); the dynamics label depends on where the interruption landed and is
+    // not asserted, but it is one of the three labels.
+    assert_eq!(verdict["migration"], "undetermined", "{verdict}");
+    let dynamics = verdict["dynamics"].as_str().unwrap_or_default();
+    assert!(
+        ["tank_treading", "tumbling", "undetermined"].contains(&dynamics),
+        "{verdict}"
+    );
     // Like a failed run, it is a result: kept unless --force.
     let again = vesphase(&[
         "run",
@@ -192,21 +200,19 @@ fn printing_into_a_closed_pipe_ends_quietly() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    for args in [vec!["classify", out.to_str().unwrap()]] {
-        // `vesphase classify DIR | head -c 0`: the reader is gone before anything is written.
-        let mut child = Command::new(env!("CARGO_BIN_EXE_vesphase"))
-            .args(&args)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        drop(child.stdout.take());
-        let o = child.wait_with_output().unwrap();
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(0), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-        assert!(err.is_empty(), "{args:?}: nothing is said: {err}");
-    }
+    // `vesphase classify DIR | head -c 0`: the reader is gone before anything is written.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_vesphase"))
+        .args(["classify", out.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(err.is_empty(), "nothing is said: {err}");
 }
 
 /// `vesphase plot` on a sweep folder before its first point finishes (spec.json, no
@@ -232,6 +238,19 @@ fn plotting_a_sweep_with_no_finished_point_draws_the_empty_map() {
     for ink in ["#101011", "#101012", "#101013", "#D7191C"] {
         assert!(!svg.contains(ink), "marker ink {ink} in an empty map");
     }
-    assert!(dir.join("phase-diagram.html").exists());
+    // The page says the same, and shows no data either.
+    let page = std::fs::read_to_string(dir.join("phase-diagram.html")).unwrap();
+    let title = format!("{} (0 points), reduced area ν = 0.60", common::TINY_NAME);
+    assert!(
+        page.contains(&format!("<title>{title}</title>")),
+        "page title"
+    );
+    assert!(page.contains(&format!("<h1>{title}</h1>")), "page heading");
+    // No point marker (each point is a `<g class="pt">`, as `plot/html/tests.rs` counts them).
+    assert_eq!(
+        page.matches("<g class=\"pt\"").count(),
+        0,
+        "a point on an empty page"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

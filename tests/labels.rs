@@ -57,14 +57,21 @@ fn shear_lambda2_tank_treads() {
     // Shear has no reference point: migration is undetermined, always.
     assert_eq!(v.migration, Migration::Undetermined, "{}", v.reason);
     let incl = v.dynamics_report.inclination_deg.expect("inclination");
-    // Measured 11.7° (θ = 0.2045 rad); earlier runs 11.5°.
-    assert!((5.0..20.0).contains(&incl), "inclination {incl}°");
+    // Measured 11.72° (printed to 0.01°). Resolution: the mean θ over the last half is
+    // 11.716° at this N = 32, Δt = 2·10⁻³ and 11.701° at N = 64, Δt = 10⁻³ (docs/validation.md's
+    // sweep, N = 48: 11.70°). Tolerance 0.05°: the 0.015° resolution difference, the 0.005°
+    // rounding, a margin of 2.5×.
+    assert!((incl - 11.72).abs() < 0.05, "inclination {incl}°");
     assert!(!v.dynamics_report.swinging, "{}", v.reason);
     let freq = v
         .dynamics_report
         .tank_treading_frequency
         .expect("frequency");
-    assert!(freq > 0.0 && freq.is_finite(), "frequency {freq}");
+    // Measured 0.0327 turns per time unit (printed to 4 digits). Resolution: the α − θ winding
+    // rate over the last half is 0.032976 at N = 32 and 0.032951 at N = 64, Δt = 10⁻³ (a
+    // 2.4·10⁻⁵ difference). Tolerance 2·10⁻⁴: that difference and the 5·10⁻⁵ rounding with a
+    // margin of 2.5×; the sign and size of the membrane's rotation are what is pinned.
+    assert!((freq - 0.0327).abs() < 2e-4, "frequency {freq}");
     assert!(v.settled, "{}", v.reason);
     // Settles once tank-treading has held for 100 time units.
     let t = c
@@ -86,7 +93,10 @@ fn shear_lambda6_tumbles() {
     // θ winds through ≈ 3.5 half-turns in 60 time units (measured 3.47).
     assert!(v.dynamics_report.theta_half_turns >= 3.0, "{}", v.reason);
     let period = v.dynamics_report.tumbling_period.expect("period");
-    assert!(period > 0.0 && period.is_finite(), "period {period}");
+    // Measured 15.51 (printed to 0.01). Resolution: the half-turns (θ through multiples of π,
+    // interpolated) last 15.516, 15.506 at this N = 32, Δt = 2·10⁻³ and 15.521, 15.511 at
+    // N = 64, Δt = 10⁻³ (5·10⁻³ apart). Tolerance 0.02: that, the 5·10⁻³ rounding, margin 2×.
+    assert!((period - 15.51).abs() < 0.02, "period {period}");
     // Settles at three half-turns, well before the end (measured t = 46.9).
     let t = c.settled_at.expect("tumbling settles at three half-turns");
     assert!(t < c.scene.duration, "settled at {t}");
