@@ -261,8 +261,12 @@ fn shear_tank_treading_angle_is_resolution_independent() {
     eprintln!(
         "tank-treading inclination: N = 48, Δt = 2e-3: {coarse:.4}° (±{spread_c:.1e}); N = 64, Δt = 1e-3: {fine:.4}° (±{spread_f:.1e}); α winds {wind_c:.2} / {wind_f:.2} rad"
     );
-    assert!((coarse - fine).abs() < 0.2, "{coarse}° vs {fine}°");
-    assert!(fine > 0.0 && fine < 45.0);
+    // Measured 18.5727° (N = 48, Δt = 2·10⁻³) and 18.5745° (N = 64, Δt = 10⁻³): 1.8·10⁻³°
+    // apart. The value is this solver's own (ν = 0.6, Ca = 2 has no published 4-digit angle; the
+    // published ν = 0.66 angles are pinned in `published.rs`). Tolerance 0.01° around the
+    // N = 64 value: the N = 48 difference with a margin of 5×.
+    assert!((coarse - fine).abs() < 0.01, "{coarse}° vs {fine}°");
+    assert!((fine - 18.5745).abs() < 0.01, "inclination {fine}°");
     assert!(spread_f < 0.05, "θ has not settled: ±{spread_f}°");
     // α winds clockwise, more than a full turn in 30 time units, alike at both resolutions.
     assert!(
