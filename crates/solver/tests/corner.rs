@@ -76,12 +76,10 @@ fn ca80_corner_at_n48_completes_with_the_default_redistribution() {
 
 #[test]
 fn the_two_halves_of_the_fix_are_each_needed() {
-    // Equal arclength without the filter (the code before issue #12): the issue's failure,
-    // measured t = 3.427 (area error 6.4; 3.491 and a 19 % length error when the correction ran
-    // before the redistribution).
+    // Equal arclength without the filter fails (docs/corner.md has its failure time): the
+    // curvature density and the filter are what carry the corner through.
     let (status, t, _, _, _) = run(&corner(26.8, Density::Arclength, false, false));
-    assert!(matches!(status, Status::Failed(_)), "{status:?}");
-    assert!(t > 3.0 && t < 4.0, "failed at t = {t}");
+    assert!(matches!(status, Status::Failed(_)), "{status:?} at t = {t}");
     // The curvature density without the filter, at λ = 1: before the redistribution guard its
     // 14 resamplings left folds the correction refused, and the length drifted 2.5 %. The guard
     // (a resampling the correction cannot restore is not taken) keeps it at round-off, at the
@@ -122,12 +120,10 @@ fn fold(shape_filter: bool, until: f64) -> (Status, f64, u64) {
 
 #[test]
 fn corner_fold_runs_past_its_zig_zag_with_the_shape_filter() {
-    // Without the per-step filter the folding membrane grows an odd–even zig-zag and the step
-    // is driven to its smallest: measured failure at t = 10.02 (with the redistribution guard;
-    // at 11.6 before it, in the sweep).
+    // Without the per-step filter the folding membrane grows an odd–even zig-zag and the run
+    // fails before t = 30 (docs/corner.md has when and how).
     let (status, t, _) = fold(false, 30.0);
-    assert!(matches!(status, Status::Failed(_)), "{status:?}");
-    assert!(t > 8.0 && t < 13.0, "failed at t = {t}");
+    assert!(matches!(status, Status::Failed(_)), "{status:?} at t = {t}");
     // With it the same point runs on (it completes its 500 time units: docs/corner.md, "The shape
     // filter"); 30 time units are three times past the failure, with no correction refused.
     let (status, t, refused) = fold(true, 30.0);

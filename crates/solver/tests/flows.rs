@@ -2,8 +2,8 @@
 //! published checks; the self-intersection failure path; a whole run with anti-aliasing.
 //! Release mode; each test runs in about a second or less (measured runtimes in the comments).
 
-use vesphase_solver::geometry::Geometry;
-use vesphase_solver::spectral::Spectral;
+use vesphase_solver::curve::geometry::Geometry;
+use vesphase_solver::curve::spectral::Spectral;
 use vesphase_solver::{ObserverError, Outcome, Sample, Scene, Simulation, State, Status};
 
 /// Runs a scene; returns the outcome, every sample and the final state.
