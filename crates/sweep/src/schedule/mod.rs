@@ -26,6 +26,7 @@ use claims::Attempt;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 use vesphase_solver::{Observer, ObserverError, Sample, State};
 
@@ -110,8 +111,8 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         .filter(|p| is_settled(&standing(&root, p, &spec)))
         .count();
     progress.begin(first.len(), report.already_done);
-    let ran = std::sync::atomic::AtomicUsize::new(0);
-    let damaged = std::sync::atomic::AtomicUsize::new(0);
+    let ran = AtomicUsize::new(0);
+    let damaged = AtomicUsize::new(0);
     let mut points = first;
     loop {
         for p in &points {
@@ -165,18 +166,46 @@ fn run_points(
     points: &[Point],
     jobs: usize,
     progress: &dyn Reporter,
-    ran: &std::sync::atomic::AtomicUsize,
-    damaged: &std::sync::atomic::AtomicUsize,
+    ran: &AtomicUsize,
+    damaged: &AtomicUsize,
 ) -> Result<(), SweepError> {
+    let pending = longest_first(spec, root, points);
+    if pending.is_empty() {
+        return Ok(());
+    }
+    let pool = Pool {
+        spec,
+        root,
+        points,
+        progress,
+        ran,
+        damaged,
+        queue: Mutex::new(pending.into_iter().collect()),
+        elsewhere: Mutex::new(Vec::new()),
+        waiting: Mutex::new(claims::Waiting::default()),
+        table_lock: Mutex::new(()),
+    };
+    let threads = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()?;
+    threads.scope(|s| {
+        for _ in 0..jobs.max(1) {
+            s.spawn(|_| pool.work());
+        }
+    });
+    Ok(())
+}
+
+/// The unsettled points, longest first ([`cost`]: from finished neighbours where there are
+/// some), ties by key: the last core is not left alone with the slowest point.
+fn longest_first<'a>(spec: &SweepSpec, root: &Path, points: &'a [Point]) -> Vec<&'a Point> {
     let pending: Vec<&Point> = points
         .iter()
         .filter(|p| !is_settled(&standing(root, p, spec)))
         .collect();
     if pending.is_empty() {
-        return Ok(());
+        return pending;
     }
-    // Longest first ([`cost`]: from finished neighbours where there are some), ties by key: the
-    // last core is not left alone with the slowest point.
     let finished: Vec<cost::Finished<'_>> = points
         .iter()
         .filter_map(|p| match standing(root, p, spec).stored {
@@ -194,80 +223,109 @@ fn run_points(
         .map(|p| (costs.estimate(p), p))
         .collect();
     costed.sort_by(|(ca, a), (cb, b)| cb.total_cmp(ca).then_with(|| a.key.cmp(&b.key)));
-    let pending: Vec<&Point> = costed.into_iter().map(|(_, p)| p).collect();
-    let queue = Mutex::new(pending.into_iter().collect::<VecDeque<_>>());
-    let elsewhere: Mutex<Vec<&Point>> = Mutex::new(Vec::new());
-    let waiting = Mutex::new(claims::Waiting::default());
-    let table_lock = Mutex::new(());
-    let timeout = spec.claim_timeout;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
-        .build()?;
-    let worker = || {
-        loop {
-            if interrupted() {
-                return;
-            }
-            let next = queue.lock().unwrap().pop_front();
-            let Some(point) = next else {
-                // Drained: wait for points other processes hold; take them over if they die.
-                // (A claim's absence is enough here: its holder releases it after the summary;
-                // the point is judged in full when it is claimed or the table is built.)
-                let waiting_on: Vec<&Point> = std::mem::take(&mut *elsewhere.lock().unwrap());
-                let waiting_on: Vec<&Point> = waiting_on
-                    .into_iter()
-                    .filter(|p| !is_settled(&standing(root, p, spec)))
-                    .collect();
-                if waiting_on.is_empty() {
-                    return;
-                }
-                std::thread::sleep(Duration::from_millis(500));
-                queue.lock().unwrap().extend(waiting_on);
-                continue;
-            };
-            let dir = point_dir(root, point);
-            if dir.join("summary.json").exists() && is_settled(&standing(root, point, spec)) {
+    costed.into_iter().map(|(_, p)| p).collect()
+}
+
+/// What the worker threads of one round share: the queue, the points other processes hold,
+/// the claims being waited on, and the lock of the tables.
+struct Pool<'a> {
+    spec: &'a SweepSpec,
+    root: &'a Path,
+    points: &'a [Point],
+    progress: &'a dyn Reporter,
+    ran: &'a AtomicUsize,
+    damaged: &'a AtomicUsize,
+    queue: Mutex<VecDeque<&'a Point>>,
+    elsewhere: Mutex<Vec<&'a Point>>,
+    waiting: Mutex<claims::Waiting>,
+    table_lock: Mutex<()>,
+}
+
+impl<'a> Pool<'a> {
+    /// One worker: takes points until none is left (or Ctrl-C), runs each it can claim, and
+    /// rewrites the tables after each.
+    fn work(&self) {
+        while let Some(point) = self.next() {
+            let dir = point_dir(self.root, point);
+            if dir.join("summary.json").exists()
+                && is_settled(&standing(self.root, point, self.spec))
+            {
                 continue;
             }
-            let abandoned = |b: &[u8]| waiting.lock().unwrap().unchanged_for(&dir, b, timeout);
-            let mut held = match claims::try_claim_judged(&dir, timeout, &abandoned) {
-                Ok(Attempt::Won(h)) => h,
-                Ok(Attempt::Busy(claim, bytes)) => {
-                    if waiting.lock().unwrap().observe(&dir, &bytes) {
-                        progress.log(&wait_message(point, &claim, timeout));
-                    }
-                    elsewhere.lock().unwrap().push(point);
-                    continue;
-                }
-                Err(e) => {
-                    progress.log(&format!("point {}: cannot claim: {e}", point.key));
-                    continue;
-                }
+            let Some(mut held) = self.claim(point, &dir) else {
+                continue;
             };
-            progress.started(point);
-            let outcome = run_point(spec, root, point, &mut held, progress, damaged);
-            progress.finished(point);
+            self.progress.started(point);
+            let outcome = run_point(
+                self.spec,
+                self.root,
+                point,
+                &mut held,
+                self.progress,
+                self.damaged,
+            );
+            self.progress.finished(point);
             drop(held);
             match outcome {
                 PointRun::Ran => {
-                    ran.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                    progress.point_done();
+                    self.ran.fetch_add(1, Ordering::Relaxed);
+                    self.progress.point_done();
                 }
-                PointRun::Failed => progress.point_done(),
+                PointRun::Failed => self.progress.point_done(),
                 PointRun::AlreadySettled | PointRun::Stopped => {}
             }
-            let _guard = table_lock.lock().unwrap();
-            if let Err(e) = write_table(root, spec, points) {
-                progress.log(&format!("summary.csv: {e}"));
+            let _guard = self.table_lock.lock().unwrap();
+            if let Err(e) = write_table(self.root, self.spec, self.points) {
+                self.progress.log(&format!("summary.csv: {e}"));
             }
         }
-    };
-    pool.scope(|s| {
-        for _ in 0..jobs.max(1) {
-            s.spawn(|_| worker());
+    }
+
+    /// The next point to try; once the queue is drained, the points other processes hold, as
+    /// long as some are unsettled (taken over if their holder dies). A claim's absence is
+    /// enough here: its holder releases it after the summary; the point is judged in full when
+    /// it is claimed or the table is built. `None` when all is done or on Ctrl-C.
+    fn next(&self) -> Option<&'a Point> {
+        loop {
+            if interrupted() {
+                return None;
+            }
+            if let Some(p) = self.queue.lock().unwrap().pop_front() {
+                return Some(p);
+            }
+            let waiting_on: Vec<&Point> = std::mem::take(&mut *self.elsewhere.lock().unwrap())
+                .into_iter()
+                .filter(|p| !is_settled(&standing(self.root, p, self.spec)))
+                .collect();
+            if waiting_on.is_empty() {
+                return None;
+            }
+            std::thread::sleep(Duration::from_millis(500));
+            self.queue.lock().unwrap().extend(waiting_on);
         }
-    });
-    Ok(())
+    }
+
+    /// Claims `point` in `dir`; a point another live process holds is put aside to wait on
+    /// (said once per claim).
+    fn claim(&self, point: &'a Point, dir: &Path) -> Option<claims::Held> {
+        let timeout = self.spec.claim_timeout;
+        let abandoned = |b: &[u8]| self.waiting.lock().unwrap().unchanged_for(dir, b, timeout);
+        match claims::try_claim_judged(dir, timeout, &abandoned) {
+            Ok(Attempt::Won(h)) => Some(h),
+            Ok(Attempt::Busy(claim, bytes)) => {
+                if self.waiting.lock().unwrap().observe(dir, &bytes) {
+                    self.progress.log(&wait_message(point, &claim, timeout));
+                }
+                self.elsewhere.lock().unwrap().push(point);
+                None
+            }
+            Err(e) => {
+                self.progress
+                    .log(&format!("point {}: cannot claim: {e}", point.key));
+                None
+            }
+        }
+    }
 }
 
 /// How one claimed point's turn ended.
@@ -282,94 +340,32 @@ enum PointRun {
     Stopped,
 }
 
-/// Runs the claimed point in `dir` until it is settled: judges what is stored (damaged files
-/// are named and set aside), resumes or starts its current attempt, and climbs the
-/// escalation ladder after a failure.
+/// Runs the claimed point in `dir` until it is settled: judges what is stored ([`settle`]:
+/// damaged files are named and set aside, a failure climbs the escalation ladder, an undecided
+/// run begins its extension), resumes or starts its current attempt, and judges again.
 fn run_point(
     spec: &SweepSpec,
     root: &Path,
     point: &Point,
     held: &mut claims::Held,
     progress: &dyn Reporter,
-    damaged: &std::sync::atomic::AtomicUsize,
+    damaged: &AtomicUsize,
 ) -> PointRun {
-    let label = |n: usize| {
-        format!(
-            "point {} (Ca = {}, λ = {}, N = {n})",
-            point.key,
-            point.scene.capillary_or_zero(),
-            point.scene.viscosity_ratio
-        )
-    };
     let dir = &point_dir(root, point);
     let mut ran = false;
     loop {
         let current = standing(root, point, spec);
-        match &current.stored {
-            stored::Stored::Finished(s)
-                if s.status == PointStatus::Failed && current.can_escalate =>
-            {
-                match escalate::set_aside_failed(dir, current.points) {
-                    Ok(to) => progress.log(&format!(
-                        "{}: failed ({}); kept in {}, rerun from its start at the next N",
-                        label(current.points),
-                        s.reason.as_deref().unwrap_or("no reason given"),
-                        to.display()
-                    )),
-                    Err(e) => {
-                        progress.log(&format!(
-                            "{}: cannot set the failed run aside: {e}",
-                            label(current.points)
-                        ));
-                        return PointRun::Stopped;
-                    }
-                }
-                continue;
-            }
-            stored::Stored::Finished(_) if current.extend.is_some() => {
-                let e = current.extend.as_ref().unwrap();
-                if let Err(err) = extend::begin(dir, e) {
-                    progress.log(&format!(
-                        "{}: cannot start its extension: {err}",
-                        label(current.points)
-                    ));
-                    return PointRun::Stopped;
-                }
-                progress.log(&format!(
-                    "{}: {} at t = {}; continued from its last state up to t = {}",
-                    label(current.points),
-                    e.reason,
-                    e.from,
-                    e.until
-                ));
-                continue;
-            }
-            stored::Stored::Finished(s) => {
-                return match (ran, s.status == PointStatus::Failed) {
+        match settle(&current, point, dir, progress, damaged) {
+            Turn::Again => continue,
+            Turn::Done(failed) => {
+                return match (ran, failed) {
                     (false, _) => PointRun::AlreadySettled,
                     (true, true) => PointRun::Failed,
                     (true, false) => PointRun::Ran,
                 };
             }
-            stored::Stored::Damaged(d) => {
-                damaged.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                match stored::set_aside(dir) {
-                    Ok(to) => progress.log(&format!(
-                        "{}: {d}; its files are moved to {} and it is run again from its start",
-                        label(current.points),
-                        to.display()
-                    )),
-                    Err(e) => {
-                        progress.log(&format!(
-                            "{}: {d}; cannot set its files aside ({e}): skipped, fix or remove {} by hand",
-                            label(current.points),
-                            dir.display()
-                        ));
-                        return PointRun::Stopped;
-                    }
-                }
-            }
-            stored::Stored::Resumable(_) | stored::Stored::Empty => {}
+            Turn::Stop => return PointRun::Stopped,
+            Turn::Run => {}
         }
         let mut beat = Heartbeat {
             held: &mut *held,
@@ -392,7 +388,7 @@ fn run_point(
             Ok(_) => {}
             Err(e) if e.is_interrupted() => return PointRun::Stopped,
             Err(e) => {
-                progress.log(&format!("{}: {e}", label(current.points)));
+                progress.log(&format!("{}: {e}", point_label(point, current.points)));
                 // A failure that left no summary (an I/O error, a scene the solver refuses) is
                 // not a run's verdict: leave the point for a later sweep instead of retrying.
                 if !dir.join("summary.json").exists() {
@@ -404,6 +400,90 @@ fn run_point(
             return PointRun::Stopped;
         }
     }
+}
+
+/// What to do next with a claimed point, given what is stored.
+enum Turn {
+    /// Run (or resume) its current attempt.
+    Run,
+    /// Look again: its files were just moved on (a failure set aside, an extension begun).
+    Again,
+    /// Settled; whether it failed.
+    Done(bool),
+    /// Leave it (its files could not be moved on).
+    Stop,
+}
+
+/// Judges what is stored for a point and moves it on: a failure with a finer N left is set
+/// aside for the next rung, an undecided finished run begins its extension, damaged files are
+/// set aside for a rerun from the start.
+fn settle(
+    current: &escalate::Current,
+    point: &Point,
+    dir: &Path,
+    progress: &dyn Reporter,
+    damaged: &AtomicUsize,
+) -> Turn {
+    let label = point_label(point, current.points);
+    match &current.stored {
+        stored::Stored::Finished(s) if s.status == PointStatus::Failed && current.can_escalate => {
+            match escalate::set_aside_failed(dir, current.points) {
+                Ok(to) => progress.log(&format!(
+                    "{label}: failed ({}); kept in {}, rerun from its start at the next N",
+                    s.reason.as_deref().unwrap_or("no reason given"),
+                    to.display()
+                )),
+                Err(e) => {
+                    progress.log(&format!("{label}: cannot set the failed run aside: {e}"));
+                    return Turn::Stop;
+                }
+            }
+            Turn::Again
+        }
+        stored::Stored::Finished(_) if current.extend.is_some() => {
+            let e = current.extend.as_ref().unwrap();
+            if let Err(err) = extend::begin(dir, e) {
+                progress.log(&format!("{label}: cannot start its extension: {err}"));
+                return Turn::Stop;
+            }
+            progress.log(&format!(
+                "{label}: {} at t = {}; continued from its last state up to t = {}",
+                e.reason, e.from, e.until
+            ));
+            Turn::Again
+        }
+        stored::Stored::Finished(s) => Turn::Done(s.status == PointStatus::Failed),
+        stored::Stored::Damaged(d) => {
+            damaged.fetch_add(1, Ordering::Relaxed);
+            match stored::set_aside(dir) {
+                Ok(to) => {
+                    progress.log(&format!(
+                        "{label}: {d}; its files are moved to {} and it is run again from its start",
+                        to.display()
+                    ));
+                    Turn::Run
+                }
+                Err(e) => {
+                    progress.log(&format!(
+                        "{label}: {d}; cannot set its files aside ({e}): skipped, fix or remove {} by hand",
+                        dir.display()
+                    ));
+                    Turn::Stop
+                }
+            }
+        }
+        stored::Stored::Resumable(_) | stored::Stored::Empty => Turn::Run,
+    }
+}
+
+/// How messages name a point at N nodes.
+fn point_label(point: &Point, n: usize) -> String {
+    format!(
+        "point {} (Ca = {}, λ = {}, N = {n})",
+        point.key,
+        point.scene.capillary_or_zero(),
+        point.scene.viscosity_ratio
+    )
 }
 
 /// What a waiting sweep says, once per claim it waits on.

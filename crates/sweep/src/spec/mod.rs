@@ -131,6 +131,17 @@ impl SweepSpec {
 
     /// Expands the grid; errors name the field (`capillary`, `starts[1].center`, `base.…`).
     pub fn points(&self) -> Result<Vec<Point>, SceneError> {
+        self.check_fields()?;
+        let axes = self.axes_values()?;
+        self.check_map_and_size(&axes)?;
+        let starts = self.start_list()?;
+        self.check_base(&axes)?;
+        self.expand(&axes, &starts)
+    }
+
+    /// The spec's own fields (name, claim timeout, refine, extension, escalation, checkpoints)
+    /// in their ranges.
+    fn check_fields(&self) -> Result<(), SceneError> {
         if self.name.is_empty()
             || self.name.len() > MAX_NAME_CHARS
             || !self
@@ -194,7 +205,11 @@ impl SweepSpec {
                 message: "must be >= 1 (steps), got 0".into(),
             });
         }
-        let axes = self.axes_values()?;
+        Ok(())
+    }
+
+    /// Refinement runs along a map axis, and the grid is not larger than [`MAX_GRID_POINTS`].
+    fn check_map_and_size(&self, axes: &[AxisValues]) -> Result<(), SceneError> {
         let map = self.map_axes();
         if let Some(r) = &self.refine {
             if let Some(a) = r.axis.0.iter().find(|a| a.0 != map.x && a.0 != map.y) {
@@ -224,7 +239,12 @@ impl SweepSpec {
                 ),
             });
         }
-        let starts = match &self.starts {
+        Ok(())
+    }
+
+    /// The starts: the listed ones, or the base scene's centre and angle.
+    fn start_list(&self) -> Result<Vec<Start>, SceneError> {
+        Ok(match &self.starts {
             None => vec![Start {
                 center: self.base.vesicle.center,
                 angle_deg: self.base.vesicle.angle_deg,
@@ -236,7 +256,11 @@ impl SweepSpec {
                 });
             }
             Some(s) => s.clone(),
-        };
+        })
+    }
+
+    /// The base scene is valid with the first Ca of the axes (errors name `base.…`).
+    fn check_base(&self, axes: &[AxisValues]) -> Result<(), SceneError> {
         let mut base = self.base.clone();
         if base.capillary.is_none() {
             base.capillary = axes
@@ -247,10 +271,15 @@ impl SweepSpec {
         base.validate().map_err(|e| SceneError {
             field: format!("base.{}", e.field),
             message: e.message,
-        })?;
-        // Facet axes outermost, then the map's x and y, then the starts: a spec without facets
-        // lists its points Ca-major as it always has.
-        let facets = self.facet_paths(&axes);
+        })
+    }
+
+    /// Every point: facet axes outermost, then the map's x and y, then the starts — a spec
+    /// without facets lists its points Ca-major. Each point's scene is validated; an error
+    /// names the axis or start that made it.
+    fn expand(&self, axes: &[AxisValues], starts: &[Start]) -> Result<Vec<Point>, SceneError> {
+        let map = self.map_axes();
+        let facets = self.facet_paths(axes);
         let order: Vec<&AxisValues> = facets
             .iter()
             .chain([&map.x, &map.y])
@@ -408,49 +437,56 @@ impl SweepSpec {
 }
 
 impl SweepSpec {
-    /// How this spec differs from `stored` in what decides its points' results (everything but
-    /// the axes and `refine`, which may add points, and `checkpoint_every` and
-    /// `claim_timeout`, which change no result); empty when
-    /// they are the same sweep. Each entry names the field.
+    /// How this spec differs from `stored` in what decides its points' results; empty when they
+    /// are the same sweep. Each entry names the field. Every field of the sweep file takes
+    /// part except [`NOT_RESULT_FIELDS`] — so a field added later decides results until it is
+    /// listed there on purpose.
     pub fn identity_differences(&self, stored: &SweepSpec) -> Vec<String> {
+        let identity = |s: &SweepSpec| {
+            let mut v = serde_json::to_value(s).unwrap_or_default();
+            if let Some(o) = v.as_object_mut() {
+                o.retain(|k, _| !NOT_RESULT_FIELDS.contains(&k.as_str()));
+            }
+            v
+        };
+        let (here, there) = (identity(self), identity(stored));
+        let null = serde_json::Value::Null;
+        let keys: std::collections::BTreeSet<&String> = here
+            .as_object()
+            .into_iter()
+            .chain(there.as_object())
+            .flat_map(|o| o.keys())
+            .collect();
         let mut d = Vec::new();
-        if self.name != stored.name {
-            d.push(format!(
-                "name: {:?} here, {:?} stored",
-                self.name, stored.name
-            ));
-        }
-        if self.base != stored.base {
-            let a = serde_json::to_value(&self.base).unwrap_or_default();
-            let b = serde_json::to_value(&stored.base).unwrap_or_default();
-            let mut fields = Vec::new();
-            differing_fields("base", &a, &b, &mut fields);
-            d.push(format!("{} differ", fields.join(", ")));
-        }
-        if self.starts != stored.starts {
-            d.push("starts differ".into());
-        }
-        if self.escalation != stored.escalation {
-            d.push(format!(
-                "escalation: {:?} here, {:?} stored",
-                self.escalation, stored.escalation
-            ));
-        }
-        if self.extend_up_to != stored.extend_up_to {
-            d.push(format!(
-                "extend_up_to: {} here, {} stored",
-                self.extend_up_to, stored.extend_up_to
-            ));
-        }
-        if self.early_stop != stored.early_stop {
-            d.push(format!(
-                "early_stop: {} here, {} stored",
-                self.early_stop, stored.early_stop
-            ));
+        for k in keys {
+            let (a, b) = (here.get(k).unwrap_or(&null), there.get(k).unwrap_or(&null));
+            if a == b {
+                continue;
+            }
+            if k == "base" {
+                let mut fields = Vec::new();
+                differing_fields("base", a, b, &mut fields);
+                d.push(format!("{} differ", fields.join(", ")));
+            } else {
+                d.push(format!("{k}: {a} here, {b} stored"));
+            }
         }
         d
     }
 }
+
+/// The fields of a sweep file that decide no point's result: the axes and `refine` (they may
+/// add points: a sweep's axes may grow), the map (how it is drawn), and `checkpoint_every` and
+/// `claim_timeout` (how it is run).
+pub const NOT_RESULT_FIELDS: [&str; 7] = [
+    "capillary",
+    "viscosity_ratio",
+    "axes",
+    "map",
+    "refine",
+    "checkpoint_every",
+    "claim_timeout",
+];
 
 /// Dotted paths at which two JSON values differ (objects compared key by key).
 fn differing_fields(
