@@ -86,26 +86,65 @@ pub(super) fn chip(
 /// Height of the colour bar (pixels).
 pub(super) const BAR_HEIGHT: i32 = 300;
 
-/// The colour bar in the legend strip from pixel row `y0` down: outward rates on top (10⁻¹ at
-/// the top edge), inward below, decades labelled, the chip's meaning above it.
+/// Width of the colour bar (pixels).
+const BAR_WIDTH: i32 = 22;
+
+/// Decades of |rate| the scale spans on each side of its centre.
+fn decades() -> i32 {
+    (RATE_RANGE.1.log10() - RATE_RANGE.0.log10()).round() as i32
+}
+
+/// Text at `at`, anchored at its left end and centred vertically (every text of the bar).
+fn left_text<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    at: (i32, i32),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let style = (FONT, 15)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    area.draw(&Text::new(text, at, style))
+}
+
+/// The colour bar in the legend strip from pixel row `y0` down: the chip's meaning above it,
+/// then the bar (outward rates on top, 10⁻¹ at the top edge, inward below), its decade ticks
+/// and labels, and which half is which sign.
 pub(super) fn draw_colour_bar<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     x0: i32,
     y0: i32,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let font = (FONT, 15).into_font();
-    let left = font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
-    area.draw(&Text::new("drift rate (R per time", (x0, y0), left.clone()))?;
-    area.draw(&Text::new(
+    for (k, line) in [
+        "drift rate (R per time",
         "unit) of the chip under",
-        (x0, y0 + 16),
-        left.clone(),
-    ))?;
-    area.draw(&Text::new("each marker:", (x0, y0 + 32), left.clone()))?;
-    let (top, bar_w) = (y0 + 50, 22);
+        "each marker:",
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        left_text(area, line, (x0, y0 + 16 * k as i32))?;
+    }
+    let top = y0 + 50;
+    draw_rate_strip(area, x0, top)?;
+    draw_decade_ticks(area, x0, top)?;
     let half = BAR_HEIGHT / 2;
-    let decades = (RATE_RANGE.1.log10() - RATE_RANGE.0.log10()).round() as i32;
-    // One 1-px row per step: s from +1 at the top to −1 at the bottom.
+    left_text(area, "+ outward", (x0 + BAR_WIDTH + 80, top + half / 2))?;
+    left_text(
+        area,
+        "− inward",
+        (x0 + BAR_WIDTH + 80, top + half + half / 2),
+    )
+}
+
+/// The bar itself from pixel row `top` down, framed: one 1-px row per step of the scale
+/// position s, from +1 at the top to −1 at the bottom, each in its rate's colour.
+fn draw_rate_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    x0: i32,
+    top: i32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let decades = decades();
     for py in 0..BAR_HEIGHT {
         let s = 1.0 - 2.0 * (py as f64 + 0.5) / BAR_HEIGHT as f64;
         let rate = if s == 0.0 {
@@ -115,25 +154,35 @@ pub(super) fn draw_colour_bar<DB: DrawingBackend>(
             s.signum() * 10f64.powf(lg)
         };
         area.draw(&Rectangle::new(
-            [(x0, top + py), (x0 + bar_w, top + py + 1)],
+            [(x0, top + py), (x0 + BAR_WIDTH, top + py + 1)],
             rate_colour(rate).filled(),
         ))?;
     }
     area.draw(&Rectangle::new(
-        [(x0, top), (x0 + bar_w, top + BAR_HEIGHT)],
+        [(x0, top), (x0 + BAR_WIDTH, top + BAR_HEIGHT)],
         BLACK.stroke_width(1),
-    ))?;
+    ))
+}
+
+/// The ticks right of the bar: a labelled major tick per decade on either side of the
+/// centre (the two scales meet there, so one label "±1e-6" stands for both), and minor
+/// ticks at 2× and 5× within each decade.
+fn draw_decade_ticks<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    x0: i32,
+    top: i32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (half, decades) = (BAR_HEIGHT / 2, decades());
     let tick = |y: i32, major: bool| {
         let len = if major { 6 } else { 3 };
         PathElement::new(
-            vec![(x0 + bar_w, y), (x0 + bar_w + len, y)],
+            vec![(x0 + BAR_WIDTH, y), (x0 + BAR_WIDTH + len, y)],
             BLACK.stroke_width(1),
         )
     };
     let step = half as f64 / decades as f64;
     for k in 0..=decades {
         let exponent = RATE_RANGE.0.log10().round() as i32 + k;
-        // The two scales meet at the centre: one label "±1e-6" there.
         let ends: &[(&str, i32)] = if k == 0 {
             &[("±", top + half)]
         } else {
@@ -144,13 +193,12 @@ pub(super) fn draw_colour_bar<DB: DrawingBackend>(
         };
         for &(sign, y) in ends {
             area.draw(&tick(y, true))?;
-            area.draw(&Text::new(
-                format!("{sign}1e{exponent}"),
-                (x0 + bar_w + 9, y),
-                left.clone(),
-            ))?;
+            left_text(
+                area,
+                &format!("{sign}1e{exponent}"),
+                (x0 + BAR_WIDTH + 9, y),
+            )?;
         }
-        // Minor ticks at 2× and 5× within the decade.
         if k < decades {
             for m in [2f64, 5.0] {
                 let off = ((k as f64 + m.log10()) * step).round() as i32;
@@ -159,16 +207,6 @@ pub(super) fn draw_colour_bar<DB: DrawingBackend>(
             }
         }
     }
-    area.draw(&Text::new(
-        "+ outward",
-        (x0 + bar_w + 80, top + half / 2),
-        left.clone(),
-    ))?;
-    area.draw(&Text::new(
-        "− inward",
-        (x0 + bar_w + 80, top + half + half / 2),
-        left,
-    ))?;
     Ok(())
 }
 

@@ -82,81 +82,105 @@ pub enum BarScale {
 }
 
 /// A vertical colour bar (levels of `map` bottom to top) with its tick labels on the right
-/// and `label` rotated beside them.
+/// and `label` rotated beside them: the bar and its ticks in an 80 px strip at the left of
+/// `area`, the label right of the strip.
 pub fn draw_colour_bar(area: &Area, map: ColourMap, scale: BarScale, label: &str) -> DResult {
     let strip = area.margin(0, 0, 0, area.dim_in_pixel().0.saturating_sub(80));
-    let levels = |lo: f64, hi: f64, log: bool| -> Vec<Rectangle<(f64, f64)>> {
-        (0..LEVELS)
-            .map(|i| {
-                let f = |j: usize| {
-                    let u = j as f64 / LEVELS as f64;
-                    if log {
-                        lo * (hi / lo).powf(u)
-                    } else {
-                        lo + (hi - lo) * u
-                    }
-                };
-                Rectangle::new(
-                    [(0.0, f(i)), (1.0, f(i + 1))],
-                    level_colour(map, i).filled(),
-                )
-            })
-            .collect()
-    };
     match scale {
-        BarScale::Linear(top) => {
-            let mut chart = ChartBuilder::on(&strip)
-                .right_y_label_area_size(48)
-                .build_cartesian_2d(0.0..1.0, 0.0..top)?;
-            chart.draw_series(levels(0.0, top, false))?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .disable_x_axis()
-                .y_labels(6)
-                .label_style((FONT, 13).into_font())
-                .draw()?;
-        }
-        BarScale::Log(lo, hi) => {
-            let chart = ChartBuilder::on(&strip)
-                .right_y_label_area_size(48)
-                .build_cartesian_2d(0.0..1.0, (lo..hi).log_scale())?;
-            let plot = chart.plotting_area();
-            plot.draw(&EmptyElement::at((0.0, lo)))?;
-            for r in levels(lo, hi, true) {
-                plot.draw(&r)?;
-            }
-            // Ticks at 1, 3 × 10^k: plotters' log axis labels decades only, too few here.
-            let mut ticks = Vec::new();
-            let mut d = 10f64.powf(lo.log10().floor());
-            while d <= hi * (1.0 + 1e-9) {
-                for m in [1.0, 3.0] {
-                    let v = m * d;
-                    if v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9) {
-                        ticks.push(v);
-                    }
-                }
-                d *= 10.0;
-            }
-            let (ox, oy) = strip.get_base_pixel();
-            for v in ticks {
-                let (x, y) = plot.map_coordinate(&(1.0, v));
-                let (x, y) = (x - ox, y - oy);
-                strip.draw(&PathElement::new(vec![(x, y), (x + 5, y)], BLACK))?;
-                strip.draw(&Text::new(
-                    num(v),
-                    (x + 8, y),
-                    (FONT, 13).into_font().color(&BLACK).pos(
-                        plotters::style::text_anchor::Pos::new(
-                            plotters::style::text_anchor::HPos::Left,
-                            plotters::style::text_anchor::VPos::Center,
-                        ),
-                    ),
-                ))?;
-            }
-        }
+        BarScale::Linear(top) => draw_linear_bar(&strip, map, top)?,
+        BarScale::Log(lo, hi) => draw_log_bar(&strip, map, lo, hi)?,
     }
-    // The label runs up the right of the tick labels, rotated.
+    draw_bar_label(area, &strip, label)
+}
+
+/// The [`LEVELS`] rectangles of `map` from `lo` (level 0) to `hi`, one unit wide, their
+/// edges evenly spaced on a linear axis or, with `log`, a logarithmic one.
+fn level_rects(map: ColourMap, lo: f64, hi: f64, log: bool) -> Vec<Rectangle<(f64, f64)>> {
+    let edge = |j: usize| {
+        let u = j as f64 / LEVELS as f64;
+        if log {
+            lo * (hi / lo).powf(u)
+        } else {
+            lo + (hi - lo) * u
+        }
+    };
+    (0..LEVELS)
+        .map(|i| {
+            Rectangle::new(
+                [(0.0, edge(i)), (1.0, edge(i + 1))],
+                level_colour(map, i).filled(),
+            )
+        })
+        .collect()
+}
+
+/// A bar on 0 … `top`: the levels, then plotters' own six labelled ticks on the right.
+fn draw_linear_bar(strip: &Area, map: ColourMap, top: f64) -> DResult {
+    let mut chart = ChartBuilder::on(strip)
+        .right_y_label_area_size(48)
+        .build_cartesian_2d(0.0..1.0, 0.0..top)?;
+    chart.draw_series(level_rects(map, 0.0, top, false))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(6)
+        .label_style((FONT, 13).into_font())
+        .draw()?;
+    Ok(())
+}
+
+/// A bar on `lo` … `hi`, logarithmic: the levels, then ticks at [`one_three_ticks`] drawn by
+/// hand, since plotters' log axis labels decades only (too few on a bar of two decades).
+fn draw_log_bar(strip: &Area, map: ColourMap, lo: f64, hi: f64) -> DResult {
+    let chart = ChartBuilder::on(strip)
+        .right_y_label_area_size(48)
+        .build_cartesian_2d(0.0..1.0, (lo..hi).log_scale())?;
+    let plot = chart.plotting_area();
+    plot.draw(&EmptyElement::at((0.0, lo)))?;
+    for r in level_rects(map, lo, hi, true) {
+        plot.draw(&r)?;
+    }
+    let (ox, oy) = strip.get_base_pixel();
+    for v in one_three_ticks(lo, hi) {
+        let (x, y) = plot.map_coordinate(&(1.0, v));
+        let (x, y) = (x - ox, y - oy);
+        strip.draw(&PathElement::new(vec![(x, y), (x + 5, y)], BLACK))?;
+        strip.draw(&Text::new(
+            num(v),
+            (x + 8, y),
+            (FONT, 13)
+                .into_font()
+                .color(&BLACK)
+                .pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Center,
+                )),
+        ))?;
+    }
+    Ok(())
+}
+
+/// The values 1 × 10^k and 3 × 10^k within [`lo`, `hi`] (a relative 10⁻⁹ of slack at both
+/// ends), ascending.
+fn one_three_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let mut ticks = Vec::new();
+    let mut d = 10f64.powf(lo.log10().floor());
+    while d <= hi * (1.0 + 1e-9) {
+        for m in [1.0, 3.0] {
+            let v = m * d;
+            if v >= lo * (1.0 - 1e-9) && v <= hi * (1.0 + 1e-9) {
+                ticks.push(v);
+            }
+        }
+        d *= 10.0;
+    }
+    ticks
+}
+
+/// The bar's label, rotated to run up the right of the tick labels, centred on the strip's
+/// height.
+fn draw_bar_label(area: &Area, strip: &Area, label: &str) -> DResult {
     let (_, h) = strip.dim_in_pixel();
     area.draw(&Text::new(
         label.to_string(),
