@@ -52,6 +52,7 @@ use std::path::Path;
 
 mod marks;
 pub mod rate_scale;
+mod regions;
 
 use super::boundary::Bracket;
 use super::svg::FONT;
@@ -59,8 +60,12 @@ use super::svg::ticks::{format_tick, log_ticks};
 use marks::*;
 pub use marks::{BOUNDARY_INKS, INK_CENTRED, MARKER_INKS};
 use plotters::coord::Shift;
+use plotters::coord::combinators::{LogCoord, WithKeyPoints};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use regions::region_runs;
+#[cfg(test)]
+use regions::{edges, region_grid};
 
 /// Migration direction of a vesicle relative to the vortex centre (shown as the region colour).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -342,52 +347,6 @@ fn axis_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (10f64.powf(a), 10f64.powf(b))
 }
 
-/// Region label of every grid cell, `cells[row][col]`, row 0 at the bottom (smallest λ),
-/// column 0 at the left (smallest Ca). Empty when there are no points.
-fn region_grid(points: &[Placed], xr: (f64, f64), yr: (f64, f64), n: usize) -> Vec<Vec<Region>> {
-    if points.is_empty() {
-        return Vec::new();
-    }
-    let (x0, x1) = (xr.0.log10(), xr.1.log10());
-    let (y0, y1) = (yr.0.log10(), yr.1.log10());
-    let (sx, sy) = (x1 - x0, y1 - y0);
-    let logs: Vec<(f64, f64, Region)> = points
-        .iter()
-        .map(|p| (p.ca.log10() / sx, p.lambda.log10() / sy, p.region))
-        .collect();
-    (0..n)
-        .map(|row| {
-            let y = (y0 + (row as f64 + 0.5) / n as f64 * sy) / sy;
-            (0..n)
-                .map(|col| {
-                    let x = (x0 + (col as f64 + 0.5) / n as f64 * sx) / sx;
-                    let mut best = (f64::INFINITY, Region::Neutral);
-                    for &(px, py, r) in &logs {
-                        let d = (x - px).powi(2) + (y - py).powi(2);
-                        if d < best.0 {
-                            best = (d, r);
-                        }
-                    }
-                    best.1
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// Cell edges of a log axis: `n + 1` values from `lo` to `hi`, exactly `lo` and `hi` at the
-/// ends. Neighbouring cells share the same edge value, so they map to the same pixel: no seams
-/// and no overlaps between translucent rectangles.
-fn edges(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    let (a, b) = (lo.log10(), hi.log10());
-    let mut e: Vec<f64> = (0..=n)
-        .map(|i| 10f64.powf(a + (b - a) * i as f64 / n as f64))
-        .collect();
-    e[0] = lo;
-    e[n] = hi;
-    e
-}
-
 /// The boundary's lines: a bar between the two points of each bracket and, per label, the
 /// contour through the brackets' midpoints on the grid of `points` ([`super::contour`]), as
 /// (ink, width, points); and which labels have any.
@@ -420,6 +379,12 @@ fn boundary_paths(
     (paths, drawn)
 }
 
+/// The map's chart: both axes logarithmic, ticked as [`log_ticks`] chooses.
+type MapChart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<WithKeyPoints<LogCoord<f64>>, WithKeyPoints<LogCoord<f64>>>>;
+
+/// The whole figure, in the order its layers stack: title, regions, mesh and frame, rate
+/// chips, markers, boundary, then the legend beside the plot. Returns where the data sit.
 fn draw<DB: DrawingBackend>(
     diagram: &PhaseDiagram,
     root: &DrawingArea<DB, Shift>,
@@ -427,14 +392,34 @@ fn draw<DB: DrawingBackend>(
     root.fill(&WHITE)?;
     let body = root.titled(&title_text(diagram), (FONT, 24).into_font())?;
     let (plot_area, legend_area) = body.split_horizontally(SIZE.0 - LEGEND_WIDTH);
-
     let points = place(diagram.points);
     let xr = axis_range(points.iter().map(|p| p.ca));
     let yr = axis_range(points.iter().map(|p| p.lambda));
+    let mut chart = map_chart(&plot_area, xr, yr)?;
+    // Regions first, so the grid lines and markers stay on top.
+    chart.draw_series(region_runs(&points, xr, yr, GRID_CELLS))?;
+    draw_mesh(&mut chart, &diagram.axes, xr, yr)?;
+    draw_chips(&mut chart, &points)?;
+    draw_markers(&mut chart, &points)?;
+    let (paths, drawn) = boundary_paths(diagram.boundary, diagram.points);
+    for (style, pts) in paths {
+        chart.draw_series(std::iter::once(PathElement::new(pts, style)))?;
+    }
+    let frame = frame_of(&chart, diagram.points, xr, yr);
+    draw_legend(&legend_area, drawn)?;
+    Ok(frame)
+}
+
+/// The chart on the plotting area over the ranges `xr`, `yr`, with room for the tick labels
+/// and axis titles left and below.
+fn map_chart<'a, DB: DrawingBackend>(
+    plot_area: &'a DrawingArea<DB, Shift>,
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Result<MapChart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
     let (x_bold, x_light) = log_ticks(xr.0, xr.1);
     let (y_bold, y_light) = log_ticks(yr.0, yr.1);
-
-    let mut chart = ChartBuilder::on(&plot_area)
+    ChartBuilder::on(plot_area)
         .margin_top(10)
         .margin_left(10)
         .margin_right(15)
@@ -450,32 +435,22 @@ fn draw<DB: DrawingBackend>(
                 .log_scale()
                 .with_key_points(y_bold)
                 .with_light_points(y_light),
-        )?;
+        )
+}
 
-    // Regions first, so the grid lines and markers stay on top.
-    let xe = edges(xr.0, xr.1, GRID_CELLS);
-    let ye = edges(yr.0, yr.1, GRID_CELLS);
-    let grid = region_grid(&points, xr, yr, GRID_CELLS);
-    let mut runs = Vec::new();
-    for (row, cells) in grid.iter().enumerate() {
-        let mut start = 0;
-        for col in 1..=cells.len() {
-            if col == cells.len() || cells[col] != cells[start] {
-                runs.push(Rectangle::new(
-                    [(xe[start], ye[row]), (xe[col], ye[row + 1])],
-                    region_style(cells[start]),
-                ));
-                start = col;
-            }
-        }
-    }
-    chart.draw_series(runs)?;
-
+/// The grid lines, tick labels and axis titles, then the frame closed on the top and right
+/// (the mesh draws the left and bottom axes only).
+fn draw_mesh<DB: DrawingBackend>(
+    chart: &mut MapChart<DB>,
+    axes: &PlotAxes,
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let fmt = |v: &f64| format_tick(*v);
     chart
         .configure_mesh()
-        .x_desc(diagram.axes.x_title.as_str())
-        .y_desc(diagram.axes.y_title.as_str())
+        .x_desc(axes.x_title.as_str())
+        .y_desc(axes.y_title.as_str())
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
         .label_style((FONT, 19).into_font())
@@ -484,13 +459,18 @@ fn draw<DB: DrawingBackend>(
         .light_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.15))
         .axis_style(BLACK.stroke_width(1))
         .draw()?;
-    // Close the frame on the top and right (the mesh only draws the left and bottom axes).
     chart.draw_series([Rectangle::new(
         [(xr.0, yr.0), (xr.1, yr.1)],
         BLACK.stroke_width(1),
     )])?;
+    Ok(())
+}
 
-    // Rate chips under the markers (a chip per point with a drift rate).
+/// A rate chip under the marker of each point with a drift rate ([`rate_scale::chip`]).
+fn draw_chips<DB: DrawingBackend>(
+    chart: &mut MapChart<DB>,
+    points: &[Placed],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     for p in points.iter() {
         if let Some(r) = p.rate {
             let (fill, edge, disc) = rate_scale::chip(r);
@@ -498,6 +478,15 @@ fn draw<DB: DrawingBackend>(
             chart.draw_series(std::iter::once(chip))?;
         }
     }
+    Ok(())
+}
+
+/// The markers, one series per shape (tumbling, tank-treading, undetermined, failed), then
+/// the rings of the centred points over them.
+fn draw_markers<DB: DrawingBackend>(
+    chart: &mut MapChart<DB>,
+    points: &[Placed],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let at = |m: Marker| {
         points
             .iter()
@@ -514,28 +503,31 @@ fn draw<DB: DrawingBackend>(
             .filter(|p| p.centred)
             .map(|p| EmptyElement::at((p.ca, p.lambda)) + ring(&INK_CENTRED)),
     )?;
-    let (paths, drawn) = boundary_paths(diagram.boundary, diagram.points);
-    for (style, pts) in paths {
-        chart.draw_series(std::iter::once(PathElement::new(pts, style)))?;
-    }
+    Ok(())
+}
 
+/// Where the chart put the data: the plot rectangle's pixel edges, the ranges, and every
+/// point's marker centre (`None` for a point off the log axes).
+fn frame_of<DB: DrawingBackend>(
+    chart: &MapChart<DB>,
+    points: &[PhasePoint],
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> Frame {
     let (bottom_left, top_right) = (
         chart.backend_coord(&(xr.0, yr.0)),
         chart.backend_coord(&(xr.1, yr.1)),
     );
-    let frame = Frame {
+    Frame {
         x_px: (bottom_left.0, top_right.0),
         y_px: (bottom_left.1, top_right.1),
         x_range: xr,
         y_range: yr,
-        markers: diagram
-            .points
+        markers: points
             .iter()
             .map(|p| (plottable(p.x) && plottable(p.y)).then(|| chart.backend_coord(&(p.x, p.y))))
             .collect(),
-    };
-    draw_legend(&legend_area, drawn)?;
-    Ok(frame)
+    }
 }
 
 /// The legend: [`LEGEND_ENTRIES`], then the boundary lines drawn (`drawn`: migration,
