@@ -192,15 +192,16 @@ pub fn pick_snapshots(shapes: &[Shape]) -> Vec<&Shape> {
     picked.into_iter().map(|i| &shapes[i]).collect()
 }
 
-/// Polyline segments of (t, value) where the value is defined.
-fn segments(rows: &[Row], f: impl Fn(&Row) -> Option<f64>) -> Vec<Vec<(f64, f64)>> {
+/// Polyline segments of (t, value) where the value is defined and finite (a gap where it is
+/// not): a run's curves here and in the paper's figures (`vesphase-study`).
+pub fn segments(rows: &[Row], f: impl Fn(&Row) -> Option<f64>) -> Vec<Vec<(f64, f64)>> {
     let mut out = Vec::new();
     let mut cur = Vec::new();
     for r in rows {
         match f(r) {
-            Some(v) => cur.push((r.t, v)),
-            None if !cur.is_empty() => out.push(std::mem::take(&mut cur)),
-            None => {}
+            Some(v) if v.is_finite() => cur.push((r.t, v)),
+            _ if !cur.is_empty() => out.push(std::mem::take(&mut cur)),
+            _ => {}
         }
     }
     if !cur.is_empty() {
@@ -234,8 +235,9 @@ fn chart<'a, 'b>(
     Ok(c)
 }
 
-/// A curve with a light halo under it, so it reads on dark bands.
-fn haloed(ch: &mut Chart, segs: Vec<Vec<(f64, f64)>>, ink: RGBColor) -> DResult {
+/// A curve with a light halo under it, so it reads on dark bands (here and in the paper's
+/// Fig. 3).
+pub fn haloed(ch: &mut Chart, segs: Vec<Vec<(f64, f64)>>, ink: RGBColor) -> DResult {
     for seg in segs {
         line(ch, seg.clone(), HALO.stroke_width(5))?;
         line(ch, seg, ink.stroke_width(2))?;
@@ -244,8 +246,8 @@ fn haloed(ch: &mut Chart, segs: Vec<Vec<(f64, f64)>>, ink: RGBColor) -> DResult 
 }
 
 /// Background bands, one per output interval coloured by |κ_f| at its start; equal
-/// neighbours merged.
-fn bands(ch: &mut Chart, rows: &[Row], yr: (f64, f64)) -> DResult {
+/// neighbours merged (here and in the paper's Fig. 3).
+pub fn bands(ch: &mut Chart, rows: &[Row], yr: (f64, f64)) -> DResult {
     let level = |r: &Row| r.flow_curvature.map(|k| level_of(curvature_scaled(k)));
     let mut rects = Vec::new();
     let mut i = 0;
@@ -297,60 +299,101 @@ pub fn render(ctx: &Context, rows: &[Row], shapes: &[Shape]) -> String {
     )
 }
 
+/// The whole figure top to bottom: the caption, d(t) and the angles beside their legend and
+/// the curvature colour bar, then the shape panel.
 fn draw(root: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DResult {
     root.fill(&WHITE)?;
-    let left = Pos::new(HPos::Left, VPos::Top);
     let cap_h = 10 + 22 * ctx.caption.len().max(1) as u32;
     let (top, body) = root.split_vertically(cap_h);
-    for (i, l) in ctx.caption.iter().enumerate() {
+    draw_caption(&top, &ctx.caption)?;
+    let (series, shape_area) = body.split_vertically(500);
+    let (series, bar) = series.split_horizontally(SIZE.0 - 140);
+    draw_time_series(&series, ctx, rows)?;
+    draw_curve_legend(&bar)?;
+    draw_curvature_bar(&bar)?;
+    shape_panel(&shape_area, ctx, rows, shapes)
+}
+
+/// The caption lines, the first larger and black, the others grey.
+fn draw_caption(top: &Area, caption: &[String]) -> DResult {
+    for (i, l) in caption.iter().enumerate() {
         let (size, ink) = if i == 0 {
             (18, BLACK)
         } else {
             (15, RGBColor(0x30, 0x30, 0x30))
         };
-        text(&top, l, (10, 6 + 22 * i as i32), size, ink, left)?;
+        text(top, l, (10, 6 + 22 * i as i32), size, ink, TOP_LEFT)?;
     }
-    let (series, shape_area) = body.split_vertically(500);
-    let (series, bar) = series.split_horizontally(SIZE.0 - 140);
+    Ok(())
+}
+
+/// Text anchored at its top-left corner.
+const TOP_LEFT: Pos = Pos {
+    h_pos: HPos::Left,
+    v_pos: VPos::Top,
+};
+
+/// Text anchored at its left end, centred vertically.
+const MID_LEFT: Pos = Pos {
+    h_pos: HPos::Left,
+    v_pos: VPos::Center,
+};
+
+/// d(t) in the top half and θ, α in the bottom half, both over the curvature bands and on
+/// the run's time span; a note instead where there is too little to plot.
+fn draw_time_series(series: &Area, ctx: &Context, rows: &[Row]) -> DResult {
     let halves = series.split_evenly((2, 1));
     if rows.len() < 2 {
-        text(
+        return text(
             &halves[0],
             "no trajectory rows stored",
             (80, 40),
             16,
             BLACK,
-            left,
-        )?;
-    } else {
-        let tr = (rows[0].t, rows[rows.len() - 1].t.max(rows[0].t + 1e-6));
-        let d = segments(rows, |r| r.dispersion);
-        let dr = (0.0, padded_range(d.iter().flatten().map(|p| p.1), 0.06).1);
-        let mut ch = chart(&halves[0], tr, dr, &ctx.time_label, "dispersion d (R)")?;
-        bands(&mut ch, rows, dr)?;
-        if d.is_empty() {
-            text(
-                &halves[0],
-                "d undefined in this flow",
-                (80, 20),
-                15,
-                BLACK,
-                left,
-            )?;
-        }
-        haloed(&mut ch, d, INK)?;
-        let theta = segments(rows, |r| r.theta_unwrapped);
-        let alpha = segments(rows, |r| r.alpha_unwrapped);
-        let yr = padded_range(
-            theta.iter().chain(alpha.iter()).flatten().map(|p| p.1),
-            0.06,
+            TOP_LEFT,
         );
-        let mut ch = chart(&halves[1], tr, yr, &ctx.time_label, "angle (rad)")?;
-        bands(&mut ch, rows, yr)?;
-        haloed(&mut ch, alpha, DASH_INK)?;
-        haloed(&mut ch, theta, INK)?;
     }
-    // Legend of the curves above the colour bar.
+    let tr = (rows[0].t, rows[rows.len() - 1].t.max(rows[0].t + 1e-6));
+    draw_dispersion(&halves[0], ctx, rows, tr)?;
+    draw_angles(&halves[1], ctx, rows, tr)
+}
+
+/// d(t) from 0 up (how near the centre the vesicle gets is the point), or a note where the
+/// flow defines no d.
+fn draw_dispersion(area: &Area, ctx: &Context, rows: &[Row], tr: (f64, f64)) -> DResult {
+    let d = segments(rows, |r| r.dispersion);
+    let dr = (0.0, padded_range(d.iter().flatten().map(|p| p.1), 0.06).1);
+    let mut ch = chart(area, tr, dr, &ctx.time_label, "dispersion d (R)")?;
+    bands(&mut ch, rows, dr)?;
+    if d.is_empty() {
+        text(
+            area,
+            "d undefined in this flow",
+            (80, 20),
+            15,
+            BLACK,
+            TOP_LEFT,
+        )?;
+    }
+    haloed(&mut ch, d, INK)
+}
+
+/// θ (solid) over α (dashed), unwrapped, on one range.
+fn draw_angles(area: &Area, ctx: &Context, rows: &[Row], tr: (f64, f64)) -> DResult {
+    let theta = segments(rows, |r| r.theta_unwrapped);
+    let alpha = segments(rows, |r| r.alpha_unwrapped);
+    let yr = padded_range(
+        theta.iter().chain(alpha.iter()).flatten().map(|p| p.1),
+        0.06,
+    );
+    let mut ch = chart(area, tr, yr, &ctx.time_label, "angle (rad)")?;
+    bands(&mut ch, rows, yr)?;
+    haloed(&mut ch, alpha, DASH_INK)?;
+    haloed(&mut ch, theta, INK)
+}
+
+/// The key of the time series' curves, at the top of the strip right of them.
+fn draw_curve_legend(bar: &Area) -> DResult {
     let entries: [(RGBColor, &str); 3] = [
         (INK, "d(t), top"),
         (INK, "θ unwrapped"),
@@ -362,15 +405,13 @@ fn draw(root: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DResult {
             vec![(4, y), (26, y)],
             ink.stroke_width(2),
         ))?;
-        text(
-            &bar,
-            label,
-            (32, y),
-            13,
-            BLACK,
-            Pos::new(HPos::Left, VPos::Center),
-        )?;
+        text(bar, label, (32, y), 13, BLACK, MID_LEFT)?;
     }
+    Ok(())
+}
+
+/// The |κ_f| colour bar of the bands, under the curve legend.
+fn draw_curvature_bar(bar: &Area) -> DResult {
     let (_, bh) = bar.dim_in_pixel();
     let strip = bar.margin(96, 50.min(bh.saturating_sub(200)), 10, 0);
     draw_colour_bar(
@@ -378,40 +419,21 @@ fn draw(root: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DResult {
         YLGNBU,
         BarScale::Log(KAPPA_LO, KAPPA_HI),
         "|κ_f| at the centre (1/R)",
-    )?;
-    shape_panel(&shape_area, ctx, rows, shapes)
+    )
 }
 
-/// The snapshots over the centre's path (and the streamlines in Taylor–Green flow).
+/// The snapshots over the centre's path (and the streamlines in Taylor–Green flow) on a
+/// square plot, with their legend beside it.
 fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DResult {
     let snaps = pick_snapshots(shapes);
-    let mut xs: Vec<f64> = rows.iter().map(|r| r.cx).collect();
-    let mut ys: Vec<f64> = rows.iter().map(|r| r.cy).collect();
-    for s in &snaps {
-        xs.extend(&s.x);
-        ys.extend(&s.y);
-    }
-    if let (Some(l), Some(r0)) = (ctx.vortex_size, rows.first()) {
-        // The start cell, whole.
-        let (i, j) = ((r0.cx / l).floor(), (r0.cy / l).floor());
-        xs.extend([i * l, (i + 1.0) * l]);
-        ys.extend([j * l, (j + 1.0) * l]);
-    }
-    let (bx, by) = (
-        padded_range(xs.into_iter(), 0.03),
-        padded_range(ys.into_iter(), 0.03),
-    );
-    let s = (bx.1 - bx.0).max(by.1 - by.0);
-    let (mx, my) = (0.5 * (bx.0 + bx.1), 0.5 * (by.0 + by.1));
-    let (xa, xb, ya, yb) = (mx - 0.5 * s, mx + 0.5 * s, my - 0.5 * s, my + 0.5 * s);
-    let bbox = ((xa, ya), (xb, yb));
+    let bbox = shape_box(ctx, rows, &snaps);
+    let ((xa, ya), (xb, yb)) = bbox;
     // A square plot rectangle: 62 px of y labels, 44 of x labels, 6 + 12 margins.
     let (w, h) = area.dim_in_pixel();
     let side = (h.saturating_sub(44 + 6 + 8))
         .min(w.saturating_sub(300))
         .max(60);
     let (plot, legend) = area.split_horizontally(62 + side + 12 + 40);
-    let legend = &legend;
     let plot = plot.margin(0, h.saturating_sub(side + 44 + 6), 40, 0);
     let mut ch = chart(&plot, (xa, xb), (ya, yb), "x (R)", "y (R)")?;
     if let Some(l) = ctx.vortex_size {
@@ -422,8 +444,37 @@ fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DR
             draw_cells(&mut ch, l, bbox, 120, STREAM_INK, BLACK)?;
         }
     }
+    draw_path_and_snapshots(&mut ch, rows, &snaps)?;
+    draw_shape_legend(&legend, ctx, &snaps)
+}
+
+/// The square box ((x0, y0), (x1, y1)) that holds the centre's path, every snapshot and, in
+/// Taylor–Green flow, the whole start cell, padded by 3 %.
+fn shape_box(ctx: &Context, rows: &[Row], snaps: &[&Shape]) -> ((f64, f64), (f64, f64)) {
+    let mut xs: Vec<f64> = rows.iter().map(|r| r.cx).collect();
+    let mut ys: Vec<f64> = rows.iter().map(|r| r.cy).collect();
+    for s in snaps {
+        xs.extend(&s.x);
+        ys.extend(&s.y);
+    }
+    if let (Some(l), Some(r0)) = (ctx.vortex_size, rows.first()) {
+        let (i, j) = ((r0.cx / l).floor(), (r0.cy / l).floor());
+        xs.extend([i * l, (i + 1.0) * l]);
+        ys.extend([j * l, (j + 1.0) * l]);
+    }
+    let (bx, by) = (
+        padded_range(xs.into_iter(), 0.03),
+        padded_range(ys.into_iter(), 0.03),
+    );
+    let s = (bx.1 - bx.0).max(by.1 - by.0);
+    let (mx, my) = (0.5 * (bx.0 + bx.1), 0.5 * (by.0 + by.1));
+    ((mx - 0.5 * s, my - 0.5 * s), (mx + 0.5 * s, my + 0.5 * s))
+}
+
+/// The centre's path, then each snapshot's closed outline over it with node 0 as a dot.
+fn draw_path_and_snapshots(ch: &mut Chart, rows: &[Row], snaps: &[&Shape]) -> DResult {
     line(
-        &mut ch,
+        ch,
         rows.iter().map(|r| (r.cx, r.cy)).collect(),
         PATH_INK.stroke_width(1),
     )?;
@@ -432,7 +483,7 @@ fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DR
         if let Some(&p) = pts.first() {
             pts.push(p);
         }
-        line(&mut ch, pts, SNAPSHOT_INKS[k].stroke_width(2))?;
+        line(ch, pts, SNAPSHOT_INKS[k].stroke_width(2))?;
         if let (Some(&x), Some(&y)) = (sh.x.first(), sh.y.first()) {
             ch.draw_series(std::iter::once(Circle::new(
                 (x, y),
@@ -441,65 +492,62 @@ fn shape_panel(area: &Area, ctx: &Context, rows: &[Row], shapes: &[Shape]) -> DR
             )))?;
         }
     }
-    // Legend: the snapshot times, the path, the streamlines.
-    let lpos = Pos::new(HPos::Left, VPos::Center);
-    let mut y = 30;
-    text(legend, "shape snapshots", (10, y), 15, BLACK, lpos)?;
-    for (k, sh) in snaps.iter().enumerate() {
-        y += 24;
-        legend.draw(&PathElement::new(
-            vec![(12, y), (38, y)],
-            SNAPSHOT_INKS[k].stroke_width(3),
-        ))?;
-        text(
-            legend,
-            &format!("t{k} = {}", num(sh.t)),
-            (46, y),
-            14,
-            BLACK,
-            lpos,
-        )?;
-    }
+    Ok(())
+}
+
+/// A glyph of the shape legend.
+enum Key {
+    /// A line segment of this ink and width.
+    Line(RGBColor, u32),
+    /// A black dot (node 0).
+    Dot,
+    /// None: the label alone, from the glyphs' left edge.
+    Blank,
+}
+
+/// The shape legend: the snapshot times (or that there are none), the path, node 0 and, in
+/// Taylor–Green flow, the streamlines and cell edges, one row every 24 px under a heading.
+fn draw_shape_legend(legend: &Area, ctx: &Context, snaps: &[&Shape]) -> DResult {
+    let mut rows: Vec<(Key, String)> = snaps
+        .iter()
+        .enumerate()
+        .map(|(k, sh)| {
+            (
+                Key::Line(SNAPSHOT_INKS[k], 3),
+                format!("t{k} = {}", num(sh.t)),
+            )
+        })
+        .collect();
     if snaps.is_empty() {
-        y += 24;
-        text(legend, "(no shapes stored)", (12, y), 14, BLACK, lpos)?;
+        rows.push((Key::Blank, "(no shapes stored)".into()));
     }
-    y += 24;
-    legend.draw(&PathElement::new(
-        vec![(12, y), (38, y)],
-        PATH_INK.stroke_width(1),
-    ))?;
-    text(legend, "centre's path", (46, y), 14, BLACK, lpos)?;
-    y += 24;
-    legend.draw(&Circle::new((25, y), 3, BLACK.filled()))?;
-    text(legend, "node 0 (material marker)", (46, y), 14, BLACK, lpos)?;
+    rows.push((Key::Line(PATH_INK, 1), "centre's path".into()));
+    rows.push((Key::Dot, "node 0 (material marker)".into()));
     if ctx.vortex_size.is_some() {
-        y += 24;
-        legend.draw(&PathElement::new(
-            vec![(12, y), (38, y)],
-            STREAM_INK.stroke_width(1),
-        ))?;
-        text(
-            legend,
-            "streamlines |ψ| = 0.1 … 0.9",
-            (46, y),
-            14,
-            BLACK,
-            lpos,
-        )?;
-        y += 24;
-        legend.draw(&PathElement::new(
-            vec![(12, y), (38, y)],
-            BLACK.stroke_width(2),
-        ))?;
-        text(
-            legend,
-            "cell edges; × vortex centres",
-            (46, y),
-            14,
-            BLACK,
-            lpos,
-        )?;
+        rows.push((
+            Key::Line(STREAM_INK, 1),
+            "streamlines |ψ| = 0.1 … 0.9".into(),
+        ));
+        rows.push((Key::Line(BLACK, 2), "cell edges; × vortex centres".into()));
+    }
+    text(legend, "shape snapshots", (10, 30), 15, BLACK, MID_LEFT)?;
+    for (i, (key, label)) in rows.iter().enumerate() {
+        let y = 30 + 24 * (i as i32 + 1);
+        let x = match key {
+            Key::Line(ink, w) => {
+                legend.draw(&PathElement::new(
+                    vec![(12, y), (38, y)],
+                    ink.stroke_width(*w),
+                ))?;
+                46
+            }
+            Key::Dot => {
+                legend.draw(&Circle::new((25, y), 3, BLACK.filled()))?;
+                46
+            }
+            Key::Blank => 12,
+        };
+        text(legend, label, (x, y), 14, BLACK, MID_LEFT)?;
     }
     Ok(())
 }
