@@ -3,8 +3,8 @@
 //! `phase-diagram.svg`, with every point's trajectory figure (`points/<key>/trajectory.svg`,
 //! [`super::point_figure`]).
 //!
-//! The map is [`render_svg_with_frame`]'s SVG with its data markers taken out (they are the
-//! only elements in [`MARKER_INKS`]) and drawn again, same shapes and places, as focusable
+//! The map is [`render_svg_with_frame`](super::render_svg_with_frame)'s SVG with its data markers taken out (they are the
+//! only elements in [`MARKER_INKS`](super::phase_diagram::MARKER_INKS)) and drawn again, same shapes and places, as focusable
 //! groups `<g class="pt" tabindex="0" data-key=…>`; `phase-diagram.svg` itself is untouched.
 //! On the page:
 //!
@@ -24,20 +24,28 @@
 //! JSON with `<`, `>` and `&` escaped, read by the script as text only).
 
 mod data;
+mod map;
 
 pub use super::boundary::{Bracket, read_boundary};
 pub use data::{POINT_FIGURE, PagePoint, read_points, sig};
 
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 use std::io;
 use std::path::{Path, PathBuf};
 
-use super::phase_diagram::{BOUNDARY_INKS, MARKER_INKS};
 use super::point_figure;
-use super::svg::{hex, num};
-use super::{PhaseDiagram, PhasePoint, PlotDynamics, render_svg_with_frame};
+use super::svg::{num, wrap_words};
 use crate::atomic::write_bytes_atomic;
 use data::safe_key;
+use map::map_svg;
+// What the tests (`use super::*`) draw and audit the page with.
+#[cfg(test)]
+use {
+    super::phase_diagram::MARKER_INKS,
+    super::svg::hex,
+    super::{PhaseDiagram, PhasePoint, PlotDynamics, render_svg_with_frame},
+    std::collections::BTreeMap,
+};
 
 /// The page's file name in a sweep's results folder.
 pub const PAGE: &str = "phase-diagram.html";
@@ -68,7 +76,7 @@ pub struct Page<'a> {
     pub base: Option<&'a str>,
     /// The map's axes.
     pub axes: super::PlotAxes,
-    /// As [`PhaseDiagram::reduced_area`].
+    /// As [`PhaseDiagram::reduced_area`](super::PhaseDiagram::reduced_area).
     pub reduced_area: Option<f64>,
     pub points: &'a [PagePoint],
     pub boundary: &'a [Bracket],
@@ -77,170 +85,6 @@ pub struct Page<'a> {
 /// Known labels of each filter (others found in the data are added after them).
 const MIGRATIONS: [&str; 4] = ["inward", "outward", "none", "undetermined"];
 const DYNAMICS: [&str; 3] = ["tumbling", "tank_treading", "undetermined"];
-
-/// Pixel offset of each point's marker: points sharing (Ca, λ) (several starts) are spread
-/// 12 px apart horizontally about the true place, in order.
-fn spread(points: &[PagePoint], markers: &[Option<(i32, i32)>]) -> Vec<Option<(f64, f64)>> {
-    let mut groups: BTreeMap<(i32, i32), Vec<usize>> = BTreeMap::new();
-    for (i, m) in markers.iter().enumerate() {
-        if let Some(m) = m {
-            groups.entry(*m).or_default().push(i);
-        }
-    }
-    let mut out = vec![None; points.len()];
-    for (m, members) in groups {
-        let n = members.len() as f64;
-        for (k, i) in members.into_iter().enumerate() {
-            let dx = 12.0 * (k as f64 - 0.5 * (n - 1.0));
-            out[i] = Some((m.0 as f64 + dx, m.1 as f64));
-        }
-    }
-    out
-}
-
-/// The marker shape, in pixels about (0, 0), as the SVG draws it.
-fn marker_svg(p: &PhasePoint) -> &'static str {
-    if p.failed {
-        return r#"<polyline class="mk failed" points="-6,-6 6,6 0,0 -6,6 6,-6"/>"#;
-    }
-    match p.dynamics {
-        PlotDynamics::Tumbling => r#"<circle class="mk tumbling" r="5"/>"#,
-        PlotDynamics::TankTreading => r#"<polygon class="mk tank" points="0,-7 6,4 -6,4"/>"#,
-        PlotDynamics::Undetermined => {
-            r#"<polyline class="mk undet" points="0,-5 5,-5 5,5 -5,5 -5,-5 0,-5"/>"#
-        }
-    }
-}
-
-/// The map: the figure's SVG without its data markers, the boundary and the interactive
-/// markers added on top. Returns the SVG and how many points got a marker.
-fn map_svg(page: &Page) -> (String, usize) {
-    let phase: Vec<PhasePoint> = page.points.iter().map(|p| p.phase).collect();
-    let (svg, frame) = render_svg_with_frame(&PhaseDiagram {
-        axes: page.axes.clone(),
-        points: &phase,
-        reduced_area: page.reduced_area,
-        title: page.title.clone(),
-        boundary: page.boundary,
-    });
-    // The page draws its own markers and boundary, interactive, over the map.
-    let inks: Vec<String> = MARKER_INKS
-        .iter()
-        .chain(BOUNDARY_INKS.iter())
-        .map(|c| format!("\"{}\"", hex(*c)))
-        .collect();
-    let mut out = String::with_capacity(svg.len() + 300 * page.points.len());
-    for line in svg.lines() {
-        if line.starts_with("</svg>") {
-            break;
-        }
-        if inks.iter().any(|ink| line.contains(ink.as_str())) {
-            continue;
-        }
-        if let Some(rest) = line.strip_prefix("<svg ") {
-            out.push_str(&format!(
-                "<svg id=\"map-svg\" role=\"group\" aria-label=\"{}\" {rest}\n",
-                escape(&format!("phase diagram, {} points", page.points.len()))
-            ));
-            continue;
-        }
-        out.push_str(line);
-        out.push('\n');
-    }
-    // The boundary: a segment per bracket, and the contour through them.
-    if !page.boundary.is_empty() {
-        out.push_str("<g id=\"boundary\">\n");
-        let phase: Vec<PhasePoint> = page.points.iter().map(|p| p.phase).collect();
-        let (cas, lambdas) = super::phase_diagram::grid_values(&phase);
-        for b in page.boundary {
-            if !super::contour::shown(b, &cas, &lambdas) {
-                continue;
-            }
-            let Some((a, z)) = b.ends() else { continue };
-            // Migration and dynamics brackets on one line are drawn 3 px either side of it,
-            // so both show.
-            let shift = if b.label == "dynamics" { 3.0 } else { -3.0 };
-            let off = |p: (f64, f64)| {
-                if b.along_y {
-                    (p.0 + shift, p.1)
-                } else {
-                    (p.0, p.1 + shift)
-                }
-            };
-            let (p, q) = (off(frame.pixel(a.0, a.1)), off(frame.pixel(z.0, z.1)));
-            let class = if b.label == "dynamics" {
-                "dynamics"
-            } else {
-                "migration"
-            };
-            out.push_str(&format!(
-                "<g class=\"bracket b-{class}\" data-label=\"{}\"><title>{}</title>\
-                 <line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/></g>\n",
-                escape(&b.label),
-                escape(&format!(
-                    "{}: {} at {} = {} → {} at {}, {} = {}",
-                    b.label,
-                    b.label_low.replace('_', "-"),
-                    b.axis,
-                    sig(b.low),
-                    b.label_high.replace('_', "-"),
-                    sig(b.high),
-                    b.fixed_axis,
-                    sig(b.fixed_value)
-                )),
-                p.0,
-                p.1,
-                q.0,
-                q.1
-            ));
-        }
-        // The contour through the brackets on the grid (`plot::contour`), as the figure's.
-        for seg in super::contour::contour(page.boundary, &cas, &lambdas) {
-            let class = if seg.label == "dynamics" {
-                "dynamics"
-            } else {
-                "migration"
-            };
-            let (p, q) = (frame.pixel(seg.a.0, seg.a.1), frame.pixel(seg.b.0, seg.b.1));
-            out.push_str(&format!(
-                "<polyline class=\"bcurve b-{class}\" points=\"{:.1},{:.1} {:.1},{:.1}\"/>\n",
-                p.0, p.1, q.0, q.1
-            ));
-        }
-        out.push_str("</g>\n");
-    }
-    out.push_str("<g id=\"points\">\n");
-    let mut drawn = 0;
-    for (i, (p, at)) in page
-        .points
-        .iter()
-        .zip(spread(page.points, &frame.markers))
-        .enumerate()
-    {
-        let Some((x, y)) = at else { continue };
-        drawn += 1;
-        out.push_str(&format!(
-            "<g class=\"pt\" id=\"pt-{i}\" data-i=\"{i}\" data-key=\"{}\" data-migration=\"{}\" \
-             data-dynamics=\"{}\" data-status=\"{}\" tabindex=\"0\" role=\"button\" \
-             aria-label=\"{}\" transform=\"translate({x:.1} {y:.1})\">\
-             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"10\"/></g>\n",
-            escape(p.key()),
-            escape(p.get("migration")),
-            escape(p.get("dynamics")),
-            escape(p.get("status")),
-            escape(&format!(
-                "{}: {}, {}, {}",
-                p.title(),
-                p.get("migration"),
-                p.get("dynamics"),
-                p.get("status")
-            )),
-            marker_svg(&p.phase),
-        ));
-    }
-    out.push_str("</g>\n</svg>\n");
-    (out, drawn)
-}
 
 /// Options of a filter: "all", the known labels, then any other label in the data.
 fn filter_select(id: &str, name: &str, known: &[&str], points: &[PagePoint], col: &str) -> String {
@@ -295,40 +139,77 @@ fn data_json(points: &[PagePoint]) -> String {
 const STYLE: &str = include_str!("html/page.css");
 const SCRIPT: &str = include_str!("html/page.js");
 
-/// The page as one HTML document.
+/// The page as one HTML document: head, header, filters, then the map and the list of points
+/// beside the selected point's detail, then the point data and the script.
 pub fn render_page(page: &Page) -> String {
     let (map, drawn) = map_svg(page);
     let title = super::phase_diagram::full_title(page.title.as_deref(), page.reduced_area);
     let n = page.points.len();
-    let failed = page
-        .points
+    let mut h = String::with_capacity(map.len() + 4000 + 1500 * n);
+    h.push_str(&page_head(&title, page.base));
+    h.push_str(&page_header(&title, page.points, drawn));
+    h.push_str(&filters_form(page));
+    // Left: the map and, under it, the list; right: the selected point.
+    h.push_str("<main class=\"layout\">\n<div class=\"left\">\n<section id=\"map\">\n");
+    h.push_str(&map);
+    h.push_str("<div id=\"tip\" role=\"tooltip\" hidden></div>\n</section>\n");
+    h.push_str(&point_list(page.points));
+    h.push_str("</div>\n");
+    h.push_str(
+        "<aside id=\"detail\" aria-live=\"polite\"><p class=\"hint\">Click a point (or focus it \
+         with Tab and press Enter) to show its trajectory figure here.</p></aside>\n</main>\n",
+    );
+    h.push_str(&format!(
+        "<script type=\"application/json\" id=\"vesphase-data\">{}</script>\n",
+        data_json(page.points)
+    ));
+    h.push_str(&format!("<script>\n{SCRIPT}</script>\n</body>\n</html>\n"));
+    h
+}
+
+/// The document's start to `<body>`: metadata, no favicon request (there is none to fetch
+/// from the file system), the base of the links (a facet's page), the title and the style.
+fn page_head(title: &str, base: Option<&str>) -> String {
+    let mut h = String::new();
+    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    h.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
+    h.push_str("<link rel=\"icon\" href=\"data:,\">\n");
+    if let Some(base) = base {
+        h.push_str(&format!("<base href=\"{}\">\n", escape(base)));
+    }
+    h.push_str(&format!("<title>{}</title>\n", escape(title)));
+    h.push_str(&format!("<style>\n{STYLE}</style>\n</head>\n<body>\n"));
+    h
+}
+
+/// The heading and the line under it: how many points (failed, and off the log axes where
+/// `drawn` falls short), how to use the page, and what the colours and markers mean.
+fn page_header(title: &str, points: &[PagePoint], drawn: usize) -> String {
+    let n = points.len();
+    let failed = points
         .iter()
         .filter(|p| p.get("status") == "failed")
         .count();
-    let mut h = String::with_capacity(map.len() + 4000 + 1500 * n);
-    h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    h.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
-    // No favicon request (there is none to fetch from the file system).
-    h.push_str("<link rel=\"icon\" href=\"data:,\">\n");
-    if let Some(base) = page.base {
-        h.push_str(&format!("<base href=\"{}\">\n", escape(base)));
-    }
-    h.push_str(&format!("<title>{}</title>\n", escape(&title)));
-    h.push_str(&format!("<style>\n{STYLE}</style>\n</head>\n<body>\n"));
-    h.push_str(&format!("<header><h1>{}</h1>\n", escape(&title)));
-    h.push_str(&format!(
-        "<p class=\"sub\">{n} points ({failed} failed{}) from <code>summary.csv</code>; \
+    format!(
+        "<header><h1>{}</h1>\n<p class=\"sub\">{n} points ({failed} failed{}) from <code>summary.csv</code>; \
          hover or Tab to a point for its numbers, click it (or Enter) for its trajectory. \
          Regions: purple inward, green outward, amber no net migration, grey undetermined or \
          failed; the chip under a marker: its drift rate (colour bar); markers: \
          ● tumbling, ▲ tank-treading, □ undetermined, <span class=\"red\">×</span> failed.</p>\n</header>\n",
+        escape(title),
         if drawn < n {
             format!(", {} not on the log axes", n - drawn)
         } else {
             String::new()
         }
-    ));
-    h.push_str("<form id=\"filters\" onsubmit=\"return false\">\n");
+    )
+}
+
+/// The filters: migration and dynamics labels, hiding failed points, the boundary's switch
+/// (or why there is none), and how many points are shown.
+fn filters_form(page: &Page) -> String {
+    let n = page.points.len();
+    let mut h = String::from("<form id=\"filters\" onsubmit=\"return false\">\n");
     h.push_str(&filter_select(
         "f-migration",
         "migration",
@@ -357,59 +238,61 @@ pub fn render_page(page: &Page) -> String {
     h.push_str(&format!(
         "<output id=\"shown\">{n} of {n} points shown</output>\n</form>\n"
     ));
-    // Left: the map and, under it, the list; right: the selected point.
-    h.push_str("<main class=\"layout\">\n<div class=\"left\">\n<section id=\"map\">\n");
-    h.push_str(&map);
-    h.push_str("<div id=\"tip\" role=\"tooltip\" hidden></div>\n</section>\n");
-    // The list of points, linking every figure and folder.
-    h.push_str(
+    h
+}
+
+/// The list of points under the map, a row each, linking every figure and folder.
+fn point_list(points: &[PagePoint]) -> String {
+    let mut h = String::from(
         "<section id=\"list\"><h2>Points</h2>\n<table id=\"point-list\">\n<thead><tr>\
         <th>Ca</th><th>λ</th><th>migration</th><th>dynamics</th><th>drift (R per time unit)</th>\
         <th>status</th><th>N</th><th>figure</th><th>folder</th></tr></thead>\n<tbody>\n",
     );
-    for (i, p) in page.points.iter().enumerate() {
-        let d = p.details();
-        let field = |f: &str| {
-            d.iter()
-                .find(|r| r.0 == f)
-                .map(|r| r.2.clone())
-                .unwrap_or_default()
-        };
-        let figure = match p.figure_path() {
-            Some(f) => format!("<a href=\"{0}\">{1}</a>", escape(&f), POINT_FIGURE),
-            None => "—".into(),
-        };
-        let folder = if safe_key(p.key()) {
-            format!("<a href=\"{0}\">{0}</a>", escape(&p.folder()))
-        } else {
-            escape(&p.folder())
-        };
-        h.push_str(&format!(
-            "<tr data-i=\"{i}\" data-key=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
-             <td>{}</td><td>{}</td><td>{}</td><td>{figure}</td><td>{folder}</td></tr>\n",
-            escape(p.key()),
-            escape(&field("capillary")),
-            escape(&field("viscosity_ratio")),
-            escape(&field("migration")),
-            escape(&field("dynamics")),
-            escape(&p.drift_text()),
-            escape(&field("status")),
-            p.resolution
-                .map(|n| n.to_string())
-                .unwrap_or_else(|| "—".into()),
-        ));
+    for (i, p) in points.iter().enumerate() {
+        h.push_str(&point_row(i, p));
     }
-    h.push_str("</tbody>\n</table>\n</section>\n</div>\n");
-    h.push_str(
-        "<aside id=\"detail\" aria-live=\"polite\"><p class=\"hint\">Click a point (or focus it \
-         with Tab and press Enter) to show its trajectory figure here.</p></aside>\n</main>\n",
-    );
-    h.push_str(&format!(
-        "<script type=\"application/json\" id=\"vesphase-data\">{}</script>\n",
-        data_json(page.points)
-    ));
-    h.push_str(&format!("<script>\n{SCRIPT}</script>\n</body>\n</html>\n"));
+    h.push_str("</tbody>\n</table>\n</section>\n");
     h
+}
+
+/// Row `i` of the list: the point's parameters, labels, drift, status, N and links.
+fn point_row(i: usize, p: &PagePoint) -> String {
+    let field = detail_field(p);
+    let figure = match p.figure_path() {
+        Some(f) => format!("<a href=\"{0}\">{1}</a>", escape(&f), POINT_FIGURE),
+        None => "—".into(),
+    };
+    let folder = if safe_key(p.key()) {
+        format!("<a href=\"{0}\">{0}</a>", escape(&p.folder()))
+    } else {
+        escape(&p.folder())
+    };
+    format!(
+        "<tr data-i=\"{i}\" data-key=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+         <td>{}</td><td>{}</td><td>{}</td><td>{figure}</td><td>{folder}</td></tr>\n",
+        escape(p.key()),
+        escape(&field("capillary")),
+        escape(&field("viscosity_ratio")),
+        escape(&field("migration")),
+        escape(&field("dynamics")),
+        escape(&p.drift_text()),
+        escape(&field("status")),
+        p.resolution
+            .map(|n| n.to_string())
+            .unwrap_or_else(|| "—".into()),
+    )
+}
+
+/// The value of a point's detail row by its field name ([`PagePoint::details`]); empty for
+/// a field it does not show.
+fn detail_field(p: &PagePoint) -> impl Fn(&str) -> String {
+    let d = p.details();
+    move |f: &str| {
+        d.iter()
+            .find(|r| r.0 == f)
+            .map(|r| r.2.clone())
+            .unwrap_or_default()
+    }
 }
 
 /// Writes `points/<key>/trajectory.svg` of a point from its stored CSVs; false when it has no
@@ -432,13 +315,26 @@ pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
         flow.and_then(|f| f.get("vortex_size")?.as_f64())
             .unwrap_or(18.0)
     });
-    let d = p.details();
-    let field = |f: &str| {
-        d.iter()
-            .find(|r| r.0 == f)
-            .map(|r| r.2.clone())
-            .unwrap_or_default()
+    let ctx = point_figure::Context {
+        caption: point_caption(p),
+        vortex_size,
+        time_label: if tg {
+            "time t (π/γ̇)"
+        } else {
+            "time t (1/γ̇)"
+        }
+        .into(),
     };
+    let svg = point_figure::render(&ctx, &rows, &shapes);
+    write_bytes_atomic(&dir.join(POINT_FIGURE), svg.as_bytes())?;
+    Ok(true)
+}
+
+/// The caption of a point's figure: its parameters, start, labels, status, time and N; its
+/// drift and dynamics numbers; and why it stopped, wrapped at about 125 characters, three
+/// lines at most.
+fn point_caption(p: &PagePoint) -> Vec<String> {
+    let field = detail_field(p);
     let mut caption = vec![format!(
         "{}{}: {}, {} ({}, {}, {})",
         p.title(),
@@ -461,38 +357,14 @@ pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
     }
     caption.push(second.join("; "));
     if let Some(reason) = &p.reason {
-        // Wrapped at about 125 characters, three lines at most.
-        let mut line = String::new();
-        let mut lines = Vec::new();
-        for w in reason.split_whitespace() {
-            if line.chars().count() + w.chars().count() > 125 && !line.is_empty() {
-                lines.push(std::mem::take(&mut line));
-            }
-            if !line.is_empty() {
-                line.push(' ');
-            }
-            line.push_str(w);
-        }
-        lines.push(line);
+        let mut lines = wrap_words(reason.split_whitespace(), 125);
         if lines.len() > 3 {
             lines.truncate(3);
             lines[2].push_str(" …");
         }
         caption.extend(lines);
     }
-    let ctx = point_figure::Context {
-        caption,
-        vortex_size,
-        time_label: if tg {
-            "time t (π/γ̇)"
-        } else {
-            "time t (1/γ̇)"
-        }
-        .into(),
-    };
-    let svg = point_figure::render(&ctx, &rows, &shapes);
-    write_bytes_atomic(&dir.join(POINT_FIGURE), svg.as_bytes())?;
-    Ok(true)
+    caption
 }
 
 /// `vesphase plot`'s page: every point's trajectory figure, then `phase-diagram.html` from

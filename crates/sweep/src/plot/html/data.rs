@@ -120,57 +120,82 @@ impl PagePoint {
         t
     }
 
-    /// The (field, label, value) rows the tooltip and the detail panel show.
+    /// The (field, label, value) rows the tooltip and the detail panel show: what the point
+    /// is and its labels, the evidence of its migration, the numbers of its dynamics, how its
+    /// run went, and where it is.
     pub fn details(&self) -> Vec<(&'static str, &'static str, String)> {
-        let dash = || "—".to_string();
-        let opt = |col: &str| self.num(col).map(sig);
-        let label = |col: &str| {
-            let v = self.get(col);
-            if v.is_empty() {
-                dash()
-            } else {
-                v.replace('_', "-")
-            }
-        };
         let mut rows = vec![
-            ("capillary", "Ca", opt("capillary").unwrap_or_else(dash)),
-            (
-                "viscosity_ratio",
-                "λ",
-                opt("viscosity_ratio").unwrap_or_else(dash),
-            ),
-            ("migration", "migration", label("migration")),
-            ("dynamics", "dynamics", label("dynamics")),
+            ("capillary", "Ca", self.sig_or_dash("capillary")),
+            ("viscosity_ratio", "λ", self.sig_or_dash("viscosity_ratio")),
+            ("migration", "migration", self.label("migration")),
+            ("dynamics", "dynamics", self.label("dynamics")),
         ];
-        // The migration's evidence: the rate, its corrected standard error and significance,
-        // the later half's rate (persistence) and the threshold in force.
+        rows.extend(self.migration_rows());
+        rows.extend(self.dynamics_rows());
+        rows.extend(self.run_rows());
+        rows.push(("key", "key", self.key().to_string()));
+        rows.push(("folder", "folder", self.folder()));
+        rows
+    }
+
+    /// A column's number to four significant digits ([`sig`]); `None` where it has none.
+    fn sig(&self, col: &str) -> Option<String> {
+        self.num(col).map(sig)
+    }
+
+    /// [`Self::sig`], or a dash.
+    fn sig_or_dash(&self, col: &str) -> String {
+        self.sig(col).unwrap_or_else(dash)
+    }
+
+    /// A label column as shown (`tank-treading`), or a dash where it is empty.
+    fn label(&self, col: &str) -> String {
+        let v = self.get(col);
+        if v.is_empty() {
+            dash()
+        } else {
+            v.replace('_', "-")
+        }
+    }
+
+    /// The migration's evidence: the rate, its corrected standard error and significance,
+    /// the later half's rate (persistence), the bound a `none` rests on and the threshold in
+    /// force.
+    fn migration_rows(&self) -> Vec<(&'static str, &'static str, String)> {
         let per = |v: String| format!("{v} R per time unit");
-        rows.push((
+        let mut rows = vec![(
             "drift_rate",
             "drift rate",
-            opt("drift_rate").map(per).unwrap_or_else(dash),
-        ));
-        if let Some(e) = opt("drift_rate_stderr") {
+            self.sig("drift_rate").map(per).unwrap_or_else(dash),
+        )];
+        if let Some(e) = self.sig("drift_rate_stderr") {
             rows.push(("drift_rate_stderr", "standard error", per(e)));
         }
-        if let Some(z) = opt("drift_sigmas") {
+        if let Some(z) = self.sig("drift_sigmas") {
             rows.push(("drift_sigmas", "significance", format!("{z} σ")));
         }
-        if let Some(l) = opt("late_drift_rate") {
+        if let Some(l) = self.sig("late_drift_rate") {
             rows.push(("late_drift_rate", "later half", per(l)));
         }
         if self.get("migration") == "none" {
-            if let Some(b) = opt("drift_bound") {
+            if let Some(b) = self.sig("drift_bound") {
                 rows.push(("drift_bound", "bound", per(b)));
             }
         }
-        if let Some(t) = opt("rate_threshold") {
+        if let Some(t) = self.sig("rate_threshold") {
             rows.push(("rate_threshold", "rate threshold", per(t)));
         }
+        rows
+    }
+
+    /// The dynamics' numbers: the mean inclination (always for a tank-treader), the
+    /// tank-treading frequency, the tumbling period (always for a tumbler).
+    fn dynamics_rows(&self) -> Vec<(&'static str, &'static str, String)> {
         let dynamics = self.get("dynamics");
-        let incl = opt("mean_inclination_deg").map(|v| format!("{v}°"));
-        let period = opt("tumbling_period");
-        let freq = opt("tank_treading_frequency");
+        let incl = self.sig("mean_inclination_deg").map(|v| format!("{v}°"));
+        let period = self.sig("tumbling_period");
+        let freq = self.sig("tank_treading_frequency");
+        let mut rows = Vec::new();
         if incl.is_some() || dynamics == "tank_treading" {
             rows.push(("inclination", "mean inclination", incl.unwrap_or_else(dash)));
         }
@@ -190,34 +215,38 @@ impl PagePoint {
                     .unwrap_or_else(dash),
             ));
         }
-        let mut status = label("status");
+        rows
+    }
+
+    /// How the run went: its status (early stop marked), why it stopped, the time reached of
+    /// its duration, the resolution, and its start where the table gives one.
+    fn run_rows(&self) -> Vec<(&'static str, &'static str, String)> {
+        let mut status = self.label("status");
         if self.get("stopped_early") == "true" {
             status.push_str(" (early)");
         }
-        rows.push(("status", "status", status));
-        rows.push((
-            "reason",
-            "why it stopped",
-            self.reason
-                .clone()
-                .unwrap_or_else(|| match self.get("status") {
-                    "completed" => "ran its whole duration".into(),
-                    _ => dash(),
-                }),
-        ));
+        let reason = self
+            .reason
+            .clone()
+            .unwrap_or_else(|| match self.get("status") {
+                "completed" => "ran its whole duration".into(),
+                _ => dash(),
+            });
         let time = match (self.num("final_time"), self.duration) {
             (Some(t), Some(d)) => format!("t = {} of {}", sig(t), sig(d)),
             (Some(t), None) => format!("t = {}", sig(t)),
             _ => dash(),
         };
-        rows.push(("time", "time reached", time));
-        rows.push((
-            "resolution",
-            "resolution",
-            self.resolution
-                .map(|n| format!("N = {n} nodes"))
-                .unwrap_or_else(dash),
-        ));
+        let resolution = self
+            .resolution
+            .map(|n| format!("N = {n} nodes"))
+            .unwrap_or_else(dash);
+        let mut rows = vec![
+            ("status", "status", status),
+            ("reason", "why it stopped", reason),
+            ("time", "time reached", time),
+            ("resolution", "resolution", resolution),
+        ];
         if let (Some(x), Some(y)) = (self.num("center_x"), self.num("center_y")) {
             let angle = self
                 .num("angle_deg")
@@ -225,10 +254,13 @@ impl PagePoint {
                 .unwrap_or_default();
             rows.push(("start", "start", format!("({}, {}){angle}", num(x), num(y))));
         }
-        rows.push(("key", "key", self.key().to_string()));
-        rows.push(("folder", "folder", self.folder()));
         rows
     }
+}
+
+/// What a detail shows without a value.
+fn dash() -> String {
+    "—".to_string()
 }
 
 /// Reads a sweep's points for the page: summary.csv's rows (by column name, extra columns

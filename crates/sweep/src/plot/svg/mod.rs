@@ -57,6 +57,24 @@ pub fn clip_to_box(pts: &[(f64, f64)], b: ((f64, f64), (f64, f64))) -> Vec<Vec<(
     out
 }
 
+/// `words` joined by single spaces into lines of at most `width` characters (a longer word
+/// stands on a line of its own), for captions.
+pub fn wrap_words<'a>(words: impl Iterator<Item = &'a str>, width: usize) -> Vec<String> {
+    let mut line = String::new();
+    let mut lines = Vec::new();
+    for w in words {
+        if line.chars().count() + w.chars().count() > width && !line.is_empty() {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(w);
+    }
+    lines.push(line);
+    lines
+}
+
 /// A chart with linear f64 axes on the SVG backend.
 pub type Chart<'a, 'b> =
     ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
