@@ -6,7 +6,7 @@ use plotters::prelude::*;
 use std::f64::consts::PI;
 use vesphase_sweep::plot::svg::colour::{BarScale, ColourMap, VIRIDIS, YLGNBU, draw_colour_bar};
 use vesphase_sweep::plot::svg::raster::{Raster, base64, png_rgb};
-use vesphase_sweep::plot::svg::{Area, DErr, FONT, clip_to_box};
+use vesphase_sweep::plot::svg::{Area, Chart, DErr, DResult, FONT, clip_to_box};
 use vesphase_sweep::plot::taylor_green::{
     KAPPA_HI, KAPPA_LO, curvature_scaled, flow_line_curvature, speed_ratio, streamline,
 };
@@ -104,6 +104,7 @@ pub fn draw_field_panel(
         .x_label_area_size(48)
         .y_label_area_size(62)
         .build_cartesian_2d(0.0..span, 0.0..span)?;
+    // The raster goes where this placeholder is drawn (`embed_rasters`).
     chart.draw_series(std::iter::once(Rectangle::new(
         [(0.0, 0.0), (span, span)],
         placeholder.filled(),
@@ -112,7 +113,6 @@ pub fn draw_field_panel(
         placeholder,
         png_base64: base64(&field_png(l, span, field)),
     };
-    let map = field.map();
     chart
         .configure_mesh()
         .disable_mesh()
@@ -121,46 +121,70 @@ pub fn draw_field_panel(
         .label_style((FONT, 14).into_font())
         .axis_desc_style((FONT, 16).into_font())
         .draw()?;
+    for i in 0..2 {
+        for j in 0..2 {
+            draw_cell_streamlines(&mut chart, l, (i, j), field)?;
+        }
+    }
+    draw_separatrices(&mut chart, l)?;
+    let bar = bar_area.margin(10, h.saturating_sub(side + 48 + 4) + 48, 0, 0);
+    draw_colour_bar(&bar, field.map(), field.bar(), &field.label())?;
+    Ok(raster)
+}
+
+/// The streamlines |ψ| = 0.1 … 0.9 of cell (i, j), clipped to the block, in an ink that reads
+/// on the field's colours; then the sense of rotation: an arrowhead on the |ψ| = 0.5
+/// streamline, right of the centre, and a cross on the centre.
+fn draw_cell_streamlines(chart: &mut Chart, l: f64, (i, j): (i64, i64), field: Field) -> DResult {
+    let span = 2.0 * l;
     let line_ink = match field {
         Field::Speed => RGBColor(0xff, 0xff, 0xff).mix(0.75),
         Field::Curvature => RGBColor(0x30, 0x30, 0x30).mix(0.45),
     };
     let rect = ((0.0, 0.0), (span, span));
-    for i in 0..2 {
-        for j in 0..2 {
-            for m in 1..=9 {
-                let pts = streamline(l, (i, j), m as f64 / 10.0, 160);
-                for seg in clip_to_box(&pts, rect) {
-                    chart.draw_series(std::iter::once(PathElement::new(seg, line_ink)))?;
-                }
-            }
-            // Sense of rotation: an arrowhead on the |ψ| = 0.5 streamline, right of the centre.
-            let (xc, yc) = ((i as f64 + 0.5) * l, (j as f64 + 0.5) * l);
-            let p = streamline(l, (i, j), 0.5, 4)[0];
-            let k = PI / l;
-            let (vx, vy) = (
-                (k * p.0).sin() * (k * p.1).cos(),
-                -(k * p.0).cos() * (k * p.1).sin(),
-            );
-            let n = vx.hypot(vy);
-            let (ux, uy) = (vx / n, vy / n);
-            let s = 0.045 * span;
-            let tip = (p.0 + ux * s, p.1 + uy * s);
-            let back = (p.0 - ux * s * 0.2, p.1 - uy * s * 0.2);
-            let arrow = vec![
-                tip,
-                (back.0 - uy * s * 0.55, back.1 + ux * s * 0.55),
-                (back.0 + uy * s * 0.55, back.1 - ux * s * 0.55),
-            ];
-            let arrow_ink = match field {
-                Field::Speed => WHITE,
-                Field::Curvature => BLACK,
-            };
-            chart.draw_series(std::iter::once(Polygon::new(arrow, arrow_ink.filled())))?;
-            chart.draw_series(std::iter::once(Cross::new((xc, yc), 4, arrow_ink)))?;
+    for m in 1..=9 {
+        let pts = streamline(l, (i, j), m as f64 / 10.0, 160);
+        for seg in clip_to_box(&pts, rect) {
+            chart.draw_series(std::iter::once(PathElement::new(seg, line_ink)))?;
         }
     }
-    // Separatrices: the cell edges, where ψ = 0.
+    let arrow_ink = match field {
+        Field::Speed => WHITE,
+        Field::Curvature => BLACK,
+    };
+    let p = streamline(l, (i, j), 0.5, 4)[0];
+    chart.draw_series(std::iter::once(Polygon::new(
+        rotation_arrow(l, p),
+        arrow_ink.filled(),
+    )))?;
+    let (xc, yc) = ((i as f64 + 0.5) * l, (j as f64 + 0.5) * l);
+    chart.draw_series(std::iter::once(Cross::new((xc, yc), 4, arrow_ink)))?;
+    Ok(())
+}
+
+/// An arrowhead at `p` pointing along the flow there (v ∝ (sin kx cos ky, −cos kx sin ky),
+/// k = π/ℓ), sized to the block of side 2ℓ.
+fn rotation_arrow(l: f64, p: (f64, f64)) -> Vec<(f64, f64)> {
+    let k = PI / l;
+    let (vx, vy) = (
+        (k * p.0).sin() * (k * p.1).cos(),
+        -(k * p.0).cos() * (k * p.1).sin(),
+    );
+    let n = vx.hypot(vy);
+    let (ux, uy) = (vx / n, vy / n);
+    let s = 0.045 * (2.0 * l);
+    let tip = (p.0 + ux * s, p.1 + uy * s);
+    let back = (p.0 - ux * s * 0.2, p.1 - uy * s * 0.2);
+    vec![
+        tip,
+        (back.0 - uy * s * 0.55, back.1 + ux * s * 0.55),
+        (back.0 + uy * s * 0.55, back.1 - ux * s * 0.55),
+    ]
+}
+
+/// The separatrices: the cell edges x, y = 0, ℓ, 2ℓ, where ψ = 0.
+fn draw_separatrices(chart: &mut Chart, l: f64) -> DResult {
+    let span = 2.0 * l;
     let sep = BLACK.stroke_width(2);
     for v in [0.0, l, span] {
         chart.draw_series(std::iter::once(PathElement::new(
@@ -172,7 +196,5 @@ pub fn draw_field_panel(
             sep,
         )))?;
     }
-    let bar = bar_area.margin(10, h.saturating_sub(side + 48 + 4) + 48, 0, 0);
-    draw_colour_bar(&bar, map, field.bar(), &field.label())?;
-    Ok(raster)
+    Ok(())
 }

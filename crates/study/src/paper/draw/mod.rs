@@ -16,7 +16,7 @@ pub mod fields;
 pub mod fig1;
 pub mod series;
 
-use crate::paper::data::{Shape, TrajRow};
+use crate::paper::data::Shape;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use vesphase_sweep::plot::svg::{Area, DErr, DResult, FONT, hex};
@@ -51,9 +51,6 @@ pub const SNAPSHOT_INKS: [RGBColor; 5] = [
 /// θ and d in Fig. 3 (α is its dash ink); near-black, used by nothing else.
 pub const FIG3_INK: RGBColor = RGBColor(0x14, 0x14, 0x14);
 
-/// Light halo under the Fig. 3 curves, so they read on dark bands.
-pub(crate) const HALO: RGBColor = RGBColor(0xFF, 0xFF, 0xFE);
-
 pub(crate) const GRID_INK: RGBColor = RGBColor(0x90, 0x90, 0x90);
 
 pub(crate) const STREAM_INK: RGBColor = RGBColor(0xB4, 0xB4, 0xB4);
@@ -74,29 +71,6 @@ pub(crate) fn apply_dashes(svg: String, inks: &[RGBColor]) -> String {
         let from = format!("stroke=\"{}\"", hex(*ink));
         let to = format!("{from} stroke-dasharray=\"7 4\"");
         out = out.replace(&from, &to);
-    }
-    out
-}
-
-/// Polyline segments of (t, value) where the value is defined (a gap where it is not).
-pub(crate) fn segments(
-    rows: &[TrajRow],
-    f: impl Fn(&TrajRow) -> Option<f64>,
-) -> Vec<Vec<(f64, f64)>> {
-    let mut out = Vec::new();
-    let mut cur = Vec::new();
-    for r in rows {
-        match f(r) {
-            Some(v) if v.is_finite() => cur.push((r.t, v)),
-            _ => {
-                if !cur.is_empty() {
-                    out.push(std::mem::take(&mut cur));
-                }
-            }
-        }
-    }
-    if !cur.is_empty() {
-        out.push(cur);
     }
     out
 }
