@@ -168,12 +168,45 @@ impl Observer for Watch {
     }
 }
 
-/// Runs `scene` at `rung` to its full duration. Cost: the simulation's.
+/// Runs `scene` at `rung` to its full duration, watching where an early stop would have
+/// ended it, and records the cost, the final state and both runs' labels. Cost: the
+/// simulation's.
 pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
     let mut scene = scene.clone();
     scene.resolution = rung.resolution.clone();
+    let mut result = unrun(&scene, rung);
+    let mut sim = match Simulation::new(&scene) {
+        Ok(s) => s,
+        Err(e) => {
+            result.status = format!("failed: {e}");
+            return result;
+        }
+    };
+    let mut watch = Watch {
+        early: ClassifyObserver::new(&scene, true),
+        plain: ClassifyObserver::new(&scene, false),
+        start: Instant::now(),
+        settled: None,
+        last: None,
+    };
+    let outcome = sim.run(&mut watch);
+    result.wall_seconds = watch.start.elapsed().as_secs_f64();
+    record_outcome(
+        &mut result,
+        &outcome.status,
+        outcome.steps,
+        sim.state(),
+        &watch,
+    );
+    record_labels(&mut result, &watch);
+    result
+}
+
+/// The result of `rung` on `scene` (its resolution already the rung's) before it runs: the
+/// rung's resolution and provenance, no steps, no final state, every label undetermined.
+fn unrun(scene: &Scene, rung: &Rung) -> RungResult {
     let r = &rung.resolution;
-    let mut result = RungResult {
+    RungResult {
         name: rung.name.clone(),
         points: r.points,
         tolerance: r.tolerance,
@@ -199,31 +232,25 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
         inclination_deg: None,
         tumbling_period: None,
         resolution: Some(rung.resolution.clone()),
-        scene_key: Some(scene_key(&scene)),
+        scene_key: Some(scene_key(scene)),
         build: Some(Build::current()),
-    };
-    let mut sim = match Simulation::new(&scene) {
-        Ok(s) => s,
-        Err(e) => {
-            result.status = format!("failed: {e}");
-            return result;
-        }
-    };
-    let mut watch = Watch {
-        early: ClassifyObserver::new(&scene, true),
-        plain: ClassifyObserver::new(&scene, false),
-        start: Instant::now(),
-        settled: None,
-        last: None,
-    };
-    let outcome = sim.run(&mut watch);
-    result.wall_seconds = watch.start.elapsed().as_secs_f64();
-    let state = sim.state();
-    result.status = match &outcome.status {
+    }
+}
+
+/// How the run ended: its status (a stopped run counts as failed: nothing stops a rung but
+/// a failure), steps, errors, and the last sample's time, centre, dispersion and angle.
+fn record_outcome(
+    result: &mut RungResult,
+    status: &Status,
+    steps: u64,
+    state: &State,
+    watch: &Watch,
+) {
+    result.status = match status {
         Status::Completed => "completed".into(),
         Status::Stopped(r) | Status::Failed(r) => format!("failed: {r}"),
     };
-    result.steps = outcome.steps;
+    result.steps = steps;
     result.rejected_steps = state.rejected_steps;
     result.max_area_error = state.max_area_error;
     result.max_length_error = state.max_length_error;
@@ -233,6 +260,11 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
         result.final_dispersion = d;
         result.final_angle_deg = theta.map(f64::to_degrees);
     }
+}
+
+/// The labels of the full run, and those an early-stopped run would have ended with (where
+/// it would have stopped, and its wall seconds there; the full run's where it never would).
+fn record_labels(result: &mut RungResult, watch: &Watch) {
     let full = watch.plain.classifier.verdict();
     result.migration = full.migration.to_string();
     result.dynamics = full.dynamics.to_string();
@@ -248,7 +280,6 @@ pub fn run_rung(scene: &Scene, rung: &Rung) -> RungResult {
     };
     result.early_migration = early.migration.to_string();
     result.early_dynamics = early.dynamics.to_string();
-    result
 }
 
 /// A rung's errors against the reference.

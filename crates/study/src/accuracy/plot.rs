@@ -9,6 +9,7 @@
 //! (error 0) are not plotted; `accuracy.csv` lists them.
 
 use super::ladder::{RungResult, compare};
+use plotters::coord::combinators::LogCoord;
 use plotters::prelude::*;
 use vesphase_sweep::plot::svg::FONT;
 
@@ -122,13 +123,20 @@ pub fn render(
     buf
 }
 
+/// The plot's chart: wall seconds across, the error up, both logarithmic.
+type RungChart<'a, DB> = ChartContext<'a, DB, Cartesian2d<LogCoord<f64>, LogCoord<f64>>>;
+
+/// A drawing step's result on backend `DB`.
+type Drawn<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+
+/// The whole plot: title and axes, the Pareto front, the rungs' markers, the legend.
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     pts: &[Point],
     reference: &RungResult,
     title: &str,
     metric: Metric,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Drawn<DB> {
     root.fill(&WHITE)?;
     let body = root.titled(title, (FONT, 22).into_font())?;
     let xr = decade_range(pts.iter().map(|p| p.wall));
@@ -158,7 +166,25 @@ fn draw<DB: DrawingBackend>(
         .light_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.12))
         .bold_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.3))
         .draw()?;
+    draw_front(&mut chart, pts, xr.1)?;
+    draw_rungs(&mut chart, pts)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FONT, 14).into_font())
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK.mix(0.4))
+        .draw()?;
+    Ok(())
+}
 
+/// The Pareto front as a staircase: from each front point across to the next one's wall
+/// time, down to its error, and on from the last to the right edge `x_end`.
+fn draw_front<DB: DrawingBackend>(
+    chart: &mut RungChart<DB>,
+    pts: &[Point],
+    x_end: f64,
+) -> Drawn<DB> {
     let front = pareto(pts);
     let mut stairs = Vec::new();
     for (k, &i) in front.iter().enumerate() {
@@ -168,13 +194,18 @@ fn draw<DB: DrawingBackend>(
         }
     }
     if let Some(&last) = front.last() {
-        stairs.push((xr.1, pts[last].error));
+        stairs.push((x_end, pts[last].error));
     }
     chart
         .draw_series(LineSeries::new(stairs, BLACK.mix(0.6).stroke_width(2)))?
         .label("Pareto front")
         .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.mix(0.6).stroke_width(2)));
+    Ok(())
+}
 
+/// The rungs, a series (and legend entry) each: aids on, aids off, the labelled presets, and
+/// a red cross over every rung whose labels differ from the reference's.
+fn draw_rungs<DB: DrawingBackend>(chart: &mut RungChart<DB>, pts: &[Point]) -> Drawn<DB> {
     let at = |p: &Point| (p.wall, p.error);
     chart
         .draw_series(
@@ -219,13 +250,6 @@ fn draw<DB: DrawingBackend>(
         .legend(|(x, y)| {
             PathElement::new([(x + 3, y - 6), (x + 15, y + 6)], MISMATCH.stroke_width(2))
         });
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, 14).into_font())
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK.mix(0.4))
-        .draw()?;
     Ok(())
 }
 
