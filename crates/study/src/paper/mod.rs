@@ -21,7 +21,7 @@ pub use runs::{FigureName, RUNS, RunDef, scene_path};
 
 use crate::error::StudyError;
 use data::{RunData, load_run};
-use record::{PaperSummary, one_line, record};
+use record::{PaperSummary, RunRecord, one_line, record};
 use runs::run_def;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -211,95 +211,21 @@ fn draw(
     Ok(())
 }
 
-/// `vesphase figure`: simulate what is missing, draw, write `summary.json`.
+/// A run to simulate: its definition, its scene, and why it must run.
+type Todo = (RunDef, Scene, String);
+
+/// `vesphase figure`: check every scene, simulate what is missing, draw, write
+/// `summary.json`; returns the one-line report of each of this command's runs.
 pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
     if opts.jobs == 0 {
         return Err(StudyError::NoJobs);
     }
     let runs_dir = opts.out.join("runs");
     let names = opts.name.runs();
-    // Read and check every scene before simulating anything.
-    let mut todo: Vec<(RunDef, Scene, String)> = Vec::new();
-    for name in &names {
-        let def = run_def(name);
-        let path = scene_path(&opts.scenes, name);
-        let dir = runs_dir.join(name);
-        let scene = if path.exists() {
-            Some(load_scene(&path)?)
-        } else {
-            None
-        };
-        if let Some(why) = needs_run(&def, &dir, scene.as_ref(), opts.rerun) {
-            let Some(scene) = scene else {
-                return Err(StudyError::MissingScene {
-                    path,
-                    run: name.to_string(),
-                    why,
-                });
-            };
-            for w in scene.warnings() {
-                eprintln!("warning: {}: {w}", path.display());
-            }
-            todo.push((def, scene, why));
-        } else if scene.is_none() {
-            eprintln!(
-                "note: {}: missing; re-plotting the stored run {name}",
-                path.display()
-            );
-        }
-    }
+    let todo = plan(opts, &names, &runs_dir)?;
     if !todo.is_empty() {
-        vesphase_sweep::run::install_interrupt_handler();
-        std::fs::create_dir_all(&runs_dir).map_err(|source| StudyError::Create {
-            path: runs_dir.clone(),
-            source,
-        })?;
-        let jobs = opts.jobs.min(todo.len());
-        eprintln!(
-            "figure {}: simulating {} run(s), {} at a time",
-            opts.name.name(),
-            todo.len(),
-            jobs
-        );
-        let queue = Mutex::new(todo.iter().collect::<std::collections::VecDeque<_>>());
-        let first_error: Mutex<Option<StudyError>> = Mutex::new(None);
-        std::thread::scope(|s| {
-            for _ in 0..jobs {
-                s.spawn(|| {
-                    loop {
-                        if first_error.lock().unwrap().is_some() {
-                            return;
-                        }
-                        let Some((def, scene, why)) = queue.lock().unwrap().pop_front() else {
-                            return;
-                        };
-                        let dir = runs_dir.join(def.name);
-                        eprintln!(
-                            "  {}: simulating ({why}; early stop {})",
-                            def.name,
-                            if def.early_stop { "on" } else { "off" }
-                        );
-                        let start = std::time::Instant::now();
-                        match simulate(def, scene, &dir, (jobs == 1).then_some(opts.progress)) {
-                            Ok(()) => eprintln!(
-                                "  {}: done in {:.1} s",
-                                def.name,
-                                start.elapsed().as_secs_f64()
-                            ),
-                            Err(e) => {
-                                first_error.lock().unwrap().get_or_insert(e);
-                                return;
-                            }
-                        }
-                    }
-                });
-            }
-        });
-        if let Some(e) = first_error.into_inner().unwrap() {
-            return Err(e);
-        }
+        simulate_all(opts, &todo, &runs_dir)?;
     }
-    // Load every run of this command, then draw.
     let mut loaded: Vec<RunData> = Vec::new();
     for name in &names {
         loaded.push(load_run(name, &runs_dir.join(name))?);
@@ -308,7 +234,121 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
     for f in opts.name.expand() {
         draw(f, &loaded, &opts.out, &mut written)?;
     }
-    // summary.json covers every stored run, not only this command's.
+    let records = summary_records(opts, &loaded, &runs_dir);
+    let summary_path = write_summary(&opts.out, &records)?;
+    let lines = records
+        .iter()
+        .filter(|r| names.contains(&r.name.as_str()))
+        .map(one_line)
+        .collect();
+    for p in &written {
+        eprintln!("wrote {}", p.display());
+    }
+    eprintln!("wrote {}", summary_path.display());
+    Ok(lines)
+}
+
+/// Reads and checks every scene of `names` before anything is simulated: the runs that must
+/// run, with their scenes and why. A run that must run needs its scene file; a stored run
+/// whose file is missing is re-plotted, with a note.
+fn plan(opts: &FigureOptions, names: &[&str], runs_dir: &Path) -> Result<Vec<Todo>, StudyError> {
+    let mut todo = Vec::new();
+    for name in names {
+        let def = run_def(name);
+        let path = scene_path(&opts.scenes, name);
+        let scene = if path.exists() {
+            Some(load_scene(&path)?)
+        } else {
+            None
+        };
+        let Some(why) = needs_run(&def, &runs_dir.join(name), scene.as_ref(), opts.rerun) else {
+            if scene.is_none() {
+                eprintln!(
+                    "note: {}: missing; re-plotting the stored run {name}",
+                    path.display()
+                );
+            }
+            continue;
+        };
+        let Some(scene) = scene else {
+            return Err(StudyError::MissingScene {
+                path,
+                run: name.to_string(),
+                why,
+            });
+        };
+        for w in scene.warnings() {
+            eprintln!("warning: {}: {w}", path.display());
+        }
+        todo.push((def, scene, why));
+    }
+    Ok(todo)
+}
+
+/// Simulates the runs of `todo` on up to `opts.jobs` threads (Ctrl-C checkpoints them); the
+/// first error stops the threads from taking more runs and is returned.
+fn simulate_all(opts: &FigureOptions, todo: &[Todo], runs_dir: &Path) -> Result<(), StudyError> {
+    vesphase_sweep::run::install_interrupt_handler();
+    std::fs::create_dir_all(runs_dir).map_err(|source| StudyError::Create {
+        path: runs_dir.to_path_buf(),
+        source,
+    })?;
+    let jobs = opts.jobs.min(todo.len());
+    eprintln!(
+        "figure {}: simulating {} run(s), {} at a time",
+        opts.name.name(),
+        todo.len(),
+        jobs
+    );
+    // A progress bar only while one run is simulated at a time (bars of parallel runs mix).
+    let progress = (jobs == 1).then_some(opts.progress);
+    let queue = Mutex::new(todo.iter().collect::<std::collections::VecDeque<_>>());
+    let first_error: Mutex<Option<StudyError>> = Mutex::new(None);
+    std::thread::scope(|s| {
+        for _ in 0..jobs {
+            s.spawn(|| {
+                while first_error.lock().unwrap().is_none() {
+                    let Some(next) = queue.lock().unwrap().pop_front() else {
+                        return;
+                    };
+                    if let Err(e) = simulate_reported(next, runs_dir, progress) {
+                        first_error.lock().unwrap().get_or_insert(e);
+                        return;
+                    }
+                }
+            });
+        }
+    });
+    match first_error.into_inner().unwrap() {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
+/// [`simulate`] of one run into `runs_dir/<name>`, saying why it runs and how long it took.
+fn simulate_reported(
+    (def, scene, why): &Todo,
+    runs_dir: &Path,
+    progress: Option<ProgressFactory>,
+) -> Result<(), StudyError> {
+    eprintln!(
+        "  {}: simulating ({why}; early stop {})",
+        def.name,
+        if def.early_stop { "on" } else { "off" }
+    );
+    let start = std::time::Instant::now();
+    simulate(def, scene, &runs_dir.join(def.name), progress)?;
+    eprintln!(
+        "  {}: done in {:.1} s",
+        def.name,
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// A record of every stored run, not only this command's (`loaded`): the others are read
+/// back from `runs_dir`, and one that cannot be read is left out with a note.
+fn summary_records(opts: &FigureOptions, loaded: &[RunData], runs_dir: &Path) -> Vec<RunRecord> {
     let mut records = Vec::new();
     for def in RUNS {
         let dir = runs_dir.join(def.name);
@@ -327,6 +367,12 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
         };
         records.push(record(def, &scene_path(&opts.scenes, def.name), &run));
     }
+    records
+}
+
+/// Writes `<out>/summary.json`: the records, Fig. 5's critical-λ bracket where all its runs
+/// are recorded, and the SVGs in `out`; returns its path.
+fn write_summary(out: &Path, records: &[RunRecord]) -> Result<PathBuf, StudyError> {
     let shear: Vec<(f64, &str)> = records
         .iter()
         .filter(|r| FigureName::Fig5.runs().contains(&r.name.as_str()))
@@ -336,7 +382,25 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
         .then(|| data::critical_bracket(&shear))
         .flatten()
         .map(|(a, b)| [a, b]);
-    let mut figures: Vec<String> = std::fs::read_dir(&opts.out)
+    let summary_path = out.join("summary.json");
+    write_json_atomic(
+        &summary_path,
+        &PaperSummary {
+            runs: records.to_vec(),
+            fig5_critical_lambda,
+            figures: svg_files(out),
+        },
+    )
+    .map_err(|source| StudyError::Write {
+        path: summary_path.clone(),
+        source,
+    })?;
+    Ok(summary_path)
+}
+
+/// The names of the SVG files in `out`, sorted.
+fn svg_files(out: &Path) -> Vec<String> {
+    let mut figures: Vec<String> = std::fs::read_dir(out)
         .map(|d| {
             d.filter_map(|e| e.ok())
                 .map(|e| e.file_name().to_string_lossy().into_owned())
@@ -345,27 +409,5 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
         })
         .unwrap_or_default();
     figures.sort();
-    let summary_path = opts.out.join("summary.json");
-    write_json_atomic(
-        &summary_path,
-        &PaperSummary {
-            runs: records.clone(),
-            fig5_critical_lambda,
-            figures,
-        },
-    )
-    .map_err(|source| StudyError::Write {
-        path: summary_path.clone(),
-        source,
-    })?;
-    let lines = records
-        .iter()
-        .filter(|r| names.contains(&r.name.as_str()))
-        .map(one_line)
-        .collect();
-    for p in &written {
-        eprintln!("wrote {}", p.display());
-    }
-    eprintln!("wrote {}", summary_path.display());
-    Ok(lines)
+    figures
 }
