@@ -1,10 +1,14 @@
 //! Each subcommand as a call into `vesphase-sweep` or `vesphase-study`; what is printed.
 
-use crate::args::{AccuracyArgs, Cli, Command};
+use crate::args::{AccuracyArgs, Cli, Command, FigureArgs};
 use crate::error::{CliError, EXIT_INTERRUPTED};
 use crate::progress::{RunBar, SweepBars};
+use std::path::{Path, PathBuf};
+use vesphase_solver::Scene;
 use vesphase_study::accuracy::plot::Metric;
-use vesphase_study::accuracy::{self, RungResult, ladder, run_ladder, step_rungs, write_outputs};
+use vesphase_study::accuracy::{
+    self, Rung, RungResult, ladder, run_ladder, step_rungs, write_outputs,
+};
 use vesphase_study::paper::{self, FigureOptions};
 use vesphase_sweep::grid::{SweepArgs, run_sweep};
 use vesphase_sweep::run::{
@@ -40,178 +44,229 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             out,
             force,
             no_early_stop,
-        } => {
-            let scene = load_scene(&scene)?;
-            for w in scene.warnings() {
-                eprintln!("warning: {w}");
-            }
-            prepare_output_dir(&out, force)?;
-            // Ctrl-C ends the run like a failure: summary (status `interrupted`) and outputs kept.
-            install_interrupt_handler();
-            let mut progress = RunBar::new(scene.duration);
-            let result = execute(
-                &scene,
-                &out,
-                RunOptions {
-                    resume: false,
-                    checkpoint_every: None,
-                    early_stop: !no_early_stop,
-                    extra: vec![&mut progress],
-                    keep_final_state: None,
-                },
-            );
-            progress.finish();
-            let s = result?;
-            eprintln!(
-                "{}: {} steps to t = {:.4} in {:.2} s ({:.0} steps/s); migration {}, dynamics {}; max area error {:.2e}, max length error {:.2e}",
-                s.status,
-                s.steps,
-                s.final_time,
-                s.wall_seconds,
-                s.steps_per_second,
-                s.migration,
-                s.dynamics,
-                s.max_area_error,
-                s.max_length_error
-            );
-            if let Some(r) = &s.reason {
-                eprintln!("  {r}");
-            }
-            Ok(())
-        }
+        } => run_command(&scene, &out, force, no_early_stop),
         Command::Sweep {
             spec,
             results,
             jobs,
-        } => {
-            install_interrupt_handler();
-            let jobs = jobs.unwrap_or_else(|| {
-                std::thread::available_parallelism()
-                    .map(|n| n.get())
-                    .unwrap_or(1)
-            });
-            if jobs == 0 {
-                return Err(CliError::input("--jobs: must be >= 1, got 0"));
-            }
-            let r = run_sweep(
-                &SweepArgs {
-                    spec_path: spec,
-                    results,
-                    jobs,
-                },
-                &SweepBars::new(),
-            )?;
-            let damaged = if r.damaged > 0 {
-                format!(", {} found damaged and rerun", r.damaged)
-            } else {
-                String::new()
-            };
-            eprintln!(
-                "sweep: {} points, {} already done, {} run now, {} failed{damaged}",
-                r.total, r.already_done, r.ran, r.failed
-            );
-            if r.interrupted {
-                return Err(CliError {
-                    message: format!(
-                        "interrupted; run the same command again to resume (results so far in {})",
-                        r.root.display()
-                    ),
-                    code: EXIT_INTERRUPTED,
-                });
-            }
-            let figure = r
-                .figure
-                .as_ref()
-                .map(|f| format!(", phase diagram {}", f.display()))
-                .unwrap_or_default();
-            eprintln!("results: {} (summary.csv{figure})", r.root.display());
-            if r.failed > 0 {
-                return Err(CliError {
-                    message: format!(
-                        "{} of {} points failed (their summaries say why; `vesphase status {}` lists them)",
-                        r.failed,
-                        r.total,
-                        r.root.display()
-                    ),
-                    code: EXIT_POINTS_FAILED,
-                });
-            }
-            Ok(())
-        }
+        } => sweep_command(spec, results, jobs),
         Command::Plot {
             dir,
             beside: Some(other),
             out: Some(out),
-        } => {
-            vesphase_sweep::grid::render_side_by_side(&dir, &other, &out).map_err(|e| {
-                CliError::input(format!("{} beside {}: {e}", dir.display(), other.display()))
-            })?;
-            eprintln!("wrote {}", out.display());
-            Ok(())
-        }
-        Command::Plot { dir, .. } => {
-            if dir.join("spec.json").exists() && !dir.join("summary.csv").exists() {
-                let total = std::fs::read_to_string(dir.join("spec.json"))
-                    .ok()
-                    .and_then(|t| vesphase_sweep::grid::SweepSpec::from_json(&t).ok())
-                    .map_or("?".to_string(), |(_, points)| points.len().to_string());
-                eprintln!(
-                    "no point has finished yet (0 of {total}; `vesphase status {}` lists the running ones): drawing the empty map",
-                    dir.display()
-                );
-            }
-            let out = vesphase_sweep::grid::render_figure(&dir)
-                .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
-            eprintln!(
-                "wrote {} and {}",
-                out.display(),
-                out.with_file_name(vesphase_sweep::plot::html::PAGE)
-                    .display()
-            );
-            Ok(())
-        }
-        Command::Classify { dir } => {
-            let scene = if dir.join("scene.json").exists() {
-                load_scene(&dir.join("scene.json"))?
-            } else {
-                let text = std::fs::read_to_string(dir.join("summary.json")).map_err(|e| {
-                    CliError::input(format!(
-                        "{}: no scene.json or summary.json: {e}",
-                        dir.display()
-                    ))
-                })?;
-                let s: PointSummary = serde_json::from_str(&text).map_err(|e| {
-                    CliError::input(format!("{}: {e}", dir.join("summary.json").display()))
-                })?;
-                s.scene
-            };
-            let samples = vesphase_classify::read_trajectory(dir.join("trajectory.csv"))
-                .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
-            let verdict = vesphase_classify::classify(&classifier_context(&scene), &samples);
-            print_out(&(serde_json::to_string_pretty(&verdict).unwrap_or_default() + "\n"));
-            Ok(())
-        }
+        } => plot_beside_command(&dir, &other, &out),
+        Command::Plot { dir, .. } => plot_command(&dir),
+        Command::Classify { dir } => classify_command(&dir),
         Command::Status { dir } => {
             print_out(&vesphase_sweep::grid::status::status_report(&dir)?);
             Ok(())
         }
         Command::Accuracy(args) => accuracy_command(args),
-        Command::Figure(a) => {
-            let lines = paper::figure_command(&FigureOptions {
-                name: a.name,
-                out: a.out,
-                scenes: a.scenes,
-                rerun: a.rerun,
-                jobs: a.jobs,
-                progress: RunBar::boxed,
-            })?;
-            print_out(&lines.iter().map(|l| format!("{l}\n")).collect::<String>());
-            Ok(())
-        }
+        Command::Figure(a) => figure_command(a),
     }
 }
 
+/// `vesphase run`: one scene into `out`, a progress bar while it runs, then one line of how
+/// it ended (and why, where a reason was given).
+fn run_command(scene: &Path, out: &Path, force: bool, no_early_stop: bool) -> Result<(), CliError> {
+    let scene = load_scene(scene)?;
+    for w in scene.warnings() {
+        eprintln!("warning: {w}");
+    }
+    prepare_output_dir(out, force)?;
+    // Ctrl-C ends the run like a failure: summary (status `interrupted`) and outputs kept.
+    install_interrupt_handler();
+    let mut progress = RunBar::new(scene.duration);
+    let result = execute(
+        &scene,
+        out,
+        RunOptions {
+            resume: false,
+            checkpoint_every: None,
+            early_stop: !no_early_stop,
+            extra: vec![&mut progress],
+            keep_final_state: None,
+        },
+    );
+    progress.finish();
+    let s = result?;
+    eprintln!(
+        "{}: {} steps to t = {:.4} in {:.2} s ({:.0} steps/s); migration {}, dynamics {}; max area error {:.2e}, max length error {:.2e}",
+        s.status,
+        s.steps,
+        s.final_time,
+        s.wall_seconds,
+        s.steps_per_second,
+        s.migration,
+        s.dynamics,
+        s.max_area_error,
+        s.max_length_error
+    );
+    if let Some(r) = &s.reason {
+        eprintln!("  {r}");
+    }
+    Ok(())
+}
+
+/// `vesphase sweep`: runs (or resumes) the sweep on `jobs` cores (default all), then says
+/// what it did and where the results are; interrupted and failed points end it with their
+/// own exit codes.
+fn sweep_command(spec: PathBuf, results: PathBuf, jobs: Option<usize>) -> Result<(), CliError> {
+    install_interrupt_handler();
+    let jobs = jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    if jobs == 0 {
+        return Err(CliError::input("--jobs: must be >= 1, got 0"));
+    }
+    let r = run_sweep(
+        &SweepArgs {
+            spec_path: spec,
+            results,
+            jobs,
+        },
+        &SweepBars::new(),
+    )?;
+    let damaged = if r.damaged > 0 {
+        format!(", {} found damaged and rerun", r.damaged)
+    } else {
+        String::new()
+    };
+    eprintln!(
+        "sweep: {} points, {} already done, {} run now, {} failed{damaged}",
+        r.total, r.already_done, r.ran, r.failed
+    );
+    if r.interrupted {
+        return Err(CliError {
+            message: format!(
+                "interrupted; run the same command again to resume (results so far in {})",
+                r.root.display()
+            ),
+            code: EXIT_INTERRUPTED,
+        });
+    }
+    let figure = r
+        .figure
+        .as_ref()
+        .map(|f| format!(", phase diagram {}", f.display()))
+        .unwrap_or_default();
+    eprintln!("results: {} (summary.csv{figure})", r.root.display());
+    if r.failed > 0 {
+        return Err(CliError {
+            message: format!(
+                "{} of {} points failed (their summaries say why; `vesphase status {}` lists them)",
+                r.failed,
+                r.total,
+                r.root.display()
+            ),
+            code: EXIT_POINTS_FAILED,
+        });
+    }
+    Ok(())
+}
+
+/// `vesphase plot DIR --beside OTHER --out FILE`: the two maps side by side into one SVG.
+fn plot_beside_command(dir: &Path, other: &Path, out: &Path) -> Result<(), CliError> {
+    vesphase_sweep::grid::render_side_by_side(dir, other, out).map_err(|e| {
+        CliError::input(format!("{} beside {}: {e}", dir.display(), other.display()))
+    })?;
+    eprintln!("wrote {}", out.display());
+    Ok(())
+}
+
+/// `vesphase plot DIR`: the figure and the page again from the stored results; a sweep with
+/// no finished point yet is said to be one, and its empty map drawn.
+fn plot_command(dir: &Path) -> Result<(), CliError> {
+    if dir.join("spec.json").exists() && !dir.join("summary.csv").exists() {
+        let total = std::fs::read_to_string(dir.join("spec.json"))
+            .ok()
+            .and_then(|t| vesphase_sweep::grid::SweepSpec::from_json(&t).ok())
+            .map_or("?".to_string(), |(_, points)| points.len().to_string());
+        eprintln!(
+            "no point has finished yet (0 of {total}; `vesphase status {}` lists the running ones): drawing the empty map",
+            dir.display()
+        );
+    }
+    let out = vesphase_sweep::grid::render_figure(dir)
+        .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
+    eprintln!(
+        "wrote {} and {}",
+        out.display(),
+        out.with_file_name(vesphase_sweep::plot::html::PAGE)
+            .display()
+    );
+    Ok(())
+}
+
+/// `vesphase classify DIR`: the verdict on the stored trajectory, as JSON on stdout.
+fn classify_command(dir: &Path) -> Result<(), CliError> {
+    let scene = stored_scene(dir)?;
+    let samples = vesphase_classify::read_trajectory(dir.join("trajectory.csv"))
+        .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
+    let verdict = vesphase_classify::classify(&classifier_context(&scene), &samples);
+    print_out(&(serde_json::to_string_pretty(&verdict).unwrap_or_default() + "\n"));
+    Ok(())
+}
+
+/// The scene a run directory was run with: its `scene.json`, else the scene in its
+/// `summary.json`.
+fn stored_scene(dir: &Path) -> Result<Scene, CliError> {
+    if dir.join("scene.json").exists() {
+        return Ok(load_scene(&dir.join("scene.json"))?);
+    }
+    let text = std::fs::read_to_string(dir.join("summary.json")).map_err(|e| {
+        CliError::input(format!(
+            "{}: no scene.json or summary.json: {e}",
+            dir.display()
+        ))
+    })?;
+    let s: PointSummary = serde_json::from_str(&text)
+        .map_err(|e| CliError::input(format!("{}: {e}", dir.join("summary.json").display())))?;
+    Ok(s.scene)
+}
+
+/// `vesphase figure`: the paper's figure (simulating what is missing), a line per run on
+/// stdout.
+fn figure_command(a: FigureArgs) -> Result<(), CliError> {
+    let lines = paper::figure_command(&FigureOptions {
+        name: a.name,
+        out: a.out,
+        scenes: a.scenes,
+        rerun: a.rerun,
+        jobs: a.jobs,
+        progress: RunBar::boxed,
+    })?;
+    print_out(&lines.iter().map(|l| format!("{l}\n")).collect::<String>());
+    Ok(())
+}
+
+/// `vesphase accuracy`: the scene as the flags set it, then either its stored ladder redrawn
+/// (`--replot`) or the ladder run and written.
 fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
+    let scene = accuracy_scene(&a)?;
+    // Shear has no reference point: the centre stays put, the inclination tells.
+    let metric = match scene.flow {
+        vesphase_solver::FlowSpec::Shear => Metric::Inclination,
+        _ => Metric::Dispersion,
+    };
+    let title = format!(
+        "{}: speed against accuracy",
+        a.scene
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    );
+    if a.replot {
+        return replot_accuracy(&a, &scene, &title, metric);
+    }
+    run_accuracy(&a, &scene, &title, metric)
+}
+
+/// The scene of `vesphase accuracy` with `--duration` applied, after checking the flags that
+/// do not depend on the rungs (`--duration`, `--jobs`, `--max-dt`).
+fn accuracy_scene(a: &AccuracyArgs) -> Result<Scene, CliError> {
     let mut scene = load_scene(&a.scene)?;
     for w in scene.warnings() {
         eprintln!("warning: {w}");
@@ -231,48 +286,50 @@ fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
             scene.duration, a.max_dt
         )));
     }
-    // Shear has no reference point: the centre stays put, the inclination tells.
-    let metric = match scene.flow {
-        vesphase_solver::FlowSpec::Shear => Metric::Inclination,
-        _ => Metric::Dispersion,
-    };
-    let title = format!(
-        "{}: speed against accuracy",
-        a.scene
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    );
-    if a.replot {
-        let (stored, results) = accuracy::read_results(&a.out)
-            .map_err(|e| CliError::input(format!("{}/accuracy.json: {e}", a.out.display())))?;
-        let reference = results
-            .iter()
-            .find(|r| r.name == a.reference)
-            .ok_or_else(|| {
-                CliError::input(format!(
-                    "--reference: no rung named {:?} in {}/accuracy.json",
-                    a.reference,
-                    a.out.display()
-                ))
-            })?
-            .clone();
-        let source = stored.unwrap_or(accuracy::Source {
-            scene_file: a.scene.display().to_string(),
-            duration: scene.duration,
-        });
-        write_outputs(&a.out, &source, &results, &reference, &title, metric)
-            .map_err(|e| CliError::failed(format!("{}: {e}", a.out.display())))?;
-        eprintln!("redrew {}/accuracy.csv, accuracy.svg", a.out.display());
-        return Ok(());
-    }
+    Ok(scene)
+}
+
+/// `--replot`: accuracy.csv and accuracy.svg again from the rungs stored in `--out`, against
+/// the `--reference` rung among them (no simulation).
+fn replot_accuracy(
+    a: &AccuracyArgs,
+    scene: &Scene,
+    title: &str,
+    metric: Metric,
+) -> Result<(), CliError> {
+    let (stored, results) = accuracy::read_results(&a.out)
+        .map_err(|e| CliError::input(format!("{}/accuracy.json: {e}", a.out.display())))?;
+    let reference = results
+        .iter()
+        .find(|r| r.name == a.reference)
+        .ok_or_else(|| {
+            CliError::input(format!(
+                "--reference: no rung named {:?} in {}/accuracy.json",
+                a.reference,
+                a.out.display()
+            ))
+        })?
+        .clone();
+    let source = stored.unwrap_or(accuracy::Source {
+        scene_file: a.scene.display().to_string(),
+        duration: scene.duration,
+    });
+    write_outputs(&a.out, &source, &results, &reference, title, metric)
+        .map_err(|e| CliError::failed(format!("{}: {e}", a.out.display())))?;
+    eprintln!("redrew {}/accuracy.csv, accuracy.svg", a.out.display());
+    Ok(())
+}
+
+/// The ladder the flags ask for (the presets, the N × tolerance × aids grid unless
+/// `--no-grid`, the fixed-step rungs), every rung checked to be a valid scene and the
+/// reference among them, before anything is simulated.
+fn accuracy_rungs(a: &AccuracyArgs, scene: &Scene) -> Result<Vec<Rung>, CliError> {
     let mut rungs = if a.no_grid {
         ladder(&[], &[], a.max_dt)
     } else {
         ladder(&a.points, &a.tolerances, a.max_dt)
     };
     rungs.extend(step_rungs(&a.step_points, &a.fixed_dt, &a.orders));
-    // Every rung must be a valid scene: check them all before simulating any.
     for r in &rungs {
         let mut s = scene.clone();
         s.resolution = r.resolution.clone();
@@ -287,6 +344,19 @@ fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
             names.join(", ")
         )));
     }
+    Ok(rungs)
+}
+
+/// Runs the ladder (`--jobs` rungs at once, a line per finished rung) and writes
+/// accuracy.csv, accuracy.json and accuracy.svg into `--out`, which must not hold an earlier
+/// ladder unless `--force`.
+fn run_accuracy(
+    a: &AccuracyArgs,
+    scene: &Scene,
+    title: &str,
+    metric: Metric,
+) -> Result<(), CliError> {
+    let rungs = accuracy_rungs(a, scene)?;
     if a.out.join("accuracy.csv").exists() && !a.force {
         return Err(CliError::input(format!(
             "{}: already holds accuracy.csv; pass --force to overwrite it",
@@ -306,7 +376,7 @@ fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
             r.name, r.steps, r.wall_seconds, r.status, r.migration, r.dynamics
         )
     };
-    let results = run_ladder(&scene, &rungs, a.jobs, &report)?;
+    let results = run_ladder(scene, &rungs, a.jobs, &report)?;
     let reference = results
         .iter()
         .find(|r| r.name == a.reference)
@@ -316,7 +386,7 @@ fn accuracy_command(a: AccuracyArgs) -> Result<(), CliError> {
         scene_file: a.scene.display().to_string(),
         duration: scene.duration,
     };
-    write_outputs(&a.out, &source, &results, &reference, &title, metric)
+    write_outputs(&a.out, &source, &results, &reference, title, metric)
         .map_err(|e| CliError::failed(format!("{}: {e}", a.out.display())))?;
     eprintln!(
         "wrote {}/accuracy.csv, accuracy.json, accuracy.svg",
