@@ -91,19 +91,10 @@ impl Gmres {
         mut apply: impl FnMut(&[f64], &mut [f64]),
         mut precondition: impl FnMut(&mut [f64]),
     ) -> Outcome {
-        let (n, m) = (self.n, self.max_iterations);
+        let n = self.n;
         assert!(b.len() == n && x.len() == n, "GMRES: sizes differ");
         let b_norm = norm(b);
-        // r₀ = b − A x₀ into v₀ (b itself from a zero guess, without applying A).
-        if x.iter().all(|v| *v == 0.0) {
-            self.basis[..n].copy_from_slice(b);
-        } else {
-            apply(x, &mut self.basis[..n]);
-            for (r, bi) in self.basis[..n].iter_mut().zip(b) {
-                *r = bi - *r;
-            }
-        }
-        let beta = norm(&self.basis[..n]);
+        let beta = self.initial_residual(b, x, &mut apply);
         if beta <= tol * b_norm {
             return Outcome {
                 iterations: 0,
@@ -116,59 +107,110 @@ impl Gmres {
         }
         self.g.fill(0.0);
         self.g[0] = beta;
-        let rows = m + 1;
         let mut residual = beta;
         let mut steps = 0;
-        for j in 0..m {
-            // z_j = M⁻¹ v_j, w = A z_j (w goes into basis row j + 1).
-            let (done, rest) = self.basis.split_at_mut((j + 1) * n);
-            let z = &mut self.preconditioned[j * n..(j + 1) * n];
-            z.copy_from_slice(&done[j * n..]);
-            precondition(z);
-            let w = &mut rest[..n];
-            apply(z, w);
-            let h = &mut self.hessenberg[j * rows..(j + 1) * rows];
-            for i in 0..=j {
-                let vi = &done[i * n..(i + 1) * n];
-                let hij = dot(w, vi);
-                h[i] = hij;
-                for (wk, vk) in w.iter_mut().zip(vi) {
-                    *wk -= hij * vk;
-                }
-            }
-            let hnext = norm(w);
-            h[j + 1] = hnext;
-            if hnext > 0.0 {
-                for wk in w.iter_mut() {
-                    *wk /= hnext;
-                }
-            }
-            // Rotate column j by the earlier rotations, then zero h_{j+1,j} with a new one.
-            for i in 0..j {
-                let (c, s) = (self.cos[i], self.sin[i]);
-                let (a, b) = (h[i], h[i + 1]);
-                h[i] = c * a + s * b;
-                h[i + 1] = -s * a + c * b;
-            }
-            let r = h[j].hypot(h[j + 1]);
-            let (c, s) = if r == 0.0 {
-                (1.0, 0.0)
-            } else {
-                (h[j] / r, h[j + 1] / r)
-            };
-            self.cos[j] = c;
-            self.sin[j] = s;
-            h[j] = r;
-            h[j + 1] = 0.0;
-            self.g[j + 1] = -s * self.g[j];
-            self.g[j] *= c;
-            residual = self.g[j + 1].abs();
+        for j in 0..self.max_iterations {
+            let hnext = self.arnoldi_step(j, &mut apply, &mut precondition);
+            residual = self.givens_step(j);
             steps = j + 1;
             if residual <= tol * b_norm || hnext == 0.0 {
                 break;
             }
         }
-        // y from the triangular system R y = g, then x = Σ y_j z_j.
+        self.add_correction(x, steps);
+        Outcome {
+            iterations: steps,
+            relative_residual: residual / b_norm,
+            converged: residual <= tol * b_norm,
+        }
+    }
+
+    /// r₀ = b − A x₀ into v₀ (b itself from a zero guess, without applying A); returns
+    /// β = ‖r₀‖.
+    fn initial_residual(
+        &mut self,
+        b: &[f64],
+        x: &[f64],
+        apply: &mut impl FnMut(&[f64], &mut [f64]),
+    ) -> f64 {
+        let n = self.n;
+        if x.iter().all(|v| *v == 0.0) {
+            self.basis[..n].copy_from_slice(b);
+        } else {
+            apply(x, &mut self.basis[..n]);
+            for (r, bi) in self.basis[..n].iter_mut().zip(b) {
+                *r = bi - *r;
+            }
+        }
+        norm(&self.basis[..n])
+    }
+
+    /// Arnoldi step j by modified Gram–Schmidt: z_j = M⁻¹ v_j, w = A z_j orthogonalised
+    /// against v₀ … v_j into basis row j + 1 and normalised, its coefficients into column j of
+    /// the Hessenberg matrix; returns h_{j+1,j} = ‖w‖ before normalising (0: the Krylov space
+    /// is invariant).
+    fn arnoldi_step(
+        &mut self,
+        j: usize,
+        apply: &mut impl FnMut(&[f64], &mut [f64]),
+        precondition: &mut impl FnMut(&mut [f64]),
+    ) -> f64 {
+        let (n, rows) = (self.n, self.max_iterations + 1);
+        let (done, rest) = self.basis.split_at_mut((j + 1) * n);
+        let z = &mut self.preconditioned[j * n..(j + 1) * n];
+        z.copy_from_slice(&done[j * n..]);
+        precondition(z);
+        let w = &mut rest[..n];
+        apply(z, w);
+        let h = &mut self.hessenberg[j * rows..(j + 1) * rows];
+        for i in 0..=j {
+            let vi = &done[i * n..(i + 1) * n];
+            let hij = dot(w, vi);
+            h[i] = hij;
+            for (wk, vk) in w.iter_mut().zip(vi) {
+                *wk -= hij * vk;
+            }
+        }
+        let hnext = norm(w);
+        h[j + 1] = hnext;
+        if hnext > 0.0 {
+            for wk in w.iter_mut() {
+                *wk /= hnext;
+            }
+        }
+        hnext
+    }
+
+    /// Rotates Hessenberg column j by the earlier Givens rotations, then zeroes h_{j+1,j}
+    /// with a new one, applied to g as well; returns |g_{j+1}|, the residual norm after
+    /// step j.
+    fn givens_step(&mut self, j: usize) -> f64 {
+        let rows = self.max_iterations + 1;
+        let h = &mut self.hessenberg[j * rows..(j + 1) * rows];
+        for i in 0..j {
+            let (c, s) = (self.cos[i], self.sin[i]);
+            let (a, b) = (h[i], h[i + 1]);
+            h[i] = c * a + s * b;
+            h[i + 1] = -s * a + c * b;
+        }
+        let r = h[j].hypot(h[j + 1]);
+        let (c, s) = if r == 0.0 {
+            (1.0, 0.0)
+        } else {
+            (h[j] / r, h[j + 1] / r)
+        };
+        self.cos[j] = c;
+        self.sin[j] = s;
+        h[j] = r;
+        h[j + 1] = 0.0;
+        self.g[j + 1] = -s * self.g[j];
+        self.g[j] *= c;
+        self.g[j + 1].abs()
+    }
+
+    /// x += Σ y_j z_j, y from the triangular system R y = g of the first `steps` columns.
+    fn add_correction(&self, x: &mut [f64], steps: usize) {
+        let (n, rows) = (self.n, self.max_iterations + 1);
         let mut y = vec![0.0; steps];
         for i in (0..steps).rev() {
             let mut s = self.g[i];
@@ -182,11 +224,6 @@ impl Gmres {
             for (xi, zi) in x.iter_mut().zip(z) {
                 *xi += yk * zi;
             }
-        }
-        Outcome {
-            iterations: steps,
-            relative_residual: residual / b_norm,
-            converged: residual <= tol * b_norm,
         }
     }
 }
