@@ -22,7 +22,7 @@ use crate::flows::FlowSpec;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// The discretisation, in its own module; also reachable here, where it used to live.
+/// The discretisation, in its own module; re-exported here with the rest of the scene.
 pub use crate::scene::resolution::{DEFAULT_MAX_DT, Preset, Resolution};
 
 /// One run.
@@ -170,15 +170,17 @@ impl Scene {
         w
     }
 
-    /// Checks every value against its allowed range; the error names the first bad field.
+    /// Checks every value against its allowed range; the error names the first bad field,
+    /// the sections checked in the order flow, vesicle, resolution, output.
     pub fn validate(&self) -> Result<(), SceneError> {
-        let finite = |field: &str, v: f64| {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                bad(field, format!("must be a finite number, got {v}"))
-            }
-        };
+        self.validate_flow()?;
+        self.validate_vesicle()?;
+        self.validate_resolution()?;
+        self.validate_output()
+    }
+
+    /// The flow and the fluids: Ca where the flow needs one, the flow's own length scale, λ.
+    fn validate_flow(&self) -> Result<(), SceneError> {
         if self.flow.needs_capillary() {
             match self.capillary {
                 None => {
@@ -222,6 +224,12 @@ impl Scene {
                 format!("must be > 0 and finite, got {lambda}"),
             );
         }
+        Ok(())
+    }
+
+    /// The start vesicle: ν in (0, 1], a finite placement, and in Taylor–Couette flow a start
+    /// clear of the singular axis r = 0.
+    fn validate_vesicle(&self) -> Result<(), SceneError> {
         let nu = self.vesicle.reduced_area;
         if !(nu > 0.0 && nu <= 1.0) {
             return bad(
@@ -245,6 +253,12 @@ impl Scene {
                 );
             }
         }
+        Ok(())
+    }
+
+    /// The duration and the discretisation: N even and in range, 0 < Δt ≤ duration, the
+    /// adaptive tolerance in (0, 1), the order 1 or 2.
+    fn validate_resolution(&self) -> Result<(), SceneError> {
         if !(self.duration > 0.0 && self.duration.is_finite()) {
             return bad(
                 "duration",
@@ -290,6 +304,12 @@ impl Scene {
                 format!("must be 1 or 2, got {}", self.resolution.order),
             );
         }
+        Ok(())
+    }
+
+    /// The output cadence: at least one step between outputs; an interval within the
+    /// duration, and with a fixed step a whole number of steps.
+    fn validate_output(&self) -> Result<(), SceneError> {
         if self.output.every == 0 {
             return bad(
                 "output.every",
@@ -320,6 +340,15 @@ impl Scene {
             }
         }
         Ok(())
+    }
+}
+
+/// `Ok` for a finite value, else the error naming `field`.
+fn finite(field: &str, v: f64) -> Result<(), SceneError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        bad(field, format!("must be a finite number, got {v}"))
     }
 }
 
