@@ -180,6 +180,20 @@ pub(crate) fn analyse(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     analysis
 }
 
+impl DynamicsAnalysis {
+    /// `undetermined`, not final: more samples may decide it.
+    fn undetermined(report: DynamicsReport) -> Self {
+        Self {
+            label: Dynamics::Undetermined,
+            report,
+            is_final: false,
+        }
+    }
+}
+
+/// The dynamics rules (crate documentation, "Dynamics") on one window: too short a record is
+/// undetermined; a θ that winds through a half-turn or more is judged by [`winding_theta`],
+/// a bounded one by [`bounded_theta`].
 fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
     let th = &ctx.thresholds;
     let a = stitched(ctx, window);
@@ -197,35 +211,66 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
         swinging: false,
         orbit_ended_at: None,
     };
-    let undetermined = |report: DynamicsReport| DynamicsAnalysis {
-        label: Dynamics::Undetermined,
-        report,
-        is_final: false,
-    };
     let duration = report.analysed_duration;
     if n < 3 || duration < th.min_dynamics_duration {
         report.reason = format!(
             "{n} samples with a defined frame over {duration:.2} < {} time units",
             th.min_dynamics_duration
         );
-        return undetermined(report);
+        return DynamicsAnalysis::undetermined(report);
     }
-    let half_turns = span(&a.theta) / PI;
-    report.theta_half_turns = half_turns;
-    let mid = a.t.partition_point(|&t| t < a.t[0] + 0.5 * duration);
-    let (tl, thl, all) = (&a.t[mid..], &a.theta[mid..], &a.alpha[mid..]);
-    let alpha_turns = (all[all.len() - 1] - all[0]).abs() / (2.0 * PI);
-    report.alpha_turns_last_half = alpha_turns;
-    let k =
-        a.t.partition_point(|&t| t < a.t[0] + th.min_dynamics_duration)
-            .min(n - 1);
-    let membrane =
-        ((a.alpha[n - 1] - a.theta[n - 1]) - (a.alpha[k] - a.theta[k])).abs() / (2.0 * PI);
-    report.membrane_turns = membrane;
+    let w = Windings::of(&a, duration, th.min_dynamics_duration);
+    report.theta_half_turns = w.half_turns;
+    report.alpha_turns_last_half = w.alpha_turns;
+    report.membrane_turns = w.membrane;
+    if w.half_turns >= 1.0 {
+        winding_theta(report, &a, &w)
+    } else {
+        bounded_theta(ctx, report, &a, &w)
+    }
+}
 
-    // "Winds through π or more, in one sense, repeatedly" (physics contract): two half-turns.
-    // A single flip followed by a locked orientation is not tumbling (seen in Taylor–Green at
-    // Ca = 17, λ = 10, started 0.1ℓ from the centre: one half-turn, then co-rotation).
+/// How far the angles of a window (at least three samples) wind: the numbers the rules read.
+struct Windings {
+    /// Time span of the window.
+    duration: f64,
+    /// Range of θ in half-turns.
+    half_turns: f64,
+    /// Index of the first sample of the last half of the span.
+    mid: usize,
+    /// Net winding of α over the last half, in turns.
+    alpha_turns: f64,
+    /// Net winding of α − θ after the start transient, in turns.
+    membrane: f64,
+}
+
+impl Windings {
+    /// The windings of `a` over `duration`, the start transient lasting `transient`.
+    fn of(a: &Angles, duration: f64, transient: f64) -> Self {
+        let n = a.t.len();
+        let half_turns = span(&a.theta) / PI;
+        let mid = a.t.partition_point(|&t| t < a.t[0] + 0.5 * duration);
+        let all = &a.alpha[mid..];
+        let alpha_turns = (all[all.len() - 1] - all[0]).abs() / (2.0 * PI);
+        let k = a.t.partition_point(|&t| t < a.t[0] + transient).min(n - 1);
+        let membrane =
+            ((a.alpha[n - 1] - a.theta[n - 1]) - (a.alpha[k] - a.theta[k])).abs() / (2.0 * PI);
+        Self {
+            duration,
+            half_turns,
+            mid,
+            alpha_turns,
+            membrane,
+        }
+    }
+}
+
+/// θ wound through a half-turn or more. "Winds through π or more, in one sense, repeatedly"
+/// (physics contract): tumbling takes two half-turns, final at three. A single flip followed
+/// by a locked orientation is not tumbling (the paper's Fig. 1d does that:
+/// docs/reproducing.md).
+fn winding_theta(mut report: DynamicsReport, a: &Angles, w: &Windings) -> DynamicsAnalysis {
+    let (half_turns, duration) = (w.half_turns, w.duration);
     if half_turns >= 2.0 {
         report.tumbling_period = tumbling_period(&a.t, &a.theta);
         let settled = half_turns >= 3.0;
@@ -239,26 +284,39 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
             is_final: settled,
         };
     }
-    if half_turns >= 1.0 {
-        report.reason = format!(
-            "θ completed one half-turn ({half_turns:.2}) but not repeatedly (tumbling needs two)"
-        );
-        return undetermined(report);
-    }
+    report.reason = format!(
+        "θ completed one half-turn ({half_turns:.2}) but not repeatedly (tumbling needs two)"
+    );
+    DynamicsAnalysis::undetermined(report)
+}
+
+/// θ stayed within a half-turn. Undetermined while θ still ranges widely over the last half,
+/// while the membrane has not wound enough to tell tank-treading from a rigid rotation, or
+/// (shear) while θ is still on its way to a flip ([`flip_ahead`]); otherwise tank-treading,
+/// with its inclination, swing and frequency over the last half ([`tank_treading`]).
+fn bounded_theta(
+    ctx: &Context,
+    mut report: DynamicsReport,
+    a: &Angles,
+    w: &Windings,
+) -> DynamicsAnalysis {
+    let th = &ctx.thresholds;
+    let (half_turns, membrane, alpha_turns) = (w.half_turns, w.membrane, w.alpha_turns);
+    let (tl, thl) = (&a.t[w.mid..], &a.theta[w.mid..]);
     let late_range = span(thl) / PI;
     if late_range > 0.5 {
         report.reason = format!(
             "θ has not completed a half-turn ({half_turns:.2} of one) but ranges over {late_range:.2} \
              of one in the last half: neither bounded nor tumbling yet"
         );
-        return undetermined(report);
+        return DynamicsAnalysis::undetermined(report);
     }
     if membrane < th.min_membrane_turns || tl.len() < 3 {
         report.reason = format!(
             "θ bounded ({half_turns:.2} half-turns) but the membrane (α − θ) wound only {membrane:.2} turns \
              after the start transient ({alpha_turns:.2} turns of α over the last half)"
         );
-        return undetermined(report);
+        return DynamicsAnalysis::undetermined(report);
     }
     let (mean, std) = whole_cycle_mean_std(tl, thl);
     let amplitude = (2.0f64.sqrt() * std).to_degrees();
@@ -268,14 +326,31 @@ fn analyse_window(ctx: &Context, window: &[Sample]) -> DynamicsAnalysis {
                 "θ bounded ({half_turns:.2} half-turns) so far, but {why}: a tumbler slowing \
                  by its flip near the transition looks bounded for a long time"
             );
-            return undetermined(report);
+            return DynamicsAnalysis::undetermined(report);
         }
     }
+    tank_treading(ctx, report, a, w, mean, amplitude)
+}
+
+/// Tank-treading: θ bounded about `mean` with the swing `amplitude` (degrees) while the
+/// membrane winds; α's rate over the last half is the frequency. Final once bounded for
+/// `long_duration`.
+fn tank_treading(
+    ctx: &Context,
+    mut report: DynamicsReport,
+    a: &Angles,
+    w: &Windings,
+    mean: f64,
+    amplitude: f64,
+) -> DynamicsAnalysis {
+    let th = &ctx.thresholds;
+    let (half_turns, membrane, alpha_turns) = (w.half_turns, w.membrane, w.alpha_turns);
     report.inclination_deg = Some(wrap_half_turn(mean).to_degrees());
     report.swing_amplitude_deg = Some(amplitude);
     report.swinging = amplitude > th.swing_amplitude_deg;
-    report.tank_treading_frequency = fit_line(tl, all).map(|f| f.slope.abs() / (2.0 * PI));
-    let settled = duration >= th.long_duration;
+    report.tank_treading_frequency =
+        fit_line(&a.t[w.mid..], &a.alpha[w.mid..]).map(|f| f.slope.abs() / (2.0 * PI));
+    let settled = w.duration >= th.long_duration;
     report.reason = format!(
         "θ bounded ({half_turns:.2} half-turns) while the membrane (α − θ) wound {membrane:.2} turns after \
          the start transient ({alpha_turns:.2} turns of α over the last half){}{}",
