@@ -153,7 +153,9 @@ pub(crate) struct MigrationAnalysis {
     pub is_final: bool,
 }
 
-/// Analyses the window (already cut at the decisive event, if any).
+/// Analyses the window (already cut at the decisive event, if any): the trend of d is fitted
+/// and reported whatever decides the label; a decisive event decides it if there is one
+/// ([`decided`]), else the trend rules.
 pub(crate) fn analyse(
     ctx: &Context,
     window: &[Sample],
@@ -163,26 +165,7 @@ pub(crate) fn analyse(
         .iter()
         .filter_map(|s| ctx.dispersion(s).map(|d| (s.t, d)))
         .unzip();
-    let mut report = MigrationReport {
-        reason: String::new(),
-        start_dispersion: d.first().copied(),
-        end_dispersion: d.last().copied(),
-        drift_rate: None,
-        drift_rate_stderr: None,
-        drift_rate_stderr_iid: None,
-        drift_sigmas: None,
-        total_drift: None,
-        drift_bound: None,
-        late_drift_rate: None,
-        late_drift_rate_stderr: None,
-        relaxing: false,
-        rate_threshold: ctx.thresholds.rate_threshold(),
-        oscillation_period: None,
-        averaged_points: 0,
-        left_start_cell: false,
-        left_cell_at: None,
-        reached_center_at: None,
-    };
+    let mut report = MigrationReport::empty(&d, ctx.thresholds.rate_threshold());
     if matches!(ctx.flow, FlowKind::Shear) {
         report.reason = "shear flow has no reference point: no migration to judge".into();
         return MigrationAnalysis {
@@ -192,46 +175,9 @@ pub(crate) fn analyse(
         };
     }
     let trend = trend(&t, &d, &ctx.thresholds);
-    report.drift_rate = trend.whole.map(|f| f.slope);
-    // An infinite standard error (fewer than three effectively independent averages) is
-    // reported as none: the rate stands without a significance.
-    let finite = |x: f64| (x.is_finite() && x > 0.0).then_some(x);
-    report.drift_rate_stderr = trend.whole.and_then(|f| finite(f.slope_stderr));
-    report.drift_rate_stderr_iid = trend.whole.and_then(|f| finite(f.slope_stderr_iid));
-    report.drift_sigmas = trend
-        .whole
-        .and_then(|f| finite(f.slope_stderr).map(|e| f.slope.abs() / e));
-    report.total_drift = trend.total;
-    report.drift_bound = trend.bound;
-    report.late_drift_rate = trend.late.map(|f| f.slope);
-    report.late_drift_rate_stderr = trend.late.and_then(|f| finite(f.slope_stderr));
-    report.relaxing = trend.relaxing;
-    report.oscillation_period = trend.period;
-    report.averaged_points = trend.points;
+    report.record(&trend);
     match decisive {
-        Some(Decisive::LeftCell { t, .. }) => {
-            report.left_start_cell = true;
-            report.left_cell_at = Some(t);
-            report.reason = format!("left its starting cell at t = {t:.3} (decisive)");
-            MigrationAnalysis {
-                label: Migration::Outward,
-                report,
-                is_final: true,
-            }
-        }
-        Some(Decisive::Center { arrived, .. }) => {
-            let th = &ctx.thresholds;
-            report.reached_center_at = Some(arrived);
-            report.reason = format!(
-                "reached the vortex centre (d < {} R) at t = {arrived:.3} and stayed {} time units (decisive)",
-                th.center_radius, th.center_dwell
-            );
-            MigrationAnalysis {
-                label: Migration::Inward,
-                report,
-                is_final: true,
-            }
-        }
+        Some(event) => decided(event, report, &ctx.thresholds),
         None => {
             report.reason = trend.reason;
             MigrationAnalysis {
@@ -240,6 +186,79 @@ pub(crate) fn analyse(
                 is_final: trend.settled,
             }
         }
+    }
+}
+
+impl MigrationReport {
+    /// The report before any analysis: the first and last dispersion `d` and the rate
+    /// threshold in force.
+    fn empty(d: &[f64], rate_threshold: f64) -> Self {
+        Self {
+            reason: String::new(),
+            start_dispersion: d.first().copied(),
+            end_dispersion: d.last().copied(),
+            drift_rate: None,
+            drift_rate_stderr: None,
+            drift_rate_stderr_iid: None,
+            drift_sigmas: None,
+            total_drift: None,
+            drift_bound: None,
+            late_drift_rate: None,
+            late_drift_rate_stderr: None,
+            relaxing: false,
+            rate_threshold,
+            oscillation_period: None,
+            averaged_points: 0,
+            left_start_cell: false,
+            left_cell_at: None,
+            reached_center_at: None,
+        }
+    }
+
+    /// The numbers of the trend fit, all but its reason.
+    fn record(&mut self, trend: &Trend) {
+        self.drift_rate = trend.whole.map(|f| f.slope);
+        // An infinite standard error (fewer than three effectively independent averages) is
+        // reported as none: the rate stands without a significance.
+        let finite = |x: f64| (x.is_finite() && x > 0.0).then_some(x);
+        self.drift_rate_stderr = trend.whole.and_then(|f| finite(f.slope_stderr));
+        self.drift_rate_stderr_iid = trend.whole.and_then(|f| finite(f.slope_stderr_iid));
+        self.drift_sigmas = trend
+            .whole
+            .and_then(|f| finite(f.slope_stderr).map(|e| f.slope.abs() / e));
+        self.total_drift = trend.total;
+        self.drift_bound = trend.bound;
+        self.late_drift_rate = trend.late.map(|f| f.slope);
+        self.late_drift_rate_stderr = trend.late.and_then(|f| finite(f.slope_stderr));
+        self.relaxing = trend.relaxing;
+        self.oscillation_period = trend.period;
+        self.averaged_points = trend.points;
+    }
+}
+
+/// The label a decisive Taylor–Green event gives, final: leaving the start cell is outward,
+/// settling at the vortex centre inward.
+fn decided(event: Decisive, mut report: MigrationReport, th: &Thresholds) -> MigrationAnalysis {
+    let label = match event {
+        Decisive::LeftCell { t, .. } => {
+            report.left_start_cell = true;
+            report.left_cell_at = Some(t);
+            report.reason = format!("left its starting cell at t = {t:.3} (decisive)");
+            Migration::Outward
+        }
+        Decisive::Center { arrived, .. } => {
+            report.reached_center_at = Some(arrived);
+            report.reason = format!(
+                "reached the vortex centre (d < {} R) at t = {arrived:.3} and stayed {} time units (decisive)",
+                th.center_radius, th.center_dwell
+            );
+            Migration::Inward
+        }
+    };
+    MigrationAnalysis {
+        label,
+        report,
+        is_final: true,
     }
 }
 
@@ -284,159 +303,231 @@ struct Averages {
     monotone: bool,
 }
 
-/// The trend rules of the crate documentation ("Migration", steps 3–4) on one series of d.
+/// The cycle averages of d with the lines fitted through them: the evidence a trend is
+/// judged on.
+struct Evidence {
+    avg: Averages,
+    /// The line through all averages.
+    fit: TrendFit,
+    /// The line through the later half of the averages, by time (from index `k`): the
+    /// persistence check, and the rate of a relaxation; `None` with fewer than three.
+    late: Option<TrendFit>,
+    k: usize,
+}
+
+impl Evidence {
+    /// Averages d over its cycles (or blocks) and fits both lines; why not, if it cannot.
+    fn fit(t: &[f64], d: &[f64], th: &Thresholds, duration: f64) -> Result<Self, String> {
+        let Some(avg) = averages(t, d, th) else {
+            return Err(format!(
+                "the oscillation of d does not resolve into {} whole cycles over {duration:.1} time units",
+                th.min_cycles
+            ));
+        };
+        let Some(mut fit) = fit_trend(&avg.mid, &avg.mean) else {
+            return Err("cycle averages could not be fitted".into());
+        };
+        // A monotone d (no oscillation, as into the core of Taylor–Couette) leaves autocorrelated
+        // residuals about a line only through its curvature, not through noise, and its direction
+        // is certain: the correction, which guards against noise read as a trend, is not applied.
+        if avg.monotone {
+            fit.slope_stderr = fit.slope_stderr_iid;
+        }
+        let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
+        let k = avg.mid.partition_point(|&m| m < half);
+        let mut late = fit_trend(&avg.mid[k..], &avg.mean[k..]).filter(|_| avg.mid.len() - k >= 3);
+        if let (true, Some(l)) = (avg.monotone, late.as_mut()) {
+            l.slope_stderr = l.slope_stderr_iid;
+        }
+        Ok(Self { avg, fit, late, k })
+    }
+
+    /// Slope times the span the averages cover (R).
+    fn total(&self) -> f64 {
+        self.fit.slope * self.avg.span
+    }
+
+    /// The fitted numbers every reason starts with.
+    fn describe(&self) -> String {
+        let (avg, fit, late) = (&self.avg, self.fit, self.late);
+        let what = match avg.period {
+            Some(p) => format!("{} cycles of period {p:.2}", avg.mid.len()),
+            None => format!("{} block means (d does not oscillate)", avg.mid.len()),
+        };
+        format!(
+            "drift {:.3e} ± {:.1e} R per time unit ({:.1}σ, {}) over {what}; later half {}",
+            fit.slope,
+            fit.slope_stderr,
+            fit.slope.abs() / fit.slope_stderr,
+            if avg.monotone {
+                "d monotone: σ of independent residuals".to_string()
+            } else {
+                format!(
+                    "autocorrelation-corrected; {:.1e} if independent",
+                    fit.slope_stderr_iid
+                )
+            },
+            late.map_or("–".to_string(), |l| format!(
+                "{:.3e} ± {:.1e}",
+                l.slope, l.slope_stderr
+            )),
+        )
+    }
+}
+
+/// When a fitted slope counts: significant beyond `z` standard errors, resolved when also
+/// faster than the rate threshold `floor` (the drift floor, or the user's negligible rate).
+struct Rules {
+    z: f64,
+    floor: f64,
+}
+
+impl Rules {
+    fn significant(&self, f: &TrendFit) -> bool {
+        f.slope.abs() > self.z * f.slope_stderr
+    }
+
+    fn resolved(&self, f: &TrendFit) -> bool {
+        self.significant(f) && f.slope.abs() > self.floor
+    }
+}
+
+/// The trend rules of the crate documentation ("Migration", steps 3–5) on one series of d:
+/// a resolved and persistent drift is a migration ([`migrating`]); otherwise the judged fit,
+/// the whole window's or for a relaxation its later half's, is bounded ([`not_migrating`]).
 fn trend(t: &[f64], d: &[f64], th: &Thresholds) -> Trend {
     let n = t.len();
     if n < 8 {
         return Trend::undetermined(format!("only {n} dispersion samples"));
     }
     let duration = t[n - 1] - t[0];
-    let Some(avg) = averages(t, d, th) else {
-        return Trend::undetermined(format!(
-            "the oscillation of d does not resolve into {} whole cycles over {duration:.1} time units",
-            th.min_cycles
-        ));
+    let e = match Evidence::fit(t, d, th, duration) {
+        Ok(e) => e,
+        Err(why) => return Trend::undetermined(why),
     };
-    let Some(mut fit) = fit_trend(&avg.mid, &avg.mean) else {
-        return Trend::undetermined("cycle averages could not be fitted".into());
+    let rules = Rules {
+        z: th.significance,
+        floor: th.rate_threshold(),
     };
-    // A monotone d (no oscillation, as into the core of Taylor–Couette) leaves autocorrelated
-    // residuals about a line only through its curvature, not through noise, and its direction
-    // is certain: the correction, which guards against noise read as a trend, is not applied.
-    if avg.monotone {
-        fit.slope_stderr = fit.slope_stderr_iid;
-    }
-    // The later half of the averages, by time: persistence, and the rate of a relaxation.
-    let half = 0.5 * (avg.mid[0] + avg.mid[avg.mid.len() - 1]);
-    let k = avg.mid.partition_point(|&m| m < half);
-    let mut late = fit_trend(&avg.mid[k..], &avg.mean[k..]).filter(|_| avg.mid.len() - k >= 3);
-    if let (true, Some(l)) = (avg.monotone, late.as_mut()) {
-        l.slope_stderr = l.slope_stderr_iid;
-    }
-    let floor = th.rate_threshold();
-    let z = th.significance;
-    let total = fit.slope * avg.span;
+    let (fit, late) = (e.fit, e.late);
     let sense = fit.slope.signum();
-    let significant = |f: &TrendFit| f.slope.abs() > z * f.slope_stderr;
-    // Resolved: significant and faster than the floor (or the user's negligible rate).
-    let resolved = |f: &TrendFit| significant(f) && f.slope.abs() > floor;
     let persistent = late.is_some_and(|l| sense * l.slope >= th.persistence * fit.slope.abs());
-    let relaxing = resolved(&fit) && late.is_some() && !persistent;
+    let relaxing = rules.resolved(&fit) && late.is_some() && !persistent;
     // The fit a `none` rests on: the whole window, or for a relaxation its later half.
     let judged = if relaxing { late } else { Some(fit) };
-    let what = match avg.period {
-        Some(p) => format!("{} cycles of period {p:.2}", avg.mid.len()),
-        None => format!("{} block means (d does not oscillate)", avg.mid.len()),
-    };
     let mut out = Trend {
         label: Migration::Undetermined,
         settled: false,
         reason: String::new(),
         whole: Some(fit),
         late,
-        total: Some(total),
+        total: Some(e.total()),
         bound: judged
-            .map(|f| f.slope.abs() + z * f.slope_stderr)
+            .map(|f| f.slope.abs() + rules.z * f.slope_stderr)
             .filter(|b| b.is_finite()),
         relaxing,
-        period: avg.period,
-        points: avg.mid.len(),
+        period: e.avg.period,
+        points: e.avg.mid.len(),
     };
-    let numbers = format!(
-        "drift {:.3e} ± {:.1e} R per time unit ({:.1}σ, {}) over {what}; later half {}",
-        fit.slope,
-        fit.slope_stderr,
-        fit.slope.abs() / fit.slope_stderr,
-        if avg.monotone {
-            "d monotone: σ of independent residuals".to_string()
-        } else {
-            format!(
-                "autocorrelation-corrected; {:.1e} if independent",
-                fit.slope_stderr_iid
-            )
-        },
-        late.map_or("–".to_string(), |l| format!(
-            "{:.3e} ± {:.1e}",
-            l.slope, l.slope_stderr
-        )),
-    );
+    let numbers = e.describe();
     if duration < th.min_trend_duration {
         out.reason = format!(
             "{numbers}; series covers {duration:.1} < {} time units",
             th.min_trend_duration
         );
-    } else if resolved(&fit) && persistent {
-        out.label = if fit.slope < 0.0 {
-            Migration::Inward
-        } else {
-            Migration::Outward
-        };
-        // Final: beyond the settling confidence and clear of the floor at it, over enough
-        // cycles and time, and the later half significant on its own in the same sense.
-        let zs = th.settle_significance;
-        out.settled = fit.slope.abs() > zs * fit.slope_stderr
-            && fit.slope.abs() - z * fit.slope_stderr > floor
-            && avg.mid.len() >= 2 * th.min_cycles
-            && (avg.span >= th.min_settle_duration || total.abs() >= th.settle_drift)
-            && late.is_some_and(|l| sense * l.slope > z * l.slope_stderr);
-        out.reason = format!(
-            "{numbers}; significant, persistent and above {floor:.1e}{}",
-            if out.settled { ", settled" } else { "" }
-        );
+    } else if rules.resolved(&fit) && persistent {
+        migrating(&mut out, &e, &rules, th, &numbers);
     } else if let Some(j) = judged {
-        // Not a migration: bounded near zero if the judged fit is not significant or not
-        // faster than the floor, over a long enough span.
-        let span = if relaxing {
-            avg.mid[avg.mid.len() - 1] - avg.mid[k]
-        } else {
-            avg.span
-        };
-        let bound = j.slope.abs() + z * j.slope_stderr;
-        let what = if relaxing {
-            "relaxing (the later half keeps less than the persistence fraction); the later half"
-        } else {
-            "the drift"
-        };
-        if !j.slope_stderr.is_finite() || j.effective_points < th.min_cycles as f64 {
-            // Too few effectively independent averages to bound anything (a smooth curve
-            // through the averages, e.g. an accelerating drift, reads as autocorrelation).
-            out.reason = format!(
-                "{numbers}; {what} rests on {:.1} effectively independent averages (lag-1 autocorrelation {:.2}, {} needed): no bound yet",
-                j.effective_points, j.lag1, th.min_cycles
-            );
-        } else if !resolved(&j)
-            && avg.span >= th.no_drift_duration
-            && avg.mid.len() >= 2 * th.min_cycles
-        {
-            out.label = Migration::None;
-            // Final once the window spans twice the `none` span and its later half shows no
-            // resolved drift either (a drift building up late would).
-            out.settled = avg.span >= 2.0 * th.no_drift_duration
-                && late.is_some_and(|l| l.slope_stderr.is_finite() && !resolved(&l));
-            out.reason = format!(
-                "{numbers}; no net migration: {what} is {} over {span:.1} time units, bound {bound:.2e} R per time unit{}",
-                if significant(&j) {
-                    format!("below the rate threshold {floor:.1e}")
-                } else {
-                    format!("not significant (< {z}σ)")
-                },
-                if out.settled { ", settled" } else { "" }
-            );
-        } else if !resolved(&j) {
-            out.reason = format!(
-                "{numbers}; {what} is not resolved (bound {bound:.2e}) but the averages span {:.1} < {} time units",
-                avg.span, th.no_drift_duration
-            );
-        } else {
-            out.reason = format!(
-                "{numbers}; {what} still drifts at {:.3e} ± {:.1e}: neither a persistent migration nor bounded yet",
-                j.slope, j.slope_stderr
-            );
-        }
+        not_migrating(&mut out, &e, j, &rules, th, &numbers);
     } else {
         out.reason = format!("{numbers}; relaxing, too few later averages to judge");
     }
     out
+}
+
+/// A resolved, persistent drift: inward or outward by its sign. Final beyond the settling
+/// confidence and clear of the floor at it, over enough cycles and time, and the later half
+/// significant on its own in the same sense.
+fn migrating(out: &mut Trend, e: &Evidence, rules: &Rules, th: &Thresholds, numbers: &str) {
+    let (fit, avg, z, floor) = (e.fit, &e.avg, rules.z, rules.floor);
+    let sense = fit.slope.signum();
+    out.label = if fit.slope < 0.0 {
+        Migration::Inward
+    } else {
+        Migration::Outward
+    };
+    let zs = th.settle_significance;
+    out.settled = fit.slope.abs() > zs * fit.slope_stderr
+        && fit.slope.abs() - z * fit.slope_stderr > floor
+        && avg.mid.len() >= 2 * th.min_cycles
+        && (avg.span >= th.min_settle_duration || e.total().abs() >= th.settle_drift)
+        && e.late.is_some_and(|l| sense * l.slope > z * l.slope_stderr);
+    out.reason = format!(
+        "{numbers}; significant, persistent and above {floor:.1e}{}",
+        if out.settled { ", settled" } else { "" }
+    );
+}
+
+/// Not a migration: `none`, bounded near zero, if the judged fit `j` is not significant or
+/// not faster than the floor over a long enough span and enough effectively independent
+/// averages; otherwise undetermined, the reason saying what is missing.
+fn not_migrating(
+    out: &mut Trend,
+    e: &Evidence,
+    j: TrendFit,
+    rules: &Rules,
+    th: &Thresholds,
+    numbers: &str,
+) {
+    let (avg, z, floor) = (&e.avg, rules.z, rules.floor);
+    let span = if out.relaxing {
+        avg.mid[avg.mid.len() - 1] - avg.mid[e.k]
+    } else {
+        avg.span
+    };
+    let bound = j.slope.abs() + z * j.slope_stderr;
+    let what = if out.relaxing {
+        "relaxing (the later half keeps less than the persistence fraction); the later half"
+    } else {
+        "the drift"
+    };
+    if !j.slope_stderr.is_finite() || j.effective_points < th.min_cycles as f64 {
+        // Too few effectively independent averages to bound anything (a smooth curve
+        // through the averages, e.g. an accelerating drift, reads as autocorrelation).
+        out.reason = format!(
+            "{numbers}; {what} rests on {:.1} effectively independent averages (lag-1 autocorrelation {:.2}, {} needed): no bound yet",
+            j.effective_points, j.lag1, th.min_cycles
+        );
+    } else if !rules.resolved(&j)
+        && avg.span >= th.no_drift_duration
+        && avg.mid.len() >= 2 * th.min_cycles
+    {
+        out.label = Migration::None;
+        // Final once the window spans twice the `none` span and its later half shows no
+        // resolved drift either (a drift building up late would).
+        out.settled = avg.span >= 2.0 * th.no_drift_duration
+            && e.late
+                .is_some_and(|l| l.slope_stderr.is_finite() && !rules.resolved(&l));
+        out.reason = format!(
+            "{numbers}; no net migration: {what} is {} over {span:.1} time units, bound {bound:.2e} R per time unit{}",
+            if rules.significant(&j) {
+                format!("below the rate threshold {floor:.1e}")
+            } else {
+                format!("not significant (< {z}σ)")
+            },
+            if out.settled { ", settled" } else { "" }
+        );
+    } else if !rules.resolved(&j) {
+        out.reason = format!(
+            "{numbers}; {what} is not resolved (bound {bound:.2e}) but the averages span {:.1} < {} time units",
+            avg.span, th.no_drift_duration
+        );
+    } else {
+        out.reason = format!(
+            "{numbers}; {what} still drifts at {:.3e} ± {:.1e}: neither a persistent migration nor bounded yet",
+            j.slope, j.slope_stderr
+        );
+    }
 }
 
 fn averages(t: &[f64], d: &[f64], th: &Thresholds) -> Option<Averages> {
