@@ -2,18 +2,13 @@
 //! resamples ([`low_pass`]), and the smooth filter applied to the membrane after every step
 //! ([`smooth`]).
 //!
-//! **Why a filter every step.** A vesicle at high Ca and λ > 1 folds sharply as it tumbles.
-//! Measured (issue #12) on the sweep point Ca = 80, λ = 7.2 (Taylor–Green ℓ = 18, ν = 0.6,
-//! `balanced`): without a filter its nodes develop an odd–even zig-zag, the Fourier mode
-//! k = N/2 of the coordinates (visible at N = 96 by t = 10.7, turning angles up to 1.1 rad per
-//! node), the area/length change of a step then falls only in proportion to Δt, and the step
-//! size is driven to its smallest: the run fails at t = 10.0 at N = 48 and t = 10.8 at N = 96
-//! (with the redistribution guard of [`crate::simulation`]; before that guard, at t = 11.6 /
-//! 12.9 / 44.7 at N = 48 / 64 / 96, the correction having refused since the redistribution's
-//! cut removed part of a fold). A grid-scale mode is not physics at any N, and where the
-//! bending force (∝ k⁴/Ca) is weak nothing in the step damps it. With [`smooth`] after every
-//! step the same scene runs its 500 time units at N = 48 (40 s) and N = 96 and gives the same
-//! answer (docs/corner.md, "The shape filter").
+//! **Why a filter every step.** A vesicle at high Ca and λ > 1 folds sharply as it tumbles,
+//! and its nodes can develop an odd–even zig-zag, the Fourier mode k = N/2 of the coordinates.
+//! A grid-scale mode is not physics at any N, and where the bending force (∝ k⁴/Ca) is weak
+//! nothing in the step damps it: it grows, the area/length change of a step then falls only in
+//! proportion to Δt, and the step size is driven to its smallest. [`smooth`] after every step
+//! removes that mode (measured on Taylor–Green Ca = 80, λ = 7.2: docs/corner.md, "The shape
+//! filter").
 //!
 //! **Which filter.** The exponential filter of Hou & Li (J. Comput. Phys. 226 (2007) 379),
 //! σ(k) = exp(−36 (|k|/(N/2))³⁶), made for nearly singular interfaces computed by
@@ -22,12 +17,11 @@
 //! proportion to the step, σ(k)^{Δt/τ} with τ = 5·10⁻³ (the presets' largest step): the exact
 //! solution over Δt of a damping ∂_t X̂_k = −(36/τ)(|k|/(N/2))³⁶ X̂_k, so the run solves one
 //! equation whatever its step. At a fixed strength per step the damping would grow with the
-//! number of steps and the answer would not converge as Δt → 0 (measured: SBDF2's
-//! self-convergence in shear at N = 32 stalled at 2.4·10⁻⁵). The sharp [`low_pass`] after
-//! every step cuts a third of the modes at any N, and the same scene then failed at t = 85 on
-//! a fold at N = 48. The filter follows the step as a split (Lie) step, first order in the
-//! modes it damps, and before the area/length correction, which restores what it changes of
-//! A and L; the step controller measures the step's own error, before either.
+//! number of steps and the answer would not converge as Δt → 0; the sharp [`low_pass`] after
+//! every step cuts a third of the modes at any N and does not keep a fold resolved (both
+//! measured on docs/corner.md). The filter follows the step as a split (Lie) step, first order
+//! in the modes it damps, and before the area/length correction, which restores what it
+//! changes of A and L; the step controller measures the step's own error, before either.
 
 use crate::curve::spectral::Spectral;
 use rustfft::num_complex::Complex64;

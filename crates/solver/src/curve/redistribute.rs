@@ -2,8 +2,7 @@
 //! curve to a prescribed density, without changing the curve.
 //!
 //! Nodes move with the membrane velocity, so tank-treading carries them round and bunches them
-//! up: in Taylor–Green flow at N = 32 the spacing ratio reached 7 (0.06 to 0.41 R) before a
-//! λ = 10 run blew up. Redistribution is a change of parameter α → α′ with
+//! up until the run blows up. Redistribution is a change of parameter α → α′ with
 //! α′ = 2π M(α)/M(2π), M(α) = ∫₀^α ρ ds, ρ the target node density: the curve's trigonometric
 //! interpolant is evaluated at the old parameters α_k where M(α_k) = k M(2π)/N, counted from
 //! node 0, which stays where it is: node 0 is the material marker of the tank-treading angle,
@@ -12,17 +11,14 @@
 //! stays one material point.
 //!
 //! **Which density** ([`Density`]). Equal arclength (ρ = 1) is the textbook target, but it is
-//! the wrong one for a deflated vesicle at low N. Measured (issue #12) on a ν = 0.6 vesicle in
-//! Taylor–Green flow at N = 48 (Ca = 80, λ = 26.8): the start ellipse, sampled in its angle,
-//! has nodes 3.4 × denser at the tips than on the flanks and a spectrum that falls to 10⁻¹⁶ of
-//! its energy at the Nyquist mode; resampled to equal arclength its upper half of modes holds
-//! 350 × more energy (3·10⁻⁸ → 1.1·10⁻⁵, the top four modes 3000 ×) — the arclength
-//! parameterisation of the pointed tips is not resolved by 48 nodes — and the node speed |X_α|
-//! of the new interpolant carries a 1 % sawtooth at the Nyquist mode (10⁻⁵ before). Local
-//! inextensibility then preserves that sawtooth at the nodes for ever, the products
-//! |X_α|⁻¹ ∂_α X alias the large low modes into the top ones, and three time units later those
-//! grow, the nodes bunch (spacing ratio 1.03 → 89 in 0.5 time units) and the run fails with a
-//! 19 % length error. [`Density::Curvature`] places the nodes as the start ellipse does:
+//! the wrong one for a deflated vesicle at low N: the start ellipse, sampled in its angle, has
+//! its nodes denser at the tips than on the flanks and a spectrum that falls to round-off, while
+//! the arclength parameterisation of its pointed tips is not resolved by few nodes. Resampled
+//! to equal arclength its upper modes gain energy and the node speed |X_α| a sawtooth at the
+//! Nyquist mode; local inextensibility then preserves that sawtooth at the nodes, the products
+//! |X_α|⁻¹ ∂_α X alias the large low modes into the top ones, those grow, the nodes bunch and
+//! the run fails (measured at ν = 0.6, N = 48: docs/corner.md, "Redistribution").
+//! [`Density::Curvature`] places the nodes as the start ellipse does:
 //! ρ = (c̄² + c²)^{1/6}, c̄ = 2π/L, so the spacing h ∝ c^{−1/3} where the curvature dominates (an
 //! ellipse sampled in its angle has exactly h ∝ c^{−1/3}, since |X_θ| = (ab/c)^{1/3}), and
 //! tends to equal arclength on a nearly round or flat membrane. ρ is smooth (c² is), so the
@@ -32,14 +28,12 @@
 //! interpolant at non-equispaced parameters, and in the new parameter they are not band-limited:
 //! what N nodes cannot resolve of the new parameterisation folds into the top modes. A
 //! tank-treading vesicle carries its dense nodes off the tips, so the curvature density must be
-//! restored every half turn (Ca = 80, λ = 1, N = 48: 14 redistributions in 10 time units), and
-//! without a filter those folds accumulated until the correction was refused (7287 refusals,
-//! length error 2.5 %). Removing the modes above N/3 of every resampled field after the
-//! resampling ([`low_pass`]) ran the same scene with errors ≤ 10⁻¹² (measured with
-//! `examples/corner_diag.rs`; docs/corner.md). The area/length correction that follows
-//! restores what the filter changes of A and L; where it cannot (the cut removed part of a
-//! sharp fold: Ca = 80, λ = 7.2, N = 48, 0.8 % of the length), the simulation redoes the
-//! resampling without the cut, or keeps the old nodes ([`crate::simulation`]).
+//! restored every half turn, and without a filter those folds accumulate until the correction
+//! can no longer restore A and L. Removing the modes above N/3 of every resampled field after
+//! the resampling ([`low_pass`]) keeps the errors at round-off (docs/corner.md). The area/length
+//! correction that follows restores what the filter changes of A and L; where it cannot (the cut
+//! removed part of a sharp fold), the simulation redoes the resampling without the cut, or keeps
+//! the old nodes ([`crate::simulation`]).
 use crate::curve::filter::low_pass;
 use crate::curve::geometry::Geometry;
 use crate::curve::spectral::Spectral;
@@ -250,7 +244,7 @@ mod tests {
     fn curvature_density_keeps_the_start_ellipse_resolved() {
         // The ν = 0.6 start ellipse at N = 48, sampled in its angle (nodes 3.4 × denser at the
         // tips; its modes above N/4 are round-off, 1e-31 of the energy). Redistributed to
-        // equal arclength that upper half holds 1.2e-5 of the energy (issue #12); to the
+        // equal arclength that upper half holds 1.2e-5 of the energy; to the
         // curvature density 3.6e-8, 330 × less (measured).
         let n = 48;
         let sp = Spectral::new(n);

@@ -17,15 +17,15 @@ pub struct Numerics {
     pub order: u8,
     /// Restore A0 and L0 after every step.
     pub area_length_correction: bool,
-    /// Redistribute the nodes to equal arclength when their spacing drifts apart.
+    /// Redistribute the nodes to `redistribute_density` (by default the curvature density,
+    /// not equal arclength) when their spacing drifts away from it.
     pub redistribute: bool,
-    /// ... when the largest node spacing exceeds the smallest by this factor, and at most once
-    /// every `redistribute_interval` steps. Resampling an under-resolved curve injects
-    /// grid-scale noise, so it is done only when needed and the noise is given time to be damped
-    /// by bending: redistributing at every step past a ratio of 1.5 destabilised a Taylor–Green
-    /// run at Ca = 80, λ = 100, N = 48 (61 redistributions, area error 9 % at t = 0.7), while
-    /// never redistributing let a λ = 10 run at N = 32 bunch its nodes to a ratio of 7 and blow
-    /// up. With 2 and 200 steps both run.
+    /// ... when the largest spacing measured against the density exceeds the smallest by this
+    /// factor ([`crate::curve::redistribute::Density::spacing_ratio`]), and at most once every
+    /// `redistribute_interval` steps. Resampling an under-resolved curve injects grid-scale
+    /// noise, so it is done only when needed and bending is given time to damp the noise: too
+    /// eager a trigger destabilises a run, none lets the nodes bunch until it blows up
+    /// (docs/corner.md, "The redistribution trigger").
     pub redistribute_ratio: f64,
     /// The node density redistribution moves to, and against which the spacing ratio is
     /// measured ([`crate::curve::redistribute::Density`]).
