@@ -18,7 +18,7 @@ use crate::run::PointStatus;
 use crate::run::stored::Stored;
 use crate::schedule::claims::{self, Claim, UNREADABLE_AFTER};
 use crate::schedule::{all_points, is_settled, load_spec, point_dir, standing};
-use crate::spec::Point;
+use crate::spec::{Point, SweepSpec};
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -276,7 +276,6 @@ fn last_time(path: &Path) -> Option<f64> {
 /// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
 pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
     let (spec, grid) = load_spec(&root.join("spec.json"))?;
-    let timeout = spec.claim_timeout;
     let points = all_points(&spec, &grid, root);
     let now = claims::now();
     let mut st = SweepStatus {
@@ -292,90 +291,105 @@ pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
         pending: 0,
         pending_checkpointed: 0,
         outside_grid: 0,
-        claim_timeout: timeout,
+        claim_timeout: spec.claim_timeout,
     };
     for p in &points {
-        let dir = point_dir(root, p);
         // A summary wins over a claim: a finishing holder writes its summary before it drops
         // the claim. A claimed point's checkpoint is not judged: its holder is writing it.
-        let has_summary = dir.join("summary.json").exists();
-        let claim_path = dir.join("claim.json");
-        if !has_summary && claim_path.exists() {
-            let claim = claims::read(&dir);
-            let stale = match &claim {
-                Some(c) => stale_reason(c, now, timeout),
-                None => claims::file_age(&claim_path)
-                    .filter(|a| *a > UNREADABLE_AFTER)
-                    .map(|a| format!("unreadable for {}", age(a))),
-            };
-            // Its holder is gone, so its files are at rest and can be judged.
-            if let Some(why) = &stale {
-                if let Stored::Damaged(d) = standing(root, p, &spec).stored {
-                    st.damaged
-                        .push((p.clone(), format!("{d} (its claim is stale: {why})")));
-                    continue;
-                }
-            }
-            st.running.push(Running {
-                point: p.clone(),
-                claim,
-                stale,
-                t: last_time(&dir.join("trajectory.csv")),
-                // Written atomically by its holder: whole or absent, never half.
-                extension: std::fs::read_to_string(dir.join("checkpoint.json"))
-                    .ok()
-                    .and_then(|t| {
-                        serde_json::from_str::<crate::run::checkpoint::Checkpoint>(&t).ok()
-                    })
-                    .and_then(|cp| cp.extension),
-            });
-            continue;
+        let dir = point_dir(root, p);
+        if !dir.join("summary.json").exists() && dir.join("claim.json").exists() {
+            st.count_claimed(root, p, &spec, now);
+        } else {
+            st.count_at_rest(root, p, &spec);
         }
-        let standing = standing(root, p, &spec);
+    }
+    st.outside_grid = outside_grid(root, &points);
+    Ok(st)
+}
+
+impl SweepStatus {
+    /// A claimed point: running — or, where its claim is stale (its holder is gone, so its
+    /// files are at rest and can be judged), damaged.
+    fn count_claimed(&mut self, root: &Path, p: &Point, spec: &SweepSpec, now: f64) {
+        let dir = point_dir(root, p);
+        let claim_path = dir.join("claim.json");
+        let claim = claims::read(&dir);
+        let stale = match &claim {
+            Some(c) => stale_reason(c, now, spec.claim_timeout),
+            None => claims::file_age(&claim_path)
+                .filter(|a| *a > UNREADABLE_AFTER)
+                .map(|a| format!("unreadable for {}", age(a))),
+        };
+        if let Some(why) = &stale {
+            if let Stored::Damaged(d) = standing(root, p, spec).stored {
+                self.damaged
+                    .push((p.clone(), format!("{d} (its claim is stale: {why})")));
+                return;
+            }
+        }
+        self.running.push(Running {
+            point: p.clone(),
+            claim,
+            stale,
+            t: last_time(&dir.join("trajectory.csv")),
+            // Written atomically by its holder: whole or absent, never half.
+            extension: std::fs::read_to_string(dir.join("checkpoint.json"))
+                .ok()
+                .and_then(|t| serde_json::from_str::<crate::run::checkpoint::Checkpoint>(&t).ok())
+                .and_then(|cp| cp.extension),
+        });
+    }
+
+    /// A point nobody holds: done, failed, damaged or pending, by what is stored; a finished
+    /// one made by another build is also listed as such.
+    fn count_at_rest(&mut self, root: &Path, p: &Point, spec: &SweepSpec) {
+        let standing = standing(root, p, spec);
         if !is_settled(&standing) && matches!(standing.stored, Stored::Finished(_)) {
             // Failed at an N below the ladder's top: the next sweep reruns it at the next N.
-            st.pending += 1;
-            continue;
+            self.pending += 1;
+            return;
         }
         if let Stored::Finished(s) = &standing.stored {
             let current = crate::run::provenance::Build::current();
             if s.build.as_ref() != Some(&current) {
-                st.other_builds.push((
-                    p.clone(),
-                    crate::run::provenance::label_of(s.build.as_ref()),
-                ));
+                let label = crate::run::provenance::label_of(s.build.as_ref());
+                self.other_builds.push((p.clone(), label));
             }
         }
         match standing.stored {
-            Stored::Finished(s) if s.status == PointStatus::Failed => st.failed.push((
+            Stored::Finished(s) if s.status == PointStatus::Failed => self.failed.push((
                 p.clone(),
                 s.reason.unwrap_or_else(|| "no reason given".into()),
             )),
             Stored::Finished(s) => {
-                st.done += 1;
+                self.done += 1;
                 if s.stopped_early {
-                    st.stopped_early += 1;
+                    self.stopped_early += 1;
                 }
             }
-            Stored::Damaged(d) => st.damaged.push((p.clone(), d.to_string())),
+            Stored::Damaged(d) => self.damaged.push((p.clone(), d.to_string())),
             Stored::Resumable(_) => {
-                st.pending += 1;
-                st.pending_checkpointed += 1;
+                self.pending += 1;
+                self.pending_checkpointed += 1;
             }
-            Stored::Empty => st.pending += 1,
+            Stored::Empty => self.pending += 1,
         }
     }
-    if let Ok(entries) = std::fs::read_dir(root.join("points")) {
-        st.outside_grid = entries
-            .filter_map(|e| e.ok())
-            .filter(|e| e.path().is_dir())
-            .filter(|e| {
-                let name = e.file_name();
-                !points.iter().any(|p| name.to_str() == Some(p.key.as_str()))
-            })
-            .count();
-    }
-    Ok(st)
+}
+
+/// Folders under `points/` that belong to no point of the sweep.
+fn outside_grid(root: &Path, points: &[Point]) -> usize {
+    let Ok(entries) = std::fs::read_dir(root.join("points")) else {
+        return 0;
+    };
+    entries
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().is_dir())
+        .filter(|e| {
+            let name = e.file_name();
+            !points.iter().any(|p| name.to_str() == Some(p.key.as_str()))
+        })
+        .count()
 }
 
 /// The sweep folders `dir` stands for: itself if it holds `spec.json`, else its subfolders
