@@ -5,7 +5,7 @@ use crate::sample::{Context, FlowKind, Sample, Thresholds};
 use serde::{Deserialize, Serialize};
 
 /// Migration label.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Migration {
     /// Cycle-averaged d trends down, or the vesicle sits at the vortex centre.

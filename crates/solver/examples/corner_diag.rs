@@ -1,4 +1,4 @@
-//! Diagnostic for issue #12: runs a Taylor–Green corner scene and prints, per redistribution
+//! Diagnostic of the Taylor–Green corners (docs/corner.md): runs a corner scene and prints, per redistribution
 //! and every `every` steps, the shape's high-mode energy, spacing ratio and area/length errors.
 //! `cargo run --release -p vesphase-solver --example corner_diag -- CA LAMBDA N DT REDIST [T] [EXTRA_JSON]`
 use vesphase_solver::curve::spectral::Spectral;

@@ -1,4 +1,4 @@
-//! Stability at the edges of the parameter space (issue #4): the corners
+//! Stability at the edges of the parameter space: the corners
 //! Ca ∈ {10⁻², 80} × λ ∈ {1, 100} × ν ∈ {0.6, 0.95}, in shear and in Taylor–Green, at the
 //! `balanced` preset, each for 10 time units. Release mode.
 
@@ -50,10 +50,9 @@ fn run(scene: &Scene) -> (Status, f64, f64, u64, u64) {
     )
 }
 
-/// Every corner at `balanced`, N = 48. Taylor–Green Ca = 80, λ = 100, ν = 0.6 failed here before
-/// issue #12 (the stall guard at t ≈ 1.73; fixed Δt = 1e-3 failed too): resampling to equal
-/// arclength left the tips under-resolved. With the curvature density and the filter
-/// (`redistribute` module docs) it runs at N = 48 like every other corner.
+/// Every corner at `balanced`, N = 48. The hardest, Taylor–Green Ca = 80, λ = 100, ν = 0.6,
+/// needs the curvature density and the filter (`redistribute` module docs; docs/corner.md
+/// shows it failing with equal arclength).
 #[test]
 fn every_corner_of_the_parameter_space_runs_at_the_balanced_preset() {
     let mut failures = Vec::new();
@@ -125,8 +124,7 @@ fn stiff_membrane_is_stable_far_beyond_the_explicit_bending_limit() {
             area < 1e-6 && length < 1e-6,
             "area {area:e}, length {length:e}"
         );
-        // The start transient's extra steps: measured 175 of 5,000 with Δt ≤ 2e-3 (the
-        // `balanced` before issue #12), 160 of 2,000 at λ = 1 with Δt ≤ 5e-3.
+        // The start transient's extra steps: measured 160 of 2,000 at λ = 1 with Δt ≤ 5e-3.
         assert!((steps as f64) < 1.1 * at_largest, "{steps} steps");
     }
 }

@@ -44,15 +44,14 @@ pub struct Resolution {
     pub redistribute: bool,
     /// The node density redistribution moves to ([`crate::curve::redistribute::Density`]):
     /// `curvature` (default; nodes denser where the membrane is curved, as on the start
-    /// ellipse) or `arclength` (equal spacing, the behaviour before issue #12).
+    /// ellipse) or `arclength` (equal spacing).
     pub redistribute_density: Density,
     /// After a redistribution, remove the Fourier modes above N/3 of the resampled nodes
-    /// ([`crate::curve::filter::low_pass`]); on by default (`false`: the behaviour before
-    /// issue #12).
+    /// ([`crate::curve::filter::low_pass`]); on by default.
     pub redistribute_filter: bool,
     /// After every step, damp the top Fourier modes of the nodes with the exponential filter
     /// of Hou & Li ([`crate::curve::filter::smooth`]): grid-scale zig-zags are not physics, and at high
-    /// Ca nothing else damps them. On by default (`false`: the behaviour before issue #12).
+    /// Ca nothing else damps them. On by default.
     pub shape_filter: bool,
     /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
     /// points and truncate back ([`crate::curve::antialias`]); 1 (default): at the nodes.

@@ -12,14 +12,15 @@
 //! to share a value) refines nothing here: it is drawn as its bar only. Cost O(brackets ·
 //! log(grid)) plus O(cells with crossings).
 
+use crate::spec::refine::{Decided, Label};
 use crate::tables::boundary::Bracket;
 use std::collections::BTreeMap;
 
 /// One piece of the boundary: from `a` to `b`, each (Ca, λ).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Segment {
-    /// `migration` or `dynamics`.
-    pub label: String,
+    /// The label whose boundary it is part of.
+    pub label: Label,
     /// One end.
     pub a: (f64, f64),
     /// The other end.
@@ -61,12 +62,12 @@ fn log_dist(p: (f64, f64), q: (f64, f64)) -> f64 {
 /// `lambdas` (each sorted ascending, the sweep's grid before refinement).
 pub fn contour(brackets: &[Bracket], cas: &[f64], lambdas: &[f64]) -> Vec<Segment> {
     // (label, start, cell i, cell j) → crossings (point, kind).
-    type Cells = BTreeMap<(String, usize, usize, usize), Vec<((f64, f64), (String, String))>>;
+    type Cells = BTreeMap<(Label, usize, usize, usize), Vec<((f64, f64), (Decided, Decided))>>;
     let mut cells: Cells = BTreeMap::new();
     for b in brackets {
         let Some((lo, hi)) = b.ends() else { continue };
         let p = ((lo.0 * hi.0).sqrt(), (lo.1 * hi.1).sqrt());
-        let mut kind = (b.label_low.clone(), b.label_high.clone());
+        let mut kind = (b.label_low, b.label_high);
         if kind.0 > kind.1 {
             std::mem::swap(&mut kind.0, &mut kind.1);
         }
@@ -85,20 +86,16 @@ pub fn contour(brackets: &[Bracket], cas: &[f64], lambdas: &[f64]) -> Vec<Segmen
         for (i, j) in sides.into_iter().flatten() {
             if i + 1 < cas.len() && j + 1 < lambdas.len() {
                 cells
-                    .entry((b.label.clone(), b.start, i, j))
+                    .entry((b.label, b.start, i, j))
                     .or_default()
-                    .push((p, kind.clone()));
+                    .push((p, kind));
             }
         }
     }
     let mut out = Vec::new();
     for ((label, ..), crossings) in cells {
-        let seg = |a, b| Segment {
-            label: label.clone(),
-            a,
-            b,
-        };
-        let mut kinds: BTreeMap<&(String, String), Vec<(f64, f64)>> = BTreeMap::new();
+        let seg = |a, b| Segment { label, a, b };
+        let mut kinds: BTreeMap<&(Decided, Decided), Vec<(f64, f64)>> = BTreeMap::new();
         for (p, k) in &crossings {
             kinds.entry(k).or_default().push(*p);
         }
@@ -141,6 +138,14 @@ pub fn contour(brackets: &[Bracket], cas: &[f64], lambdas: &[f64]) -> Vec<Segmen
 mod tests {
     use super::*;
 
+    /// A label's decided value by its name.
+    fn decided(name: &str) -> crate::spec::refine::Decided {
+        use crate::spec::refine::{Decided, Label};
+        Decided::parse(Label::Dynamics, name)
+            .or(Decided::parse(Label::Migration, name))
+            .expect("a decided label")
+    }
+
     fn bracket(axis: &str, fixed: f64, low: f64, high: f64, kinds: (&str, &str)) -> Bracket {
         Bracket {
             axis: axis.into(),
@@ -150,11 +155,11 @@ mod tests {
                 "capillary".into()
             },
             fixed_value: fixed,
-            label: "dynamics".into(),
+            label: Label::Dynamics,
             low,
             high,
-            label_low: kinds.0.into(),
-            label_high: kinds.1.into(),
+            label_low: decided(kinds.0),
+            label_high: decided(kinds.1),
             start: 0,
             along_y: axis != "capillary",
         }
@@ -200,7 +205,7 @@ mod tests {
             bracket("capillary", 3.0, 1.5, 2.5, ("inward", "none")),
         ];
         for x in &mut b {
-            x.label = "migration".into();
+            x.label = Label::Migration;
         }
         let s = contour(&b, &cas, &lambdas);
         assert_eq!(s.len(), 3, "{s:?}");
@@ -227,7 +232,7 @@ mod tests {
             bracket("viscosity_ratio", 1.0, 2.6, 3.5, ("none", "outward")),
         ];
         for x in &mut b {
-            x.label = "migration".into();
+            x.label = Label::Migration;
         }
         let s = contour(&b, &cas, &lambdas);
         assert_eq!(s.len(), 2, "{s:?}");

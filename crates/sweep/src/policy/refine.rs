@@ -24,7 +24,7 @@
 
 use crate::run::PointStatus;
 use crate::spec::fields;
-pub use crate::spec::refine::{Label, MAX_LEVELS, Refine, RefineAxes, RefineAxis};
+pub use crate::spec::refine::{Decided, Label, MAX_LEVELS, Refine, RefineAxes, RefineAxis};
 use crate::spec::{Point, scene_key};
 use vesphase_classify::{Dynamics, Migration};
 
@@ -49,14 +49,20 @@ impl Outcome {
         }
     }
 
-    /// The decided value of `label` (its serialized name), if any.
-    pub fn decided(&self, label: Label) -> Option<&'static str> {
+    /// The decided value of `label`, if any.
+    pub fn decided(&self, label: Label) -> Option<Decided> {
         if self.failed {
             return None;
         }
         match label {
-            Label::Migration => self.migration.is_decided().then(|| self.migration.name()),
-            Label::Dynamics => self.dynamics.is_decided().then(|| self.dynamics.name()),
+            Label::Migration => self
+                .migration
+                .is_decided()
+                .then_some(Decided::Migration(self.migration)),
+            Label::Dynamics => self
+                .dynamics
+                .is_decided()
+                .then_some(Decided::Dynamics(self.dynamics)),
         }
     }
 }
@@ -86,9 +92,9 @@ pub fn lines<'a>(points: &'a [Point], axis: &RefineAxis) -> Vec<Vec<&'a Point>> 
 /// point (`None`: undecided, failed or unfinished). Returns (i, j, stepped over) for each pair of
 /// consecutive decided points i < j whose values differ, with the count of undecided points
 /// between them. Cost O(len).
-pub fn changes(values: &[Option<&str>]) -> Vec<(usize, usize, usize)> {
+pub fn changes<T: PartialEq + Copy>(values: &[Option<T>]) -> Vec<(usize, usize, usize)> {
     let mut out = Vec::new();
-    let mut last: Option<(usize, &str)> = None;
+    let mut last: Option<(usize, T)> = None;
     for (j, v) in values.iter().enumerate() {
         let Some(v) = *v else { continue };
         if let Some((i, u)) = last {
@@ -134,7 +140,7 @@ pub fn next_round(
             .labels
             .iter()
             .flat_map(|&l| {
-                let values: Vec<Option<&str>> = line.iter().map(|p| of(p).decided(l)).collect();
+                let values: Vec<Option<Decided>> = line.iter().map(|p| of(p).decided(l)).collect();
                 changes(&values).into_iter().map(|(i, j, _)| (i, j))
             })
             .collect();

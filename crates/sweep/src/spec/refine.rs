@@ -5,6 +5,7 @@
 use super::fields;
 use super::point::{Point, fnv1a};
 use serde::{Deserialize, Serialize};
+use vesphase_classify::{Dynamics, Migration};
 use vesphase_solver::SceneError;
 
 /// An axis refined along, by its path in the scene (`viscosity_ratio`, `capillary`, or a
@@ -39,8 +40,8 @@ impl RefineAxis {
     }
 }
 
-/// A label a boundary is drawn for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// A label a boundary is drawn for. Ordered by name, as the tables and figures list them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Label {
     /// Inward / outward / none.
@@ -56,6 +57,94 @@ impl Label {
             Label::Migration => "migration",
             Label::Dynamics => "dynamics",
         }
+    }
+
+    /// The label a name names.
+    pub fn parse(name: &str) -> Option<Self> {
+        [Label::Migration, Label::Dynamics]
+            .into_iter()
+            .find(|l| l.name() == name)
+    }
+}
+
+impl Ord for Label {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.name().cmp(other.name())
+    }
+}
+
+impl PartialOrd for Label {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl std::fmt::Display for Label {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A decided value of a label (not `undetermined`): what either side of a boundary holds.
+/// Ordered by name, as the tables and figures list them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Decided {
+    /// A migration label.
+    Migration(Migration),
+    /// A dynamics label.
+    Dynamics(Dynamics),
+}
+
+impl Decided {
+    /// Which label it is a value of.
+    pub fn label(self) -> Label {
+        match self {
+            Decided::Migration(_) => Label::Migration,
+            Decided::Dynamics(_) => Label::Dynamics,
+        }
+    }
+
+    /// Its serialized name (`inward`, `tank_treading`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Decided::Migration(m) => m.name(),
+            Decided::Dynamics(d) => d.name(),
+        }
+    }
+
+    /// The decided value of `label` a name names (`None` for `undetermined` or a stranger).
+    pub fn parse(label: Label, name: &str) -> Option<Self> {
+        use Dynamics as D;
+        use Migration as M;
+        let v = match label {
+            Label::Migration => [M::Inward, M::Outward, M::None]
+                .into_iter()
+                .find(|m| m.name() == name)
+                .map(Decided::Migration),
+            Label::Dynamics => [D::Tumbling, D::TankTreading]
+                .into_iter()
+                .find(|d| d.name() == name)
+                .map(Decided::Dynamics),
+        };
+        v
+    }
+}
+
+impl Ord for Decided {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.name().cmp(other.name())
+    }
+}
+
+impl PartialOrd for Decided {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl std::fmt::Display for Decided {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
     }
 }
 

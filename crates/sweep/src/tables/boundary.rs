@@ -8,7 +8,7 @@
 //! Written by [`boundary_csv`] from the [`LabelChange`]s [`brackets`] finds; read back as
 //! [`Bracket`] rows by [`read_boundary_on`] for the phase diagram and the page.
 
-use crate::policy::refine::{Label, Outcome, RefineAxis, changes, lines};
+use crate::policy::refine::{Decided, Label, Outcome, RefineAxis, changes, lines};
 use crate::spec::Point;
 use crate::spec::fields::{CAPILLARY, Facet, VISCOSITY_RATIO};
 use std::io;
@@ -30,9 +30,9 @@ pub struct LabelChange {
     /// The label.
     pub label: Label,
     /// Lower end along the axis, and the label there.
-    pub low: (f64, String),
+    pub low: (f64, Decided),
     /// Upper end, and the label there.
-    pub high: (f64, String),
+    pub high: (f64, Decided),
     /// Points between the ends whose label is not decided (failed, `undetermined` or not
     /// finished): 0 for a bracket of two neighbours.
     pub undecided_between: usize,
@@ -52,7 +52,7 @@ pub fn brackets(
     for line in lines(points, axis) {
         let outcomes: Vec<Option<Outcome>> = line.iter().map(|p| outcome(p)).collect();
         for &label in labels {
-            let values: Vec<Option<&str>> = outcomes
+            let values: Vec<Option<Decided>> = outcomes
                 .iter()
                 .map(|o| o.as_ref().and_then(|o| o.decided(label)))
                 .collect();
@@ -64,8 +64,8 @@ pub fn brackets(
                     facet: Facet::of(&line[i].scene, facet_paths),
                     start: line[i].start_index,
                     label,
-                    low: (axis.value(line[i]), values[i].unwrap().to_string()),
-                    high: (axis.value(line[j]), values[j].unwrap().to_string()),
+                    low: (axis.value(line[i]), values[i].unwrap()),
+                    high: (axis.value(line[j]), values[j].unwrap()),
                     undecided_between: between,
                 });
             }
@@ -89,8 +89,8 @@ pub fn boundary_csv(brackets: &[LabelChange], facet_paths: &[String]) -> std::io
             b.label.name().to_string(),
             b.low.0.to_string(),
             b.high.0.to_string(),
-            b.low.1.clone(),
-            b.high.1.clone(),
+            b.low.1.name().to_string(),
+            b.high.1.name().to_string(),
             b.start.to_string(),
             b.undecided_between.to_string(),
         ];
@@ -129,16 +129,16 @@ pub struct Bracket {
     pub fixed_axis: String,
     /// Its value on this line.
     pub fixed_value: f64,
-    /// `migration` or `dynamics`.
-    pub label: String,
+    /// The label.
+    pub label: Label,
     /// Lower end along `axis`.
     pub low: f64,
     /// Upper end along `axis`.
     pub high: f64,
     /// The label at `low`.
-    pub label_low: String,
+    pub label_low: Decided,
     /// The label at `high`.
-    pub label_high: String,
+    pub label_high: Decided,
     /// The start the line belongs to (0 where the file has no `start` column).
     pub start: usize,
     /// Whether `axis` is the map's y axis (the bracket is vertical); else it is its x axis.
@@ -197,15 +197,24 @@ pub fn read_boundary_on(path: &Path, (x, y): (&str, &str)) -> io::Result<Vec<Bra
             (a, b) if a == x && b == y => false,
             _ => continue,
         };
+        // A row whose labels this build does not know is not drawn.
+        let Some(label) = Label::parse(&s(3)) else {
+            continue;
+        };
+        let (Some(label_low), Some(label_high)) =
+            (Decided::parse(label, &s(6)), Decided::parse(label, &s(7)))
+        else {
+            continue;
+        };
         out.push(Bracket {
             axis: s(0),
             fixed_axis: s(1),
             fixed_value,
-            label: s(3),
+            label,
             low,
             high,
-            label_low: s(6),
-            label_high: s(7),
+            label_low,
+            label_high,
             start: start
                 .and_then(|i| rec.get(i))
                 .and_then(|v| v.trim().parse().ok())

@@ -8,6 +8,7 @@ use super::escape;
 use crate::plot::phase_diagram::{BOUNDARY_INKS, Frame, MARKER_INKS, grid_values};
 use crate::plot::svg::hex;
 use crate::plot::{PhaseDiagram, PhasePoint, PlotDynamics, contour, render_svg_with_frame};
+use crate::spec::refine::Label;
 use crate::tables::boundary::Bracket;
 
 /// The map: the figure's SVG without its data markers, the boundary and the interactive
@@ -88,7 +89,7 @@ fn boundary_svg(boundary: &[Bracket], phase: &[PhasePoint], frame: &Frame) -> St
         let (p, q) = (frame.pixel(seg.a.0, seg.a.1), frame.pixel(seg.b.0, seg.b.1));
         out.push_str(&format!(
             "<polyline class=\"bcurve b-{}\" points=\"{:.1},{:.1} {:.1},{:.1}\"/>\n",
-            label_class(&seg.label),
+            label_class(seg.label.name()),
             p.0,
             p.1,
             q.0,
@@ -104,7 +105,11 @@ fn boundary_svg(boundary: &[Bracket], phase: &[PhasePoint], frame: &Frame) -> St
 /// 3 px either side of it, so both show.
 fn bracket_svg(b: &Bracket, frame: &Frame) -> Option<String> {
     let (a, z) = b.ends()?;
-    let shift = if b.label == "dynamics" { 3.0 } else { -3.0 };
+    let shift = if b.label == Label::Dynamics {
+        3.0
+    } else {
+        -3.0
+    };
     let off = |p: (f64, f64)| {
         if b.along_y {
             (p.0 + shift, p.1)
@@ -116,15 +121,15 @@ fn bracket_svg(b: &Bracket, frame: &Frame) -> Option<String> {
     Some(format!(
         "<g class=\"bracket b-{}\" data-label=\"{}\"><title>{}</title>\
          <line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\"/></g>\n",
-        label_class(&b.label),
-        escape(&b.label),
+        label_class(b.label.name()),
+        escape(b.label.name()),
         escape(&format!(
             "{}: {} at {} = {} → {} at {}, {} = {}",
             b.label,
-            b.label_low.replace('_', "-"),
+            b.label_low.name().replace('_', "-"),
             b.axis,
             sig(b.low),
-            b.label_high.replace('_', "-"),
+            b.label_high.name().replace('_', "-"),
             sig(b.high),
             b.fixed_axis,
             sig(b.fixed_value)

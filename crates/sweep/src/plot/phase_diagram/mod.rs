@@ -360,7 +360,11 @@ fn boundary_paths(
     let segments = super::contour::contour(brackets, &cas, &lambdas);
     for (k, label) in ["migration", "dynamics"].iter().enumerate() {
         let shown = |b: &&Bracket| super::contour::shown(b, &cas, &lambdas);
-        for b in brackets.iter().filter(|b| b.label == *label).filter(shown) {
+        for b in brackets
+            .iter()
+            .filter(|b| b.label.name() == *label)
+            .filter(shown)
+        {
             let Some((a, z)) = b.ends() else { continue };
             if !(plottable(a.0) && plottable(a.1) && plottable(z.0) && plottable(z.1)) {
                 continue;
@@ -372,7 +376,7 @@ fn boundary_paths(
             paths.push((BOUNDARY_INKS[k].mix(0.35).stroke_width(width), vec![a, z]));
             drawn[k] = true;
         }
-        for s in segments.iter().filter(|s| s.label == *label) {
+        for s in segments.iter().filter(|s| s.label.name() == *label) {
             paths.push((BOUNDARY_INKS[k].stroke_width(3), vec![s.a, s.b]));
         }
     }

@@ -1,6 +1,7 @@
 //! The phase diagram's SVG audited: ranges, ticks, regions, one marker per point.
 
 use super::*;
+use crate::spec::refine::Label;
 
 fn pt(ca: f64, lambda: f64, m: PlotMigration, d: PlotDynamics) -> PhasePoint {
     PhasePoint {
@@ -286,11 +287,11 @@ fn boundary_brackets_centred_rings_and_the_no_migration_region_are_drawn() {
         axis: "viscosity_ratio".into(),
         fixed_axis: "capillary".into(),
         fixed_value: ca,
-        label: "dynamics".into(),
+        label: Label::Dynamics,
         low,
         high,
-        label_low: "tank_treading".into(),
-        label_high: "tumbling".into(),
+        label_low: decided("tank_treading"),
+        label_high: decided("tumbling"),
         start: 0,
         along_y: true,
     };
@@ -303,8 +304,8 @@ fn boundary_brackets_centred_rings_and_the_no_migration_region_are_drawn() {
         fixed_value: 3.0,
         low: 0.1,
         high: 10.0,
-        label_low: "tumbling".into(),
-        label_high: "tank_treading".into(),
+        label_low: decided("tumbling"),
+        label_high: decided("tank_treading"),
         along_y: false,
         ..bracket(0.0, 0.0, 0.0)
     };
@@ -338,4 +339,12 @@ fn boundary_brackets_centred_rings_and_the_no_migration_region_are_drawn() {
     });
     assert_eq!(count(&plain, "polyline", "stroke", BOUNDARY_INKS[1]), 0);
     assert!(!texts(&plain).iter().any(|t| t.ends_with("boundary")));
+}
+
+/// A label's decided value by its name.
+fn decided(name: &str) -> crate::spec::refine::Decided {
+    use crate::spec::refine::{Decided, Label};
+    Decided::parse(Label::Dynamics, name)
+        .or(Decided::parse(Label::Migration, name))
+        .expect("a decided label")
 }

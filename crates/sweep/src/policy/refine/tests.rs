@@ -146,7 +146,7 @@ fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
         (2.0, 8.0, 1)
     );
     assert_eq!(
-        (b[0].low.1.as_str(), b[0].high.1.as_str()),
+        (b[0].low.1.name(), b[0].high.1.name()),
         ("tank_treading", "tumbling")
     );
     // Elsewhere in the bracket the midpoint is new, and is added.
@@ -224,7 +224,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
     for br in &by_ca {
         let critical = br.fixed_value / 3.0;
         assert!(br.low.0 < critical && critical <= br.high.0, "{br:?}");
-        assert_eq!(br.low.1, "tumbling", "{br:?}");
+        assert_eq!(br.low.1.name(), "tumbling", "{br:?}");
     }
     // Along Ca alone: the change at λ = 8 between Ca = 1 (tumbling: 8 > 3) and Ca = 4 (not:
     // 8 ≤ 12) is halved towards Ca = 8/3; nothing is added along λ.
@@ -256,7 +256,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
         "[{lo}, {hi}]"
     );
     assert_eq!(
-        (b[0].low.1.as_str(), b[0].high.1.as_str()),
+        (b[0].low.1.name(), b[0].high.1.name()),
         ("tumbling", "tank_treading")
     );
 }
