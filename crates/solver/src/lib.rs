@@ -66,12 +66,15 @@
 //! - [`membrane`]: bending and tension forces, inextensibility; [`flows`]: the imposed flows;
 //! - [`stepping`]: one implicit step's system ([`stepping::stepper`]), its GMRES
 //!   ([`stepping::krylov`]) and the step-size controller ([`stepping::adaptive`]);
+//! - [`contact`]: between vesicles — the pair gap, the crossing test and the short-range
+//!   repulsion with its law (range, strength);
 //! - [`simulation`]: the run — the step as a pipeline of stages and the time loop — and its
 //!   [`state`] (what a checkpoint holds and an observer is given);
 //! - [`measure`]: what is measured on each output step; [`observer`]: who listens;
 //! - [`scene`]: the scene file, its discretisation ([`scene::resolution`]) and the numerical
 //!   knobs derived from it ([`scene::params`]).
 
+pub mod contact;
 pub mod curve;
 pub mod flows;
 pub mod measure;
