@@ -85,6 +85,7 @@ pub mod scene;
 pub mod simulation;
 pub mod state;
 pub mod stepping;
+pub mod suspension;
 
 pub use curve::geometry::Geometry;
 pub use flows::{Flow, FlowSpec};

@@ -16,6 +16,7 @@
 
 pub mod params;
 pub mod resolution;
+pub mod suspension;
 
 use crate::curve::shape::semi_major_axis;
 use crate::flows::FlowSpec;

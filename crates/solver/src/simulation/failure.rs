@@ -61,6 +61,24 @@ pub enum Failure {
     },
     /// An observer returned an error (a full disk, a closed pipe): its message.
     Observer(String),
+    /// Two vesicles of a suspension touch or cross despite the repulsion.
+    Contact {
+        /// The pair (indices into the scene's `vesicles`).
+        a: usize,
+        /// The other of the pair.
+        b: usize,
+        /// When.
+        t: f64,
+        /// Their gap (R); 0 where the curves cross.
+        gap: f64,
+    },
+    /// The coupled solve of a suspension's step did not converge.
+    LinearSolve {
+        /// GMRES iterations taken.
+        iterations: usize,
+        /// Relative residual reached.
+        residual: f64,
+    },
 }
 
 impl fmt::Display for Failure {
@@ -94,6 +112,17 @@ impl fmt::Display for Failure {
                 write!(f, "membrane self-intersects at t = {t:.4}")
             }
             Failure::Observer(e) => write!(f, "observer failed: {e}"),
+            Failure::Contact { a, b, t, gap } => write!(
+                f,
+                "vesicles {a} and {b} touch at t = {t:.4} (gap {gap:.2e} R)"
+            ),
+            Failure::LinearSolve {
+                iterations,
+                residual,
+            } => write!(
+                f,
+                "coupled solve: GMRES did not converge in {iterations} iterations (relative residual {residual:.2e})"
+            ),
         }
     }
 }

@@ -19,6 +19,7 @@ mod run_loop;
 mod step;
 
 pub use failure::Failure;
+pub(crate) use step::imposed_velocity;
 pub use step::{Prediction, Star, Verdict};
 
 pub use run_loop::{Outcome, Status};
@@ -177,7 +178,7 @@ impl Simulation {
 
     /// The size of the next step (time units): the fixed step, or the controller's, cut to end
     /// exactly at the duration.
-    fn next_dt(&self) -> f64 {
+    pub(crate) fn next_dt(&self) -> f64 {
         match &self.numerics.adaptive {
             None => self.numerics.dt,
             Some(c) => {
@@ -214,7 +215,7 @@ impl Simulation {
     }
 
     /// Whether the current step is one whose sample goes to the observers.
-    fn at_output(&self) -> bool {
+    pub(crate) fn at_output(&self) -> bool {
         if self.finished() {
             return true;
         }
@@ -234,7 +235,7 @@ impl Simulation {
 
     /// θ and α of the current geometry; `advance` moves the unwrapping on (once per step),
     /// otherwise the angles are measured against it without changing it.
-    fn angles(&mut self, geom: &Geometry, advance: bool) -> Angles {
+    pub(crate) fn angles(&mut self, geom: &Geometry, advance: bool) -> Angles {
         let centre = geom.centroid();
         // Node 0 is the material marker (see [`crate::curve::redistribute`]).
         let marker = (geom.x[0], geom.y[0]);
@@ -252,7 +253,7 @@ impl Simulation {
     }
 
     /// The sample observers receive, from the geometry and its angles.
-    fn sample(&self, geom: &Geometry, angles: Angles) -> Sample {
+    pub(crate) fn sample(&self, geom: &Geometry, angles: Angles) -> Sample {
         let dt = if self.state.last_dt > 0.0 {
             self.state.last_dt
         } else {
@@ -275,4 +276,31 @@ impl Simulation {
 /// ⌈t/Δt⌉ steps, at least 1 (a sliver of 10⁻⁹ steps is round-off, not a step).
 fn steps_to(t: f64, dt: f64) -> u64 {
     ((t / dt) - 1e-9).ceil().max(1.0) as u64
+}
+
+/// What the many-vesicle step ([`crate::suspension`]) needs of each vesicle's simulation
+/// beyond its public stages.
+impl Simulation {
+    /// The frozen geometry X* of `p`.
+    pub(crate) fn star_of<'a>(&'a self, p: &'a Prediction) -> &'a Geometry {
+        match &p.star {
+            Star::Current => self.geometry.as_ref().expect("predict caches it"),
+            Star::Extrapolated(g) => g,
+        }
+    }
+
+    /// The FFT plans of this resolution.
+    pub(crate) fn spectral(&self) -> &crate::curve::spectral::Spectral {
+        self.stepper.spectral()
+    }
+
+    /// The implicit step's workspace.
+    pub(crate) fn stepper_mut(&mut self) -> &mut Stepper {
+        &mut self.stepper
+    }
+
+    /// Keeps `geom` as the geometry of the current nodes (the next first-order X*).
+    pub(crate) fn keep_geometry(&mut self, geom: Geometry) {
+        self.geometry = Some(geom);
+    }
 }

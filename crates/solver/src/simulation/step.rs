@@ -363,7 +363,7 @@ impl Simulation {
 }
 
 /// v∞ at the nodes of `star`, x then y (2N). Cost O(N).
-fn imposed_velocity(flow: &Flow, star: &Geometry) -> Vec<f64> {
+pub(crate) fn imposed_velocity(flow: &Flow, star: &Geometry) -> Vec<f64> {
     let n = star.x.len();
     let mut vinf = vec![0.0; 2 * n];
     for j in 0..n {

@@ -33,6 +33,7 @@ use faer::linalg::matmul::matmul;
 use faer::prelude::ReborrowMut;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
+mod block;
 mod preconditioned;
 
 pub use preconditioned::{Anchor, MAX_ITERATIONS, REFRESH_ITERATIONS, TOLERANCE};
