@@ -5,6 +5,7 @@ use crate::error::{CliError, EXIT_INTERRUPTED};
 use crate::progress::{RunBar, SweepBars};
 use std::path::{Path, PathBuf};
 use vesphase_solver::Scene;
+use vesphase_solver::scene::suspension::{SceneFile, SuspensionScene};
 use vesphase_study::accuracy::plot::Metric;
 use vesphase_study::accuracy::{
     self, Rung, RungResult, ladder, run_ladder, step_rungs, write_outputs,
@@ -66,10 +67,55 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
     }
 }
 
+/// `vesphase run` of a scene with several vesicles: the coupled run into `out`, then a line
+/// per vesicle (its labels) and the smallest gap.
+fn run_suspension_command(
+    scene: &SuspensionScene,
+    out: &Path,
+    force: bool,
+) -> Result<(), CliError> {
+    prepare_output_dir(out, force)?;
+    let result = vesphase_sweep::run::suspension::execute_suspension(scene, out);
+    if out.join("summary.json").exists() {
+        let figure = vesphase_sweep::plot::suspension_figure::render_suspension(out)
+            .map_err(|e| CliError::input(format!("{}: {e}", out.display())))?;
+        eprintln!("wrote {}", figure.display());
+    }
+    let s = result?;
+    for v in &s.vesicles {
+        eprintln!(
+            "vesicle {} (λ = {}): migration {}, dynamics {}; max area error {:.2e}, max length error {:.2e}",
+            v.vesicle,
+            v.viscosity_ratio,
+            v.migration,
+            v.dynamics,
+            v.max_area_error,
+            v.max_length_error
+        );
+    }
+    eprintln!(
+        "{}: {} steps to t = {:.4} in {:.2} s; smallest gap {:.4} R (vesicles {} and {} at t = {:.3}); repulsion acted at {} steps; results in {}",
+        s.status,
+        s.steps,
+        s.final_time,
+        s.wall_seconds,
+        s.min_gap.gap,
+        s.min_gap.a,
+        s.min_gap.b,
+        s.min_gap.t,
+        s.repulsion_steps,
+        out.display()
+    );
+    Ok(())
+}
+
 /// `vesphase run`: one scene into `out`, a progress bar while it runs, then one line of how
 /// it ended (and why, where a reason was given).
 fn run_command(scene: &Path, out: &Path, force: bool, no_early_stop: bool) -> Result<(), CliError> {
-    let scene = load_scene(scene)?;
+    let scene = match vesphase_sweep::run::load_scene_file(scene)? {
+        SceneFile::Single(s) => s,
+        SceneFile::Suspension(s) => return run_suspension_command(&s, out, force),
+    };
     for w in scene.warnings() {
         eprintln!("warning: {w}");
     }
@@ -179,6 +225,12 @@ fn plot_beside_command(dir: &Path, other: &Path, out: &Path) -> Result<(), CliEr
 /// `vesphase plot DIR`: the figure and the page again from the stored results; a sweep with
 /// no finished point yet is said to be one, and its empty map drawn.
 fn plot_command(dir: &Path) -> Result<(), CliError> {
+    if dir.join("gaps.csv").exists() && dir.join("summary.json").exists() {
+        let figure = vesphase_sweep::plot::suspension_figure::render_suspension(dir)
+            .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
+        eprintln!("wrote {}", figure.display());
+        return Ok(());
+    }
     if dir.join("spec.json").exists() && !dir.join("summary.csv").exists() {
         let total = std::fs::read_to_string(dir.join("spec.json"))
             .ok()

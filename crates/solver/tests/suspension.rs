@@ -226,3 +226,122 @@ fn shear_pass_measured_shapes() {
         shear_pass(nu, lambda, 32, 0.02);
     }
 }
+
+/// Quaife & Biros 2014 §4.2 (Table 4): nine ν = 0.65 vesicles in one Taylor–Green cell,
+/// (sin x cos y, −cos x sin y) on (0, π)², κ_b = 0.1, vesicle radius R = 0.29976, long axes at
+/// 135°, centres (π/4, π/2, 3π/4) + offsets row by row (their `ex5_taylorGreen.m`). In the
+/// project's units lengths are ÷ R: vortex size π/R = 10.4804, Ca = R³/κ_b = 0.26935, and their
+/// time (1/γ̇) is ÷ π in the project's π/γ̇: t = 5 → 1.59155, Δt = 2·10⁻² → 6.3662·10⁻³.
+fn nine_in_taylor_green(aids: bool, range: f64) -> (f64, f64, f64, Status) {
+    let r = 0.29976_f64;
+    let pi = std::f64::consts::PI;
+    let sx = [0.02, -0.01, -0.014, 0.12, 0.04, -0.08, 0.08, 0.02, -0.06];
+    let sy = [-0.02, -0.03, -0.011, 0.04, 0.02, 0.02, 0.03, 0.06, -0.02];
+    let mut vesicles = Vec::new();
+    for k in 0..9 {
+        let (col, row) = (k % 3, k / 3);
+        let x = (pi / 4.0) * (col as f64 + 1.0) + sx[k];
+        let y = (pi / 4.0) * (row as f64 + 1.0) + sy[k];
+        vesicles.push(format!(
+            r#"{{ "reduced_area": 0.65, "center": [{}, {}], "angle_deg": 135 }}"#,
+            x / r,
+            y / r
+        ));
+    }
+    let resolution = if aids {
+        // `balanced`'s N and aids (correction, filter, redistribution) at a fixed Δt under
+        // its 5·10⁻³ cap: half the anchor's step.
+        r#""points": 48, "dt": 0.0031831, "order": 2, "area_length_correction": true"#.to_string()
+    } else {
+        r#""points": 32, "dt": 0.0063662, "order": 2, "area_length_correction": false, "redistribute": false, "shape_filter": false"#.to_string()
+    };
+    let text = format!(
+        r#"{{ "flow": {{ "kind": "taylor_green", "vortex_size": {} }}, "capillary": {},
+            "duration": 1.59155, "vesicles": [{}], "resolution": {{ {resolution} }},
+            "contact": {{ "range": {range} }}, "output": {{ "every": 25 }} }}"#,
+        pi / r,
+        r * r * r / 0.1,
+        vesicles.join(", ")
+    );
+    let s = suspension(&text);
+    let mut sim = Suspension::new(&s).unwrap();
+    let out = sim.run(&mut |_: &SuspensionSample| -> Result<bool, ObserverError> { Ok(true) });
+    let area = sim
+        .members()
+        .iter()
+        .map(|m| m.state().max_area_error)
+        .fold(0.0, f64::max);
+    let length = sim
+        .members()
+        .iter()
+        .map(|m| m.state().max_length_error)
+        .fold(0.0, f64::max);
+    eprintln!(
+        "nine in Taylor–Green (aids {aids}): {:?} at t = {:.4}, area error {area:.3e}, length error {length:.3e}, min gap {:.4} (vesicles {} and {} at t = {:.3}), repulsion steps {}, GMRES {} its",
+        out.status,
+        out.t,
+        sim.min_gap().0,
+        sim.min_gap().1,
+        sim.min_gap().2,
+        sim.min_gap().3,
+        sim.repulsion_steps(),
+        sim.krylov_iterations()
+    );
+    (area, length, sim.min_gap().0, out.status)
+}
+
+#[test]
+fn nine_vesicles_in_taylor_green_at_the_anchors_settings() {
+    // The anchor's errors at t = 5 (their units), second order, N = 32, Δt = 2·10⁻²,
+    // semi-implicit, no correction: 5.25·10⁻⁴ (area), 3.98·10⁻³ (length). Measured here
+    // 4.97·10⁻⁴ and 4.70·10⁻³: the same scheme's error, with another quadrature of the
+    // near interactions (docs/many-vesicles.md), so within a factor 2 either way.
+    let contact_range = 0.5; // the closest starts are 0.134 R apart, under one node spacing
+    let (area, length, gap, status) = nine_in_taylor_green(false, contact_range);
+    assert_eq!(status, Status::Completed, "the nine must not touch");
+    assert!(
+        (0.5..2.0).contains(&(area / 5.25e-4)),
+        "area error {area:e}"
+    );
+    assert!(
+        (0.5..2.0).contains(&(length / 3.98e-3)),
+        "length error {length:e}"
+    );
+    assert!(gap > 0.1, "min gap {gap}");
+}
+
+#[test]
+#[ignore]
+fn nine_vesicles_with_the_balanced_aids() {
+    // 1 min: N = 48, correction, filter and redistribution at Δt = 3.2·10⁻³.
+    let (area, length, _, status) = nine_in_taylor_green(true, 0.5);
+    assert_eq!(status, Status::Completed);
+    assert!(area < 1e-10 && length < 1e-10);
+}
+
+/// GMRES iterations of one coupled step against the gap of two ν = 0.65 ellipses side by side
+/// in shear (Ca = 1, λ = 1 and 4), N = 32 and 64: the docs' iteration table.
+#[test]
+#[ignore]
+fn iterations_against_separation() {
+    for n in [32, 64] {
+        for lambda in [1.0, 4.0] {
+            for gap in [4.0, 1.0, 0.5, 0.25] {
+                // Long axes vertical: semi-minor axis b of a ν = 0.65 ellipse of area π.
+                let b = 0.5743;
+                let text = format!(
+                    r#"{{ "flow": {{ "kind": "shear" }}, "capillary": 1, "duration": 0.01,
+                    "vesicles": [ {{ "reduced_area": 0.65, "center": [0, 0], "angle_deg": 90, "viscosity_ratio": {lambda} }},
+                                  {{ "reduced_area": 0.65, "center": [{}, 0], "angle_deg": 90, "viscosity_ratio": {lambda} }} ],
+                    "resolution": {{ "points": {n}, "dt": 0.01, "order": 1 }},
+                    "contact": {{ "range": 0.5 }} }}"#,
+                    2.0 * b + gap
+                );
+                let s = suspension(&text);
+                let mut sim = Suspension::new(&s).unwrap();
+                sim.step().unwrap();
+                println!("| {n} | {lambda} | {gap} | {} |", sim.krylov_iterations());
+            }
+        }
+    }
+}

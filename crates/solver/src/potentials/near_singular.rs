@@ -3,7 +3,7 @@
 //! 245, §3.4 (the Ying–Biros–Zorin interpolation along the normal, as libinVes2D's
 //! `poten.nearSingInt`), with two spectral upgrades: the closest point by Newton on the
 //! trigonometric interpolant of the curve, and the on-curve value by Kress's rule on the
-//! upsampled grid shifted to the closest parameter ([`on_curve`]).
+//! upsampled grid shifted to the closest parameter (`on_curve`).
 //!
 //! Everything is a *row*: the 2 × 2N matrix mapping the source's nodal density to the velocity
 //! at one target, so the scheme is linear in the density and can sit inside an implicit solve.

@@ -203,7 +203,7 @@ impl Simulation {
     /// before any correction; accept it, retry smaller, or — where a retry's error did not
     /// fall like a truncation error, or the smallest step is reached — take it anyway and
     /// count it uncontrolled. Fails when the smallest step has not met the tolerance for
-    /// [`MAX_STEPS_AT_MIN_DT`] steps in a row. Cost O(N log N).
+    /// `MAX_STEPS_AT_MIN_DT` (1000) steps in a row. Cost O(N log N).
     pub fn judge(
         &mut self,
         p: &Prediction,

@@ -19,7 +19,7 @@
 //!
 //! Cost per step: M block assemblies and LUs (O(N³) each), the interaction rows of M(M−1)
 //! ordered pairs (O(N²) kernels each, O(N_up N) more for near targets), and per GMRES
-//! iteration O((MN)²) for the cross products: [`interact`] is the one function a fast
+//! iteration O((MN)²) for the cross products: `interact` is the one function a fast
 //! multipole method would replace.
 
 use crate::contact::{self, ContactLaw, ContactOverrides};

@@ -42,6 +42,8 @@ pub struct SuspensionSample {
     pub gaps: Vec<(usize, usize, f64)>,
     /// GMRES iterations of the last step's coupled solve.
     pub iterations: usize,
+    /// Each vesicle's nodes (x, y).
+    pub shapes: Vec<(Vec<f64>, Vec<f64>)>,
 }
 
 impl SuspensionSample {
@@ -222,6 +224,7 @@ impl Suspension {
             members,
             gaps,
             iterations: self.iterations.1,
+            shapes: geoms.iter().map(|g| (g.x.clone(), g.y.clone())).collect(),
         };
         match observer.observe(&sample) {
             Ok(true) => Ok(()),

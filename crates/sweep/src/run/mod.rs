@@ -12,6 +12,7 @@ pub mod progress;
 pub mod provenance;
 pub mod stored;
 pub mod summary;
+pub mod suspension;
 
 pub use classify::{ClassifyObserver, classifier_context, classifier_sample};
 pub use extension::Extension;
@@ -26,6 +27,7 @@ use interrupt::InterruptObserver;
 use output::{RUN_FILES, RunWriter};
 use std::path::Path;
 use std::time::Instant;
+use vesphase_solver::scene::suspension::SceneFile;
 use vesphase_solver::{Fanout, Observer, Outcome, Scene, Simulation, Status};
 
 /// Reads and validates a scene file; every error names its field (JSON path) and, for values,
@@ -44,11 +46,30 @@ pub fn load_scene(path: &Path) -> Result<Scene, SweepError> {
     Ok(scene)
 }
 
+/// Reads and validates a scene file with one vesicle (`"vesicle"`, or a one-entry
+/// `"vesicles"`) or several; every error names its field.
+pub fn load_scene_file(path: &Path) -> Result<SceneFile, SweepError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let is_suspension =
+        serde_json::from_str::<serde_json::Value>(&text).is_ok_and(|v| v.get("vesicles").is_some());
+    if !is_suspension {
+        return load_scene(path).map(SceneFile::Single);
+    }
+    SceneFile::from_json(&text).map_err(|source| SweepError::Spec {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
 /// Makes `dir` ready for a run's files: refuses to overwrite an earlier result unless `force`.
 pub fn prepare_output_dir(dir: &Path, force: bool) -> Result<(), SweepError> {
     if dir.exists() {
         let existing: Vec<&str> = RUN_FILES
             .iter()
+            .chain(&suspension::SUSPENSION_FILES)
             .copied()
             .filter(|f| dir.join(f).exists())
             .collect();
@@ -92,8 +113,8 @@ pub struct RunOptions<'a> {
 /// Runs `scene` into `dir` (which must exist) and writes `summary.json`. A failed run writes
 /// its summary and returns [`SweepError::RunFailed`]; an interrupted one writes a checkpoint
 /// (with `checkpoint_every`) or its summary (without), and returns
-/// [`SweepError::Interrupted`]. The pipeline: [`start`] (fresh or from the checkpoint), the
-/// time loop with its observers, then [`summarise`] and [`store`].
+/// [`SweepError::Interrupted`]. The pipeline: `start` (fresh or from the checkpoint), the
+/// time loop with its observers, then `summarise` and `store`.
 pub fn execute(
     scene: &Scene,
     dir: &Path,

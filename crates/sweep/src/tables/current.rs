@@ -1,6 +1,6 @@
 //! Whether committed results are current: the scenes a sweep's stored `summary.csv` records
 //! against the scenes today's code makes of the sweep file that produced it. A point's key is
-//! the hash of its scene's JSON ([`super::point::scene_key`]), so a change that alters what a
+//! the hash of its scene's JSON ([`crate::spec::scene_key`]), so a change that alters what a
 //! sweep file asks for — a scene default, a field added, a changed preset — changes the keys,
 //! and a stored row whose key today's code no longer gives is stale: its result was made for
 //! another scene than the one the sweep file now means. `tests/results_current.rs` runs this on

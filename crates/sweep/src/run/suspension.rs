@@ -1,0 +1,243 @@
+//! A scene with several vesicles in one directory: the coupled run
+//! ([`vesphase_solver::suspension`]), its files and its `summary.json`, each vesicle labelled
+//! by the classifier as a single vesicle would be (with its own reference point: its own
+//! Taylor–Green cell).
+//!
+//! Files (long form, one row per vesicle and output step, for pandas and the like):
+//! `trajectory.csv` (`vesicle`, then a single run's columns), `shapes.csv` (`vesicle, step, t,
+//! node, x, y`), `gaps.csv` (`step, t, a, b, gap`: every pair at every output step) and
+//! `summary.json`. A suspension keeps no checkpoint: an interrupted one is rerun from its start.
+
+use super::classify::{classifier_context, classifier_sample};
+use super::provenance;
+use crate::atomic::write_json_atomic;
+use crate::error::SweepError;
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::Path;
+use std::time::Instant;
+use vesphase_classify::{Dynamics, Migration};
+use vesphase_solver::scene::suspension::{ContactSpec, SuspensionScene};
+use vesphase_solver::suspension::{Suspension, SuspensionSample};
+use vesphase_solver::{ObserverError, Sample, Status};
+
+/// The files a suspension run writes.
+pub const SUSPENSION_FILES: [&str; 4] =
+    ["trajectory.csv", "shapes.csv", "gaps.csv", "summary.json"];
+
+/// `summary.json` of a suspension run.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct SuspensionSummary {
+    /// The scene exactly as run.
+    pub scene: SuspensionScene,
+    /// How the run ended.
+    pub status: super::PointStatus,
+    /// Why it failed, where it did.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// Time steps taken.
+    pub steps: u64,
+    /// Final time in the flow's time unit.
+    pub final_time: f64,
+    /// Wall-clock seconds of the time loop.
+    pub wall_seconds: f64,
+    /// The smallest gap between two vesicles over the run.
+    pub min_gap: PairGap,
+    /// The repulsion's law as run, and the steps at which it acted (0: it never changed the
+    /// motion).
+    pub contact: ContactSpec,
+    /// Steps at which the repulsion acted.
+    pub repulsion_steps: u64,
+    /// GMRES iterations of the coupled solves over the run.
+    pub krylov_iterations: u64,
+    /// Each vesicle's labels and the numbers behind them.
+    pub vesicles: Vec<VesicleSummary>,
+    /// The build that made it.
+    pub build: provenance::Build,
+}
+
+/// A gap between two vesicles.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct PairGap {
+    /// Gap (R).
+    pub gap: f64,
+    /// The pair, as indices into the scene's `vesicles`.
+    pub a: usize,
+    /// The other of the pair.
+    pub b: usize,
+    /// When (flow time units).
+    pub t: f64,
+}
+
+/// One vesicle of a suspension run, labelled.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct VesicleSummary {
+    /// Index into the scene's `vesicles`.
+    pub vesicle: usize,
+    /// Its viscosity contrast.
+    pub viscosity_ratio: f64,
+    /// Migration label (from its own reference point).
+    pub migration: Migration,
+    /// Dynamics label.
+    pub dynamics: Dynamics,
+    /// Trend of its cycle-averaged dispersion (R per time unit), and its standard error.
+    pub drift_rate: Option<f64>,
+    /// Standard error of `drift_rate`.
+    pub drift_rate_stderr: Option<f64>,
+    /// Time per half-turn of θ, tumbling only.
+    pub tumbling_period: Option<f64>,
+    /// Mean inclination (degrees), tank-treading only.
+    pub mean_inclination_deg: Option<f64>,
+    /// Largest relative area and length errors over the run.
+    pub max_area_error: f64,
+    /// Largest relative length error.
+    pub max_length_error: f64,
+}
+
+/// Runs the suspension `scene` into `dir` (which must exist) and writes its files and
+/// `summary.json`. A failed run (vesicles touching, a blow-up) writes its summary and
+/// returns [`SweepError::RunFailed`] naming the reason.
+pub fn execute_suspension(
+    scene: &SuspensionScene,
+    dir: &Path,
+) -> Result<SuspensionSummary, SweepError> {
+    let io = |source: std::io::Error| SweepError::Io {
+        path: dir.to_path_buf(),
+        source,
+    };
+    let mut sim = Suspension::new(scene)?;
+    let mut files = Files::create(dir).map_err(io)?;
+    let mut samples: Vec<Vec<Sample>> = vec![Vec::new(); scene.vesicles.len()];
+    let start = Instant::now();
+    let outcome = sim.run(&mut |s: &SuspensionSample| -> Result<bool, ObserverError> {
+        files.write(s)?;
+        for (k, m) in s.members.iter().enumerate() {
+            samples[k].push(m.clone());
+        }
+        Ok(true)
+    });
+    files.flush().map_err(io)?;
+    let wall = start.elapsed().as_secs_f64();
+    let (status, reason) = match &outcome.status {
+        Status::Completed => (super::PointStatus::Completed, None),
+        Status::Stopped(r) => (super::PointStatus::Stopped, Some(r.clone())),
+        Status::Failed(f) => (super::PointStatus::Failed, Some(f.to_string())),
+    };
+    let (gap, a, b, t) = sim.min_gap();
+    let summary = SuspensionSummary {
+        scene: scene.clone(),
+        status,
+        reason: reason.clone(),
+        steps: outcome.steps,
+        final_time: outcome.t,
+        wall_seconds: wall,
+        min_gap: PairGap { gap, a, b, t },
+        contact: scene.contact.clone(),
+        repulsion_steps: sim.repulsion_steps(),
+        krylov_iterations: sim.krylov_iterations(),
+        vesicles: label(scene, &sim, &samples),
+        build: provenance::Build::current(),
+    };
+    write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
+    if status == super::PointStatus::Failed {
+        return Err(SweepError::RunFailed {
+            reason: reason.unwrap_or_default(),
+            dir: dir.to_path_buf(),
+        });
+    }
+    Ok(summary)
+}
+
+/// Each vesicle's labels, by the single-vesicle classifier on its own samples.
+fn label(
+    scene: &SuspensionScene,
+    sim: &Suspension,
+    samples: &[Vec<Sample>],
+) -> Vec<VesicleSummary> {
+    samples
+        .iter()
+        .enumerate()
+        .map(|(k, own)| {
+            let ctx = classifier_context(&scene.into_single(k));
+            let rows: Vec<_> = own.iter().map(classifier_sample).collect();
+            let v = vesphase_classify::classify(&ctx, &rows);
+            let state = sim.members()[k].state();
+            VesicleSummary {
+                vesicle: k,
+                viscosity_ratio: scene.vesicles[k].viscosity_ratio,
+                migration: v.migration,
+                dynamics: v.dynamics,
+                drift_rate: v.migration_report.drift_rate,
+                drift_rate_stderr: v.migration_report.drift_rate_stderr,
+                tumbling_period: v.dynamics_report.tumbling_period,
+                mean_inclination_deg: v.dynamics_report.inclination_deg,
+                max_area_error: state.max_area_error,
+                max_length_error: state.max_length_error,
+            }
+        })
+        .collect()
+}
+
+/// The three CSV files, written as the run goes.
+struct Files {
+    trajectory: std::io::BufWriter<std::fs::File>,
+    shapes: std::io::BufWriter<std::fs::File>,
+    gaps: std::io::BufWriter<std::fs::File>,
+}
+
+impl Files {
+    /// Creates the files with their headers.
+    fn create(dir: &Path) -> std::io::Result<Self> {
+        let open = |name: &str, head: &str| -> std::io::Result<std::io::BufWriter<std::fs::File>> {
+            let mut w = std::io::BufWriter::new(std::fs::File::create(dir.join(name))?);
+            writeln!(w, "{head}")?;
+            Ok(w)
+        };
+        Ok(Self {
+            trajectory: open(
+                "trajectory.csv",
+                "vesicle,step,t,cx,cy,dispersion,theta,theta_unwrapped,alpha_unwrapped,area_error,length_error,mean_tension,reduced_area",
+            )?,
+            shapes: open("shapes.csv", "vesicle,step,t,node,x,y")?,
+            gaps: open("gaps.csv", "step,t,a,b,gap")?,
+        })
+    }
+
+    /// One output step: a row per vesicle, its nodes, and every pair's gap.
+    fn write(&mut self, s: &SuspensionSample) -> std::io::Result<()> {
+        let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+        for (k, m) in s.members.iter().enumerate() {
+            writeln!(
+                self.trajectory,
+                "{k},{},{},{},{},{},{},{},{},{},{},{},{}",
+                m.step,
+                m.t,
+                m.cx,
+                m.cy,
+                opt(m.dispersion),
+                opt(m.theta),
+                opt(m.theta_unwrapped),
+                opt(m.alpha_unwrapped),
+                m.area_error,
+                m.length_error,
+                m.mean_tension,
+                m.reduced_area
+            )?;
+            let (x, y) = &s.shapes[k];
+            for (j, (xj, yj)) in x.iter().zip(y).enumerate() {
+                writeln!(self.shapes, "{k},{},{},{j},{xj},{yj}", m.step, m.t)?;
+            }
+        }
+        let (step, t) = (s.members[0].step, s.members[0].t);
+        for &(a, b, g) in &s.gaps {
+            writeln!(self.gaps, "{step},{t},{a},{b},{g}")?;
+        }
+        Ok(())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.trajectory.flush()?;
+        self.shapes.flush()?;
+        self.gaps.flush()
+    }
+}
