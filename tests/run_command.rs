@@ -1,22 +1,14 @@
 //! End-to-end: the `vesphase run` command on real scene files — outputs, bad input, a run that
 //! blows up, and never overwriting a result.
 
-use std::path::Path;
-
 mod common;
-use common::{scratch, vesphase};
+use common::{scratch, vesphase, write_scene};
 
 const SHEAR: &str = r#"{
   "flow": {"kind": "shear"}, "capillary": 2, "viscosity_ratio": 1,
   "vesicle": {"reduced_area": 0.6, "center": [0, 0], "angle_deg": 45},
   "duration": 0.5, "resolution": {"points": 32, "dt": 0.005}, "output": {"every": 10}
 }"#;
-
-fn write_scene(dir: &Path, text: &str) -> String {
-    let p = dir.join("scene.json");
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
 
 #[test]
 fn run_writes_trajectory_shapes_and_summary() {

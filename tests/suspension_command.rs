@@ -1,10 +1,8 @@
 //! End-to-end: `vesphase run` on scenes with several vesicles — the files, per-vesicle labels
 //! and the figure; bad input refused with exit code 2 naming the field, writing nothing.
 
-use std::path::Path;
-
 mod common;
-use common::{scratch, vesphase};
+use common::{scratch, vesphase, write_scene};
 
 /// Quaife & Biros's two-vesicle shear test, shortened to the approach (t ≤ 3) at N = 32.
 const PAIR: &str = r#"{
@@ -17,20 +15,22 @@ const PAIR: &str = r#"{
   "output": { "every": 10 }
 }"#;
 
-fn write_scene(dir: &Path, text: &str) -> String {
-    let p = dir.join("scene.json");
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
-}
-
 #[test]
 fn a_suspension_run_writes_every_vesicle_its_labels_gaps_and_figure() {
     let dir = scratch("pair");
     let out = dir.join("out");
-    let o = vesphase(&["run", &write_scene(&dir, PAIR), "--out", out.to_str().unwrap()]);
+    let o = vesphase(&[
+        "run",
+        &write_scene(&dir, PAIR),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
-    assert!(err.contains("vesicle 0 (λ = 4)") && err.contains("vesicle 1 (λ = 1)"), "{err}");
+    assert!(
+        err.contains("vesicle 0 (λ = 4)") && err.contains("vesicle 1 (λ = 1)"),
+        "{err}"
+    );
     // 150 steps, a row every 10 and at t = 0: 16 output steps, two vesicles each.
     let traj = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     assert!(traj.starts_with("vesicle,step,t,cx,cy,"), "{traj}");
@@ -50,9 +50,18 @@ fn a_suspension_run_writes_every_vesicle_its_labels_gaps_and_figure() {
     assert_eq!(s["repulsion_steps"], 0);
     let svg = std::fs::read_to_string(out.join("suspension.svg")).unwrap();
     assert!(svg.contains("2 vesicles, Ca = 10"), "caption");
-    assert_eq!(svg.matches("<polygon").count(), 2, "one filled end shape per vesicle");
+    assert_eq!(
+        svg.matches("<polygon").count(),
+        2,
+        "one filled end shape per vesicle"
+    );
     // Running again refuses to overwrite.
-    let again = vesphase(&["run", &write_scene(&dir, PAIR), "--out", out.to_str().unwrap()]);
+    let again = vesphase(&[
+        "run",
+        &write_scene(&dir, PAIR),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(again.status.code(), Some(2));
 }
 
@@ -80,7 +89,12 @@ fn bad_suspension_scenes_exit_2_naming_the_field_and_write_nothing() {
                 "resolution": {{ "points": 32, "dt": 0.01, "order": 2 }} }}"#
         );
         let out = dir.join("out");
-        let o = vesphase(&["run", &write_scene(&dir, &text), "--out", out.to_str().unwrap()]);
+        let o = vesphase(&[
+            "run",
+            &write_scene(&dir, &text),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{said}: {err}");
         assert!(err.contains(said), "{said}: {err}");

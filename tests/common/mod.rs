@@ -166,3 +166,10 @@ pub fn resume_to_the_same_results(spec: &str, dir: &Path, root: &Path, reference
         read(&reference.join("boundary.csv"))
     );
 }
+
+/// Writes `text` as `dir/scene.json`; its path.
+pub fn write_scene(dir: &Path, text: &str) -> String {
+    let p = dir.join("scene.json");
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}

@@ -65,6 +65,25 @@ pub fn pair_gap_boxed(a: &Geometry, box_a: &BoundingBox, b: &Geometry, box_b: &B
             far: true,
         };
     }
+    let at_nodes = closest_nodes(a, b);
+    if at_nodes.distance == 0.0 {
+        return at_nodes;
+    }
+    let (s, t, d) = refine_closest(a, b, &at_nodes);
+    if d <= at_nodes.distance {
+        Gap {
+            distance: d,
+            alpha_a: s.rem_euclid(2.0 * PI),
+            alpha_b: t.rem_euclid(2.0 * PI),
+            ..at_nodes
+        }
+    } else {
+        at_nodes
+    }
+}
+
+/// The closest pair of nodes, by brute force. Cost N_a N_b distances.
+fn closest_nodes(a: &Geometry, b: &Geometry) -> Gap {
     let (na, nb) = (a.len(), b.len());
     let (mut best2, mut kb, mut lb) = (f64::INFINITY, 0, 0);
     for k in 0..na {
@@ -79,20 +98,23 @@ pub fn pair_gap_boxed(a: &Geometry, box_a: &BoundingBox, b: &Geometry, box_b: &B
             }
         }
     }
-    let node = (a.x[kb] - b.x[lb]).hypot(a.y[kb] - b.y[lb]);
-    let (ha, hb) = (a.h(), b.h());
-    let (a0, b0) = (kb as f64 * ha, lb as f64 * hb);
-    let at_nodes = Gap {
-        distance: node,
+    Gap {
+        distance: (a.x[kb] - b.x[lb]).hypot(a.y[kb] - b.y[lb]),
         node_a: kb,
         node_b: lb,
-        alpha_a: a0,
-        alpha_b: b0,
+        alpha_a: kb as f64 * a.h(),
+        alpha_b: lb as f64 * b.h(),
         far: false,
-    };
-    if node == 0.0 {
-        return at_nodes;
     }
+}
+
+/// 2-D Newton on the two trigonometric interpolants from the closest nodes, minimising the
+/// distance: each iteration tries a step on d and one on ½d² (the second still finds a
+/// crossing) and keeps whichever lowers d more, within [`BRACKET`] nodes of the start.
+/// Returns (α_a, α_b, d). Cost O(N) per iteration (the interpolants' evaluation).
+fn refine_closest(a: &Geometry, b: &Geometry, start: &Gap) -> (f64, f64, f64) {
+    let (ha, hb) = (a.h(), b.h());
+    let (a0, b0) = (start.alpha_a, start.alpha_b);
     let (pa, pb) = (TrigCurve::new(&a.x, &a.y), TrigCurve::new(&b.x, &b.y));
     let dot = |u: Complex64, v: Complex64| u.re * v.re + u.im * v.im;
     let dist = |s: f64, t: f64| (pa.eval(s)[0] - pb.eval(t)[0]).norm();
@@ -132,27 +154,14 @@ pub fn pair_gap_boxed(a: &Geometry, box_a: &BoundingBox, b: &Geometry, box_b: &B
                 next = Some((cs, ct, cd));
             }
         }
-        match next {
-            Some((ns, nt, nd)) => {
-                let moved = (ns - s).abs().max((nt - t).abs());
-                (s, t, d) = (ns, nt, nd);
-                if moved < 1e-15 {
-                    break;
-                }
-            }
-            None => break,
+        let Some((ns, nt, nd)) = next else { break };
+        let moved = (ns - s).abs().max((nt - t).abs());
+        (s, t, d) = (ns, nt, nd);
+        if moved < 1e-15 {
+            break;
         }
     }
-    if d <= node {
-        Gap {
-            distance: d,
-            alpha_a: s.rem_euclid(2.0 * PI),
-            alpha_b: t.rem_euclid(2.0 * PI),
-            ..at_nodes
-        }
-    } else {
-        at_nodes
-    }
+    (s, t, d)
 }
 
 /// How far (in nodes, each curve in its own parameter) the refined closest points may lie from

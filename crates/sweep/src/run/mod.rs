@@ -67,9 +67,14 @@ pub fn load_scene_file(path: &Path) -> Result<SceneFile, SweepError> {
 /// Makes `dir` ready for a run's files: refuses to overwrite an earlier result unless `force`.
 pub fn prepare_output_dir(dir: &Path, force: bool) -> Result<(), SweepError> {
     if dir.exists() {
+        // A single run's files, then those only a suspension writes.
         let existing: Vec<&str> = RUN_FILES
             .iter()
-            .chain(&suspension::SUSPENSION_FILES)
+            .chain(
+                suspension::SUSPENSION_FILES
+                    .iter()
+                    .filter(|f| !RUN_FILES.contains(f)),
+            )
             .copied()
             .filter(|f| dir.join(f).exists())
             .collect();
