@@ -85,7 +85,8 @@ impl std::fmt::Display for Label {
     }
 }
 
-/// A decided value of a label (not `undetermined`): what either side of a boundary holds.
+/// A value of a label on either side of a boundary: decided (refinement's brackets never
+/// end in `undetermined`), or `undetermined` where an older `boundary.csv` says so.
 /// Ordered by name, as the tables and figures list them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Decided {
@@ -112,16 +113,17 @@ impl Decided {
         }
     }
 
-    /// The decided value of `label` a name names (`None` for `undetermined` or a stranger).
+    /// The value of `label` a name names (`None` for a stranger). `undetermined` parses too:
+    /// `boundary.csv` files written before brackets had two decided ends still draw.
     pub fn parse(label: Label, name: &str) -> Option<Self> {
         use Dynamics as D;
         use Migration as M;
         let v = match label {
-            Label::Migration => [M::Inward, M::Outward, M::None]
+            Label::Migration => [M::Inward, M::Outward, M::None, M::Undetermined]
                 .into_iter()
                 .find(|m| m.name() == name)
                 .map(Decided::Migration),
-            Label::Dynamics => [D::Tumbling, D::TankTreading]
+            Label::Dynamics => [D::Tumbling, D::TankTreading, D::Undetermined]
                 .into_iter()
                 .find(|d| d.name() == name)
                 .map(Decided::Dynamics),
