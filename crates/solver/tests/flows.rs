@@ -4,20 +4,13 @@
 
 use vesphase_solver::curve::geometry::Geometry;
 use vesphase_solver::curve::spectral::Spectral;
-use vesphase_solver::{ObserverError, Outcome, Sample, Scene, Simulation, State, Status};
+use vesphase_solver::{Outcome, Sample, State, Status};
+
+mod common;
 
 /// Runs a scene; returns the outcome, every sample and the final state.
 fn run(json: &str) -> (Outcome, Vec<Sample>, State) {
-    let scene = Scene::from_json(json).unwrap_or_else(|e| panic!("{e}"));
-    let mut sim = Simulation::new(&scene).unwrap();
-    let mut rows = Vec::new();
-    let outcome = sim.run(
-        &mut |s: &Sample, _: &State| -> Result<bool, ObserverError> {
-            rows.push(s.clone());
-            Ok(true)
-        },
-    );
-    (outcome, rows, sim.state().clone())
+    common::run_json(json)
 }
 
 fn completed(json: &str) -> (Vec<Sample>, State) {

@@ -4,19 +4,13 @@
 //! in each test's comment). `cargo test --release -p vesphase-solver --test published --
 //! --ignored --nocapture` reruns the convergence ladders the tolerances come from.
 
-use vesphase_solver::{ObserverError, Sample, Scene, Simulation, State, Status};
+use vesphase_solver::{Sample, Status};
+
+mod common;
 
 /// Runs a scene to completion and returns every sample.
 fn run(json: &str) -> Vec<Sample> {
-    let scene = Scene::from_json(json).unwrap_or_else(|e| panic!("{e}"));
-    let mut sim = Simulation::new(&scene).unwrap();
-    let mut rows = Vec::new();
-    let outcome = sim.run(
-        &mut |s: &Sample, _: &State| -> Result<bool, ObserverError> {
-            rows.push(s.clone());
-            Ok(true)
-        },
-    );
+    let (outcome, rows, _) = common::run_json(json);
     assert_eq!(outcome.status, Status::Completed, "{outcome:?}");
     rows
 }

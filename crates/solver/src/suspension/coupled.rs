@@ -35,12 +35,14 @@ use faer::Mat;
 pub const MAX_ITERATIONS: usize = 200;
 
 /// What one coupled step did.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct StepReport {
     /// GMRES iterations.
     pub iterations: usize,
     /// Whether the repulsion acted on some vesicle.
     pub repulsion: bool,
+    /// Each vesicle's geometry at its new nodes.
+    pub geometries: Vec<Geometry>,
 }
 
 /// What the other vesicles' equations need of vesicle j at its X*.
@@ -100,6 +102,7 @@ pub fn step(members: &mut [Simulation], scene: &SuspensionScene) -> Result<StepR
     let rhs = right_hand_side(&blocks, &sources, &rows, repulsion.as_deref(), beta);
     let (z, iterations) = solve(members, &blocks, &sources, &rows, &rhs, beta)?;
     let mut offset = 0;
+    let mut geometries = Vec::with_capacity(members.len());
     for (sim, src) in members.iter_mut().zip(&sources) {
         let zi = &z[offset..offset + 3 * src.n];
         offset += 3 * src.n;
@@ -112,10 +115,12 @@ pub fn step(members: &mut [Simulation], scene: &SuspensionScene) -> Result<StepR
         let s = sim.state();
         let geom = Geometry::new(&s.x, &s.y, sim.spectral());
         sim.check_errors(&geom)?;
+        geometries.push(geom);
     }
     Ok(StepReport {
         iterations,
         repulsion: repulsion.is_some(),
+        geometries,
     })
 }
 

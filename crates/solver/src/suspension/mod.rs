@@ -145,10 +145,14 @@ impl Suspension {
             m.keep_geometry(g);
         }
         while !self.members[0].finished() {
-            let result = self.step();
-            let geoms: Vec<Geometry> = self.members.iter().map(current_geometry).collect();
+            // The step's own geometries of the new nodes; after a failure, those of whatever
+            // nodes each vesicle holds.
+            let (geoms, failed) = match self.step() {
+                Ok(geoms) => (geoms, None),
+                Err(f) => (self.members.iter().map(current_geometry).collect(), Some(f)),
+            };
             let (gaps, touching) = self.monitor(&geoms);
-            let failure = result.err().or(touching);
+            let failure = failed.or(touching);
             if self.members[0].at_output() || failure.is_some() {
                 if let Err(status) = self.deliver(&geoms, gaps, failure.is_none(), observer) {
                     return failure.map_or(status, Status::Failed);
@@ -168,15 +172,15 @@ impl Suspension {
         Status::Completed
     }
 
-    /// One coupled step of every vesicle ([`coupled::step`]).
-    pub fn step(&mut self) -> Result<(), Failure> {
+    /// One coupled step of every vesicle ([`coupled::step`]); the geometries of the new nodes.
+    pub fn step(&mut self) -> Result<Vec<Geometry>, Failure> {
         let report = coupled::step(&mut self.members, &self.scene)?;
         self.iterations.0 += report.iterations as u64;
         self.iterations.1 = report.iterations;
         if report.repulsion {
             self.repulsion_steps += 1;
         }
-        Ok(())
+        Ok(report.geometries)
     }
 
     /// Every step: the gap of every pair, the run's minimum updated, and whether a pair
