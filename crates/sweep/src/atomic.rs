@@ -1,6 +1,8 @@
 //! Atomic file replacement: a reader sees the old file or the new one, never half of either
 //! (temporary name beside the target, fsync, rename). Every summary, spec, table, checkpoint
-//! and figure is written this way.
+//! and figure is written this way; a point's figure, drawn again when it is missing or
+//! out of date, its `scene.json` and a claim's heartbeat without the fsync
+//! ([`write_derived_atomic`]).
 
 use serde::Serialize;
 use std::fs::File;
@@ -28,6 +30,17 @@ pub fn write_bytes_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
         f.write_all(bytes)?;
         f.sync_all()?;
     }
+    std::fs::rename(&tmp, path)
+}
+
+/// Writes `bytes` to `path` atomically but without the fsync, for a file that is made again
+/// whenever it is found missing or out of date (a point's figure, its `scene.json`) or that
+/// speaks for a live process only (a claim's heartbeat): after a crash of the machine it may
+/// be absent or empty, never half of another. Saves the
+/// fsync's 0.4 ms on this machine per file, thousands of them in a large sweep's last step.
+pub fn write_derived_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let tmp = temp_name(path);
+    std::fs::write(&tmp, bytes)?;
     std::fs::rename(&tmp, path)
 }
 

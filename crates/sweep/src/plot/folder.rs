@@ -99,7 +99,14 @@ fn draw_map(
         ),
     });
     if page {
-        plot::html::write_page_from(dir, root, &axes, reduced_area, title.clone())?;
+        plot::html::write_page_from(
+            dir,
+            root,
+            &axes,
+            reduced_area,
+            title.clone(),
+            spec.point_figures,
+        )?;
     }
     let svg = plot::phase_diagram::render_svg_string(&plot::PhaseDiagram {
         axes,

@@ -24,16 +24,17 @@
 //! JSON with `<`, `>` and `&` escaped, read by the script as text only).
 
 mod data;
+mod figures;
 mod map;
 
 pub use crate::tables::boundary::{Bracket, read_boundary};
 pub use data::{POINT_FIGURE, PagePoint, read_points, sig};
+pub use figures::write_point_figure;
 
 use std::collections::BTreeSet;
 use std::io;
 use std::path::{Path, PathBuf};
 
-use super::point_figure;
 use super::svg::{num, wrap_words};
 use crate::atomic::write_bytes_atomic;
 use data::safe_key;
@@ -295,45 +296,10 @@ fn detail_field(p: &PagePoint) -> impl Fn(&str) -> String {
     }
 }
 
-/// Writes `points/<key>/trajectory.svg` of a point from its stored CSVs; false when it has no
-/// readable `trajectory.csv`.
-pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
-    if !safe_key(p.key()) {
-        return Ok(false);
-    }
-    let dir = root.join("points").join(p.key());
-    let Ok(rows) = point_figure::read_trajectory(&dir.join("trajectory.csv")) else {
-        return Ok(false);
-    };
-    let shapes = point_figure::read_shapes(&dir.join("shapes.csv")).unwrap_or_default();
-    let summary: Option<serde_json::Value> = std::fs::read_to_string(dir.join("summary.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str(&t).ok());
-    let flow = summary.as_ref().and_then(|s| s.pointer("/scene/flow"));
-    let tg = flow.and_then(|f| f.get("kind")?.as_str()) == Some("taylor_green");
-    let vortex_size = tg.then(|| {
-        flow.and_then(|f| f.get("vortex_size")?.as_f64())
-            .unwrap_or(18.0)
-    });
-    let ctx = point_figure::Context {
-        caption: point_caption(p),
-        vortex_size,
-        time_label: if tg {
-            "time t (π/γ̇)"
-        } else {
-            "time t (1/γ̇)"
-        }
-        .into(),
-    };
-    let svg = point_figure::render(&ctx, &rows, &shapes);
-    write_bytes_atomic(&dir.join(POINT_FIGURE), svg.as_bytes())?;
-    Ok(true)
-}
-
 /// The caption of a point's figure: its parameters, start, labels, status, time and N; its
 /// drift and dynamics numbers; and why it stopped, wrapped at about 125 characters, three
 /// lines at most.
-fn point_caption(p: &PagePoint) -> Vec<String> {
+pub(crate) fn point_caption(p: &PagePoint) -> Vec<String> {
     let field = detail_field(p);
     let mut caption = vec![format!(
         "{}{}: {}, {} ({}, {}, {})",
@@ -375,21 +341,30 @@ pub fn write_page(
     reduced_area: Option<f64>,
     title: Option<String>,
 ) -> io::Result<PathBuf> {
-    write_page_from(root, root, &super::PlotAxes::default(), reduced_area, title)
+    write_page_from(
+        root,
+        root,
+        &super::PlotAxes::default(),
+        reduced_area,
+        title,
+        true,
+    )
 }
 
 /// [`write_page`] of the table in `table_dir` (a facet's `facets/<label>/`, two levels below
-/// `root`), written there, its links resolved against `root`.
+/// `root`), written there, its links resolved against `root`; the points' figures drawn
+/// (where missing or out of date) and linked only when `point_figures`.
 pub fn write_page_from(
     table_dir: &Path,
     root: &Path,
     axes: &super::PlotAxes,
     reduced_area: Option<f64>,
     title: Option<String>,
+    point_figures: bool,
 ) -> io::Result<PathBuf> {
     let mut points = data::read_points_from(table_dir, root, axes)?;
-    for p in &mut points {
-        p.figure = write_point_figure(root, p)?;
+    if point_figures {
+        figures::write_point_figures(root, &mut points)?;
     }
     let boundary = crate::tables::boundary::read_boundary_on(
         &table_dir.join("boundary.csv"),

@@ -90,7 +90,12 @@ fn csv_err(e: csv::Error) -> io::Error {
 
 /// `trajectory.csv`, by column name.
 pub fn read_trajectory(path: &Path) -> io::Result<Vec<Row>> {
-    let mut r = csv::Reader::from_path(path).map_err(csv_err)?;
+    trajectory_from(&std::fs::read(path)?, path)
+}
+
+/// [`read_trajectory`] of the bytes read from `path` (named in errors).
+pub fn trajectory_from(bytes: &[u8], path: &Path) -> io::Result<Vec<Row>> {
+    let mut r = csv::Reader::from_reader(bytes);
     let h = r.headers().map_err(csv_err)?.clone();
     let col = |n: &str| h.iter().position(|c| c == n);
     let need = |n: &str| {
@@ -129,7 +134,12 @@ pub fn read_trajectory(path: &Path) -> io::Result<Vec<Row>> {
 
 /// `shapes.csv` (`t, node, x, y`, long format), one shape per time, in time order.
 pub fn read_shapes(path: &Path) -> io::Result<Vec<Shape>> {
-    let mut r = csv::Reader::from_path(path).map_err(csv_err)?;
+    shapes_from(&std::fs::read(path)?, path)
+}
+
+/// [`read_shapes`] of the bytes read from `path` (named in errors).
+pub fn shapes_from(bytes: &[u8], path: &Path) -> io::Result<Vec<Shape>> {
+    let mut r = csv::Reader::from_reader(bytes);
     let h = r.headers().map_err(csv_err)?.clone();
     let need = |n: &str| {
         h.iter()

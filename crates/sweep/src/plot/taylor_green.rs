@@ -43,7 +43,42 @@ pub fn flow_line_curvature(l: f64, x: f64, y: f64) -> Option<f64> {
 /// polyline of `n` points. Along each ray from the vortex centre |ψ| = cos(kr cos φ)·cos(kr
 /// sin φ) falls monotonically from 1 to 0 at the cell edge (both factors are positive and
 /// decreasing there), so bisection on the ray finds the one crossing.
+///
+/// Cost: 60 bisection steps (120 sines) for each of the `n` rays, so a figure's 9 levels over a
+/// few cells were most of `vesphase plot`'s time; the result is a function of its arguments
+/// alone and every point figure of a sweep draws the same cells, so it is remembered
+/// ([`remembered`]): the same bits, computed once per process.
 pub fn streamline(l: f64, cell: (i64, i64), level: f64, n: usize) -> Vec<(f64, f64)> {
+    remembered((l.to_bits(), cell, level.to_bits(), n), || {
+        bisected_streamline(l, cell, level, n)
+    })
+}
+
+/// The key of a remembered streamline: ℓ's and the level's bits, the cell and `n`.
+type StreamlineKey = (u64, (i64, i64), u64, usize);
+
+/// Remembered streamlines beyond this many are computed afresh (about 2 kB each at n = 120):
+/// a bound on memory for a process drawing far-flung cells.
+const REMEMBERED_STREAMLINES: usize = 4096;
+
+/// `make()`'s streamline for `key`, from the process-wide memo when it has it.
+fn remembered(key: StreamlineKey, make: impl FnOnce() -> Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static MEMO: OnceLock<Mutex<HashMap<StreamlineKey, Vec<(f64, f64)>>>> = OnceLock::new();
+    let memo = MEMO.get_or_init(Default::default);
+    if let Some(pts) = memo.lock().unwrap().get(&key) {
+        return pts.clone();
+    }
+    let pts = make();
+    let mut m = memo.lock().unwrap();
+    if m.len() < REMEMBERED_STREAMLINES {
+        m.insert(key, pts.clone());
+    }
+    pts
+}
+
+fn bisected_streamline(l: f64, cell: (i64, i64), level: f64, n: usize) -> Vec<(f64, f64)> {
     let (x0, y0) = ((cell.0 as f64 + 0.5) * l, (cell.1 as f64 + 0.5) * l);
     let mut pts: Vec<(f64, f64)> = (0..n)
         .map(|m| {
@@ -195,6 +230,22 @@ mod tests {
         assert_eq!(flow_line_curvature(L, 9.0, 9.0), None);
         // Neighbouring cells turn the other way.
         assert!(flow_line_curvature(L, 20.0, 5.0).unwrap() < 0.0);
+    }
+
+    #[test]
+    fn a_remembered_streamline_is_the_bisected_one_bit_for_bit() {
+        for _ in 0..2 {
+            for cell in [(0, 0), (-1, 2)] {
+                let (a, b) = (
+                    streamline(L, cell, 0.3, 40),
+                    bisected_streamline(L, cell, 0.3, 40),
+                );
+                let bits = |v: &[(f64, f64)]| -> Vec<(u64, u64)> {
+                    v.iter().map(|p| (p.0.to_bits(), p.1.to_bits())).collect()
+                };
+                assert_eq!(bits(&a), bits(&b));
+            }
+        }
     }
 
     #[test]

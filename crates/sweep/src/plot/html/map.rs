@@ -146,18 +146,16 @@ fn bracket_svg(b: &Bracket, frame: &Frame) -> Option<String> {
 fn points_svg(points: &[PagePoint], frame: &Frame) -> (String, usize) {
     let mut out = String::from("<g id=\"points\">\n");
     let mut drawn = 0;
-    for (i, (p, at)) in points
-        .iter()
-        .zip(spread(points, &frame.markers))
-        .enumerate()
-    {
-        let Some((x, y)) = at else { continue };
+    let places = spread(points, &frame.markers);
+    let hits = hit_radii(&places);
+    for (i, ((p, at), hit)) in points.iter().zip(&places).zip(hits).enumerate() {
+        let Some((x, y)) = *at else { continue };
         drawn += 1;
         out.push_str(&format!(
             "<g class=\"pt\" id=\"pt-{i}\" data-i=\"{i}\" data-key=\"{}\" data-migration=\"{}\" \
              data-dynamics=\"{}\" data-status=\"{}\" tabindex=\"0\" role=\"button\" \
              aria-label=\"{}\" transform=\"translate({x:.1} {y:.1})\">\
-             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"10\"/></g>\n",
+             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"{hit:.1}\"/></g>\n",
             escape(p.key()),
             escape(p.get("migration")),
             escape(p.get("dynamics")),
@@ -174,6 +172,46 @@ fn points_svg(points: &[PagePoint], frame: &Frame) -> (String, usize) {
     }
     out.push_str("</g>\n");
     (out, drawn)
+}
+
+/// The radius (px) of each marker's hover and click target: 10, or half the distance to its
+/// nearest neighbour where that is less (at least 1.5), so that no two targets overlap and a
+/// dense map (thousands of points, a few pixels apart) still hovers the point under the
+/// pointer; the marker shapes themselves take no pointer events (`page.css`). Neighbours are
+/// found in buckets of the largest radius' diameter: cost O(points · points per bucket).
+fn hit_radii(places: &[Option<(f64, f64)>]) -> Vec<f64> {
+    const R: f64 = 10.0;
+    let cell = |(x, y): (f64, f64)| {
+        (
+            (x / (2.0 * R)).floor() as i64,
+            (y / (2.0 * R)).floor() as i64,
+        )
+    };
+    let mut buckets: std::collections::HashMap<(i64, i64), Vec<usize>> = Default::default();
+    for (i, p) in places.iter().enumerate() {
+        if let Some(p) = p {
+            buckets.entry(cell(*p)).or_default().push(i);
+        }
+    }
+    places
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let Some((x, y)) = *p else { return R };
+            let (cx, cy) = cell((x, y));
+            let mut nearest = 2.0 * R;
+            for dx in -1..=1 {
+                for dy in -1..=1 {
+                    for &j in buckets.get(&(cx + dx, cy + dy)).into_iter().flatten() {
+                        if let (true, Some((u, v))) = (j != i, places[j]) {
+                            nearest = nearest.min((u - x).hypot(v - y));
+                        }
+                    }
+                }
+            }
+            (0.5 * nearest).clamp(1.5, R)
+        })
+        .collect()
 }
 
 /// Pixel offset of each point's marker: points sharing (Ca, λ) (several starts) are spread
@@ -207,5 +245,31 @@ fn marker_svg(p: &PhasePoint) -> &'static str {
         PlotDynamics::Undetermined => {
             r#"<polyline class="mk undet" points="0,-5 5,-5 5,5 -5,5 -5,-5 0,-5"/>"#
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::hit_radii;
+
+    #[test]
+    fn hover_targets_shrink_to_half_the_spacing_and_never_overlap() {
+        // A dense 30 × 30 block 3 px apart, and one point far from it: the block's targets
+        // are 1.5 px (half of 3), the lone point's the full 10.
+        let mut places: Vec<Option<(f64, f64)>> = (0..900)
+            .map(|k| Some((100.0 + 3.0 * (k % 30) as f64, 100.0 + 3.0 * (k / 30) as f64)))
+            .collect();
+        places.push(Some((500.0, 500.0)));
+        places.push(None);
+        let r = hit_radii(&places);
+        assert!(
+            r[..900].iter().all(|&x| (x - 1.5).abs() < 1e-12),
+            "{:?}",
+            &r[..5]
+        );
+        assert_eq!(r[900], 10.0);
+        // Two points 12 px apart (the spread of two starts): 6 each, touching, not overlapping.
+        let r = hit_radii(&[Some((0.0, 0.0)), Some((12.0, 0.0))]);
+        assert_eq!(r, vec![6.0, 6.0]);
     }
 }

@@ -274,13 +274,34 @@ fn the_fixture_sweep_gives_a_page_and_a_figure_per_point_and_new_columns_are_use
         );
         let fig = root.join("points").join(p.key()).join(POINT_FIGURE);
         let svg = std::fs::read_to_string(&fig).unwrap();
+        let (stamp, drawing) = svg.split_once('\n').unwrap();
         assert!(
-            svg.starts_with("<svg") && svg.contains("streamlines"),
+            stamp.starts_with("<!-- vesphase point figure sha256:")
+                && drawing.starts_with("<svg")
+                && svg.contains("streamlines"),
             "{}",
             fig.display()
         );
     }
     assert!(html.contains("N = 32 nodes"));
     assert!(html.len() < 200_000, "{} bytes", html.len());
+
+    // A figure whose first line records its inputs is kept; one whose inputs changed is drawn
+    // again (figures::write_point_figure).
+    let dir = |k: usize| root.join("points").join(points[k].key());
+    let stamp_of = |k: usize| {
+        let svg = std::fs::read_to_string(dir(k).join(POINT_FIGURE)).unwrap();
+        svg.split_once('\n').unwrap().0.to_string()
+    };
+    let (kept, changed) = (stamp_of(0), stamp_of(1));
+    std::fs::write(dir(0).join(POINT_FIGURE), format!("{kept}\nkept as it was")).unwrap();
+    std::fs::write(dir(1).join(POINT_FIGURE), format!("{changed}\nout of date")).unwrap();
+    let mut trajectory = std::fs::read(dir(1).join("trajectory.csv")).unwrap();
+    trajectory.extend_from_slice(b"\n");
+    std::fs::write(dir(1).join("trajectory.csv"), trajectory).unwrap();
+    write_page(&root, Some(0.6), Some("sweep-page (9 points)".into())).unwrap();
+    let read = |k: usize| std::fs::read_to_string(dir(k).join(POINT_FIGURE)).unwrap();
+    assert_eq!(read(0), format!("{kept}\nkept as it was"));
+    assert!(read(1).contains("streamlines") && stamp_of(1) != changed);
     let _ = std::fs::remove_dir_all(&root);
 }
