@@ -40,6 +40,12 @@ pub fn aspect_ratio_for(reduced_area: f64) -> f64 {
     let (mut lo, mut hi) = (0.0_f64, 12.0_f64); // log q; q = e^12 has ν ≈ 1e-5
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
+        // Adjacent doubles: every later step would leave 0.5 (lo + hi) where it is, so stop
+        // (about 55 steps instead of 200, each 256 perimeter terms: most of a trivial run's
+        // set-up). The result is bit for bit the 200-step one (a unit test below).
+        if mid <= lo || mid >= hi {
+            break;
+        }
         if nu(mid.exp()) > reduced_area {
             lo = mid
         } else {
@@ -87,6 +93,36 @@ pub fn ellipse_geometry(reduced_area: f64, center: (f64, f64), angle: f64, n: us
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bisection run all its 200 steps, as it was before it stopped at adjacent doubles.
+    fn two_hundred_steps(reduced_area: f64) -> f64 {
+        let nu = |q: f64| {
+            let (a, b) = (q.sqrt(), 1.0 / q.sqrt());
+            let l = ellipse_perimeter(a, b);
+            4.0 * PI * PI * a * b / (l * l)
+        };
+        let (mut lo, mut hi) = (0.0_f64, 12.0_f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if nu(mid.exp()) > reduced_area {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        (0.5 * (lo + hi)).exp()
+    }
+
+    #[test]
+    fn stopping_at_adjacent_doubles_changes_no_bit() {
+        for nu in [0.05, 0.3, 0.6, 0.65, 0.7, 0.8, 0.9, 0.99, 0.999_999] {
+            assert_eq!(
+                aspect_ratio_for(nu).to_bits(),
+                two_hundred_steps(nu).to_bits(),
+                "ν = {nu}"
+            );
+        }
+    }
 
     #[test]
     fn ellipse_matches_requested_reduced_area_and_unit_radius() {
