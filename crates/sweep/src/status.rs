@@ -7,7 +7,7 @@
 //! pending (nothing yet, or a checkpoint a later sweep resumes from). Points are judged by the
 //! same functions as `vesphase sweep` ([`standing`]: the current attempt on the
 //! escalation ladder, judged by [`crate::run::stored::inspect`]); the points are the grid and
-//! the refinement rounds computable from finished points ([`all_points`]). A failed
+//! the refinement rounds computable from finished points ([`crate::folder::all_points`]). A failed
 //! point with a larger N left on its ladder is pending. Nothing is written.
 //!
 //! DIR is a sweep's results folder (`results/<name>`, holding `spec.json`) or the folder given
@@ -17,7 +17,7 @@ use crate::error::SweepError;
 use crate::run::PointStatus;
 use crate::run::stored::Stored;
 use crate::schedule::claims::{self, Claim, UNREADABLE_AFTER};
-use crate::schedule::{all_points, is_settled, load_spec, point_dir, standing};
+use crate::schedule::{is_settled, load_spec, point_dir, standing};
 use crate::spec::{Point, SweepSpec};
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
@@ -276,7 +276,7 @@ fn last_time(path: &Path) -> Option<f64> {
 /// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
 pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
     let (spec, grid) = load_spec(&root.join("spec.json"))?;
-    let points = all_points(&spec, &grid, root);
+    let (points, _) = crate::folder::scan_points(&spec, &grid, root);
     let now = claims::now();
     let mut st = SweepStatus {
         name: spec.name.clone(),

@@ -26,6 +26,7 @@ use crate::run::PointStatus;
 use crate::spec::fields;
 pub use crate::spec::refine::{Decided, Label, MAX_LEVELS, Refine, RefineAxes, RefineAxis};
 use crate::spec::{Point, scene_key};
+use std::collections::{HashMap, HashSet};
 use vesphase_classify::{Dynamics, Migration};
 
 /// What refinement needs of a finished point: its labels, and whether it failed.
@@ -69,21 +70,24 @@ impl Outcome {
 
 /// Neighbours along `axis`: the points grouped by everything but their value of the axis
 /// (the other axes' values, facets included, and the start), each group sorted along the
-/// axis. Groups in order of first appearance. Cost O(points · scene JSON + points · groups).
+/// axis. Groups in order of first appearance. Cost O(points) scene serialisations, a hash
+/// look-up each, and a sort of each line.
 pub fn lines<'a>(points: &'a [Point], axis: &RefineAxis) -> Vec<Vec<&'a Point>> {
-    let mut groups: Vec<((u64, usize), Vec<&Point>)> = Vec::new();
+    let mut index: HashMap<(u64, usize), usize> = HashMap::new();
+    let mut groups: Vec<Vec<(f64, &Point)>> = Vec::new();
     for p in points {
-        let id = axis.line_of(p);
-        match groups.iter_mut().find(|(g, _)| *g == id) {
-            Some((_, v)) => v.push(p),
-            None => groups.push((id, vec![p])),
-        }
+        let g = *index.entry(axis.line_of(p)).or_insert_with(|| {
+            groups.push(Vec::new());
+            groups.len() - 1
+        });
+        groups[g].push((axis.value(p), p));
     }
     groups
         .into_iter()
-        .map(|(_, mut v)| {
-            v.sort_by(|a, b| axis.value(a).total_cmp(&axis.value(b)));
-            v
+        .map(|mut v| {
+            // Stable, as before: equal values keep their order of appearance.
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            v.into_iter().map(|(_, p)| p).collect()
         })
         .collect()
 }
@@ -117,14 +121,12 @@ pub fn next_round(
     outcome: &dyn Fn(&Point) -> Option<Outcome>,
     round: usize,
 ) -> Option<Vec<Point>> {
-    let outcomes: Vec<Outcome> = points.iter().map(outcome).collect::<Option<_>>()?;
-    let of = |p: &Point| {
-        let i = points
-            .iter()
-            .position(|q| q.key == p.key)
-            .expect("a listed point");
-        &outcomes[i]
-    };
+    let outcomes: HashMap<&str, Outcome> = points
+        .iter()
+        .map(|p| Some((p.key.as_str(), outcome(p)?)))
+        .collect::<Option<_>>()?;
+    let of = |p: &Point| &outcomes[p.key.as_str()];
+    let mut keys: HashSet<String> = points.iter().map(|p| p.key.clone()).collect();
     let mut new: Vec<Point> = Vec::new();
     for (axis, line) in refine
         .axis
@@ -157,7 +159,7 @@ pub fn next_round(
             let scene = fields::with_field(&a.scene, axis.name(), mid, axis.name())
                 .expect("a value between two valid values of a field is valid");
             let key = scene_key(&scene);
-            if points.iter().chain(&new).any(|q| q.key == key) {
+            if !keys.insert(key.clone()) {
                 continue;
             }
             new.push(Point {

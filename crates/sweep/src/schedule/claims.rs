@@ -135,8 +135,11 @@ pub fn try_claim_judged(
         };
         match OpenOptions::new().write(true).create_new(true).open(&path) {
             Ok(mut f) => {
+                // No fsync: a claim speaks for a live process only. After a crash of the
+                // machine an empty or lost claim is judged like any silent one (taken over
+                // once it has not changed for the timeout), and the fsync was one of a
+                // trivial point's few milliseconds.
                 f.write_all(serde_json::to_string(&claim)?.as_bytes())?;
-                f.sync_all()?;
                 let last_beat = claim.heartbeat;
                 return Ok(Attempt::Won(Held {
                     path,
@@ -266,7 +269,7 @@ impl Held {
         self.last_beat = t;
         self.claim.heartbeat = t;
         if let Ok(text) = serde_json::to_vec(&self.claim) {
-            let _ = crate::atomic::write_bytes_atomic(&self.path, &text);
+            let _ = crate::atomic::write_derived_atomic(&self.path, &text);
         }
     }
 }

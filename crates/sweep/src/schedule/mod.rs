@@ -1,8 +1,9 @@
 //! `vesphase sweep SPEC [--results DIR] [--jobs N]`: launch or resume a grid.
 //!
 //! Layout under `<results>/<name>/`: `spec.json`, `points/<key>/` (scene, summary, trajectory,
-//! shapes, checkpoint, claim) and `summary.csv`, rebuilt from the per-point summaries whenever a
-//! point finishes (written to a temporary name and renamed, never appended to). Points run
+//! shapes, checkpoint, claim) and `summary.csv`, written from the process's [`Ledger`] of
+//! settled points (written to a temporary name and renamed, never appended to) at most once a
+//! [`TABLE_EVERY`] while points finish, and whole at the end. Points run
 //! longest first on a pool of `--jobs` threads, each simulation single-threaded; a point's
 //! result depends only on its scene, so results are bitwise identical whatever `--jobs` is and
 //! however often the sweep was interrupted.
@@ -13,21 +14,28 @@ pub mod report;
 
 pub use report::{Reporter, Silent};
 
-use crate::atomic::write_json_atomic;
+use crate::atomic::{write_derived_atomic, write_json_atomic};
 use crate::error::SweepError;
-pub use crate::folder::{all_points, is_settled, load_spec, point_dir, standing};
+pub use crate::folder::{Ledger, all_points, is_settled, load_spec, point_dir, standing};
 use crate::plot::folder::render_figure;
 use crate::policy::{escalate, extend};
 use crate::run::PointStatus;
 use crate::run::{RunOptions, execute, interrupted, stored};
 use crate::spec::{Point, SweepSpec};
-use crate::tables::write_table;
+use crate::tables::{Tables, write_table};
 use claims::Attempt;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Duration;
+use std::time::{Duration, Instant};
+
+/// How often, at most, a running sweep rewrites its tables while points finish. Each rewrite
+/// costs O(points) (every row, and a `stat` of each point not yet known to be settled), so
+/// rewriting after every point made a sweep's own cost grow like P²; once a second keeps the
+/// tables at most a second behind for a user watching them, and is amortised over all the
+/// points that finished in that second. The tables are written whole when the sweep ends.
+pub const TABLE_EVERY: Duration = Duration::from_secs(1);
 use vesphase_solver::{Observer, ObserverError, Sample, State};
 
 /// What `vesphase sweep` was asked to do.
@@ -105,29 +113,27 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         root: root.clone(),
         ..Default::default()
     };
-    let first = all_points(&spec, &grid, &root);
-    report.already_done = first
-        .iter()
-        .filter(|p| is_settled(&standing(&root, p, &spec)))
-        .count();
+    let (first, ledger) = crate::folder::scan_points(&spec, &grid, &root);
+    report.already_done = first.iter().filter(|p| ledger.contains(&p.key)).count();
     progress.begin(first.len(), report.already_done);
     let ran = AtomicUsize::new(0);
     let damaged = AtomicUsize::new(0);
+    let ledger = Mutex::new(ledger);
     let mut points = first;
     loop {
-        for p in &points {
-            let dir = point_dir(&root, p);
-            std::fs::create_dir_all(&dir).map_err(|e| io(&dir, e))?;
-            if !dir.join("scene.json").exists() {
-                write_json_atomic(&dir.join("scene.json"), &p.scene).map_err(|e| io(&dir, e))?;
-            }
-        }
-        run_points(&spec, &root, &points, args.jobs, progress, &ran, &damaged)?;
+        write_scenes(&root, &points)?;
+        let counts = (&ran, &damaged);
+        run_points(&spec, &root, &points, args.jobs, progress, counts, &ledger)?;
         if interrupted() {
             break;
         }
-        // The next refinement round, now that every point so far is finished.
-        let next = all_points(&spec, &grid, &root);
+        // The next refinement round, now that every point so far is finished (by this process
+        // or another: the ledger takes those in first).
+        let next = {
+            let mut l = ledger.lock().unwrap();
+            l.learn(&root, &spec, &points);
+            all_points(&spec, &grid, &l)
+        };
         if next.len() == points.len() {
             break;
         }
@@ -143,7 +149,9 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         progress.grown(points.len());
     }
     progress.end();
-    let finished = write_table(&root, &spec, &points).map_err(|e| io(&root, e))?;
+    let mut ledger = ledger.into_inner().unwrap();
+    ledger.learn(&root, &spec, &points);
+    let finished = write_table(&root, &spec, &points, &ledger).map_err(|e| io(&root, e))?;
     report.total = points.len();
     report.ran = ran.into_inner();
     report.damaged = damaged.into_inner();
@@ -158,32 +166,61 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     Ok(report)
 }
 
+/// Writes each point's folder and `scene.json` where it has none.
+fn write_scenes(root: &Path, points: &[Point]) -> Result<(), SweepError> {
+    for p in points {
+        let dir = point_dir(root, p);
+        let io = |source| SweepError::Io {
+            path: dir.clone(),
+            source,
+        };
+        std::fs::create_dir_all(&dir).map_err(io)?;
+        // The scene as the spec makes it, for the user: nothing reads it back, so it is
+        // written without an fsync (one per point before any runs), and again when a crash
+        // of the machine left it empty.
+        let scene = dir.join("scene.json");
+        if std::fs::metadata(&scene).map_or(true, |m| m.len() == 0) {
+            let text = serde_json::to_string_pretty(&p.scene).map_err(std::io::Error::other);
+            write_derived_atomic(&scene, format!("{}\n", text.map_err(io)?).as_bytes())
+                .map_err(io)?;
+        }
+    }
+    Ok(())
+}
+
 /// Runs every unsettled point of `points` on a pool of `jobs` threads, longest first; returns
-/// when all are settled, or Ctrl-C was pressed.
+/// when all are settled, or Ctrl-C was pressed. `counts` are the points run and the damaged
+/// ones found; `ledger` takes in each point as it settles.
 fn run_points(
     spec: &SweepSpec,
     root: &Path,
     points: &[Point],
     jobs: usize,
     progress: &dyn Reporter,
-    ran: &AtomicUsize,
-    damaged: &AtomicUsize,
+    counts: (&AtomicUsize, &AtomicUsize),
+    ledger: &Mutex<Ledger>,
 ) -> Result<(), SweepError> {
-    let pending = longest_first(spec, root, points);
+    let pending = longest_first(spec, points, &ledger.lock().unwrap());
     if pending.is_empty() {
         return Ok(());
     }
+    let tables = Tables::new(spec, points).map_err(|source| SweepError::Io {
+        path: root.to_path_buf(),
+        source,
+    })?;
     let pool = Pool {
         spec,
         root,
         points,
+        tables,
         progress,
-        ran,
-        damaged,
+        ran: counts.0,
+        damaged: counts.1,
         queue: Mutex::new(pending.into_iter().collect()),
         elsewhere: Mutex::new(Vec::new()),
         waiting: Mutex::new(claims::Waiting::default()),
-        table_lock: Mutex::new(()),
+        ledger,
+        last_table: Mutex::new(Instant::now()),
     };
     let threads = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
@@ -196,24 +233,21 @@ fn run_points(
     Ok(())
 }
 
-/// The unsettled points, longest first ([`cost`]: from finished neighbours where there are
-/// some), ties by key: the last core is not left alone with the slowest point.
-fn longest_first<'a>(spec: &SweepSpec, root: &Path, points: &'a [Point]) -> Vec<&'a Point> {
-    let pending: Vec<&Point> = points
-        .iter()
-        .filter(|p| !is_settled(&standing(root, p, spec)))
-        .collect();
+/// The points `ledger` does not know settled, longest first ([`cost`]: from settled
+/// neighbours where there are some), ties by key: the last core is not left alone with the
+/// slowest point. Cost O(points) look-ups and one sort.
+fn longest_first<'a>(spec: &SweepSpec, points: &'a [Point], ledger: &Ledger) -> Vec<&'a Point> {
+    let pending: Vec<&Point> = points.iter().filter(|p| !ledger.contains(&p.key)).collect();
     if pending.is_empty() {
         return pending;
     }
     let finished: Vec<cost::Finished<'_>> = points
         .iter()
-        .filter_map(|p| match standing(root, p, spec).stored {
-            stored::Stored::Finished(s) => Some(cost::Finished {
+        .filter_map(|p| {
+            ledger.get(&p.key).map(|s| cost::Finished {
                 point: p,
                 steps: s.steps,
-            }),
-            _ => None,
+            })
         })
         .collect();
     let axis = spec.refine.as_ref().map(|r| &r.axis.0[0]);
@@ -227,28 +261,38 @@ fn longest_first<'a>(spec: &SweepSpec, root: &Path, points: &'a [Point]) -> Vec<
 }
 
 /// What the worker threads of one round share: the queue, the points other processes hold,
-/// the claims being waited on, and the lock of the tables.
+/// the claims being waited on, the ledger of settled points and when the tables were last
+/// written.
 struct Pool<'a> {
     spec: &'a SweepSpec,
     root: &'a Path,
     points: &'a [Point],
+    tables: Tables<'a>,
     progress: &'a dyn Reporter,
     ran: &'a AtomicUsize,
     damaged: &'a AtomicUsize,
     queue: Mutex<VecDeque<&'a Point>>,
     elsewhere: Mutex<Vec<&'a Point>>,
     waiting: Mutex<claims::Waiting>,
-    table_lock: Mutex<()>,
+    ledger: &'a Mutex<Ledger>,
+    last_table: Mutex<Instant>,
 }
 
 impl<'a> Pool<'a> {
-    /// One worker: takes points until none is left (or Ctrl-C), runs each it can claim, and
-    /// rewrites the tables after each.
+    /// One worker: takes points until none is left (or Ctrl-C), runs each it can claim,
+    /// records it in the ledger once settled, and rewrites the tables when they are due.
     fn work(&self) {
         while let Some(point) = self.next() {
+            if self.ledger.lock().unwrap().contains(&point.key) {
+                continue;
+            }
             let dir = point_dir(self.root, point);
             if dir.join("summary.json").exists()
-                && is_settled(&standing(self.root, point, self.spec))
+                && self
+                    .ledger
+                    .lock()
+                    .unwrap()
+                    .settle(self.root, self.spec, point)
             {
                 continue;
             }
@@ -265,6 +309,11 @@ impl<'a> Pool<'a> {
                 self.damaged,
             );
             self.progress.finished(point);
+            // Judged before the claim goes, so no other process can be moving its files.
+            self.ledger
+                .lock()
+                .unwrap()
+                .settle(self.root, self.spec, point);
             drop(held);
             match outcome {
                 PointRun::Ran => {
@@ -274,11 +323,26 @@ impl<'a> Pool<'a> {
                 PointRun::Failed => self.progress.point_done(),
                 PointRun::AlreadySettled | PointRun::Stopped => {}
             }
-            let _guard = self.table_lock.lock().unwrap();
-            if let Err(e) = write_table(self.root, self.spec, self.points) {
-                self.progress.log(&format!("summary.csv: {e}"));
-            }
+            self.write_tables_if_due();
         }
+    }
+
+    /// Rewrites the tables when [`TABLE_EVERY`] has passed since they last were, taking in the
+    /// points other processes settled first. A worker that finds another writing goes on: no
+    /// thread waits on a table.
+    fn write_tables_if_due(&self) {
+        let Ok(mut last) = self.last_table.try_lock() else {
+            return;
+        };
+        if last.elapsed() < TABLE_EVERY {
+            return;
+        }
+        let mut ledger = self.ledger.lock().unwrap();
+        ledger.learn(self.root, self.spec, self.points);
+        if let Err(e) = self.tables.write(self.root, &ledger) {
+            self.progress.log(&format!("summary.csv: {e}"));
+        }
+        *last = Instant::now();
     }
 
     /// The next point to try; once the queue is drained, the points other processes hold, as

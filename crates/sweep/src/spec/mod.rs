@@ -53,6 +53,11 @@ pub struct SweepSpec {
     /// abandoned and taken over (see `schedule::claims`); in [1, 86400].
     #[serde(default = "default_claim_timeout")]
     pub claim_timeout: f64,
+    /// Whether `vesphase plot` (and a sweep's last step) draws every point's
+    /// `points/<key>/trajectory.svg` for the page; `false` keeps a large sweep's folders to
+    /// their results (the figure is 32 of a trivial point's 56 kB on disk). Decides no result.
+    #[serde(default = "default_true", skip_serializing_if = "is_true")]
+    pub point_figures: bool,
     /// Refinement of the regime boundary after the grid ([`crate::policy::refine`]); none by default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refine: Option<refine::Refine>,
@@ -97,6 +102,10 @@ fn default_checkpoint_every() -> u64 {
 }
 fn default_true() -> bool {
     true
+}
+
+fn is_true(b: &bool) -> bool {
+    *b
 }
 
 /// Most values one axis may hold, and most points a grid may hold: a grid is run point by point
@@ -477,8 +486,8 @@ impl SweepSpec {
 
 /// The fields of a sweep file that decide no point's result: the axes and `refine` (they may
 /// add points: a sweep's axes may grow), the map (how it is drawn), and `checkpoint_every` and
-/// `claim_timeout` (how it is run).
-pub const NOT_RESULT_FIELDS: [&str; 7] = [
+/// `claim_timeout` (how it is run), and `point_figures` (what is drawn).
+pub const NOT_RESULT_FIELDS: [&str; 8] = [
     "capillary",
     "viscosity_ratio",
     "axes",
@@ -486,6 +495,7 @@ pub const NOT_RESULT_FIELDS: [&str; 7] = [
     "refine",
     "checkpoint_every",
     "claim_timeout",
+    "point_figures",
 ];
 
 /// Dotted paths at which two JSON values differ (objects compared key by key).

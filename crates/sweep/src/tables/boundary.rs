@@ -48,8 +48,22 @@ pub fn brackets(
     labels: &[Label],
     outcome: &dyn Fn(&Point) -> Option<Outcome>,
 ) -> Vec<LabelChange> {
+    let lines = lines(points, axis);
+    brackets_of_lines(&lines, axis, fixed, facet_paths, labels, outcome)
+}
+
+/// [`brackets`] of the lines along `axis` that [`lines`] made (computed once where the same
+/// points' brackets are found many times). Cost O(points) outcomes.
+pub fn brackets_of_lines(
+    lines: &[Vec<&Point>],
+    axis: &RefineAxis,
+    fixed: &RefineAxis,
+    facet_paths: &[String],
+    labels: &[Label],
+    outcome: &dyn Fn(&Point) -> Option<Outcome>,
+) -> Vec<LabelChange> {
     let mut out = Vec::new();
-    for line in lines(points, axis) {
+    for line in lines {
         let outcomes: Vec<Option<Outcome>> = line.iter().map(|p| outcome(p)).collect();
         for &label in labels {
             let values: Vec<Option<Decided>> = outcomes

@@ -1,7 +1,12 @@
 //! A sweep's results folder `<results>/<name>/`: where each point lives (`points/<key>/`),
 //! the sweep file it was made from, and where each point stands (finished, failed with a
 //! finer N left on the escalation ladder, due an extension) — which also decides the
-//! refinement rounds, as they are computed from settled points only.
+//! refinement rounds, as they are computed from settled points only. [`Ledger`] remembers
+//! the settled points a process has verified.
+
+pub mod ledger;
+
+pub use ledger::Ledger;
 
 use crate::error::SweepError;
 use crate::policy::{escalate, extend, refine};
@@ -49,27 +54,37 @@ pub fn is_settled(c: &escalate::Current) -> bool {
     }
 }
 
-/// A settled point's outcome, as refinement and `boundary.csv` read it.
-fn outcome_of(c: &escalate::Current) -> Option<refine::Outcome> {
-    match &c.stored {
-        stored::Stored::Finished(s) if is_settled(c) => Some(refine::Outcome::of(s)),
-        _ => None,
-    }
-}
-
 /// The sweep's points: the grid, then every refinement round that can be computed from the
 /// settled points before it (see [`refine::next_round`]). The same for every process and
-/// every resume, since it depends only on stored, verified results.
-pub fn all_points(spec: &SweepSpec, grid: &[Point], root: &Path) -> Vec<Point> {
+/// every resume, since it depends only on stored, verified results: `ledger` must know every
+/// settled point (a fresh [`Ledger::scan`], or one brought up to date by [`Ledger::learn`]).
+/// Cost: O(points) look-ups per round.
+pub fn all_points(spec: &SweepSpec, grid: &[Point], ledger: &Ledger) -> Vec<Point> {
     let mut points = grid.to_vec();
     if let Some(r) = &spec.refine {
         for round in 1..=r.levels {
-            let outcome = |p: &Point| outcome_of(&standing(root, p, spec));
-            match refine::next_round(r, &points, &outcome, round) {
+            match refine::next_round(r, &points, &|p| ledger.outcome(p), round) {
                 Some(new) if !new.is_empty() => points.extend(new),
                 _ => break,
             }
         }
     }
     points
+}
+
+/// The sweep's points and the ledger of its settled ones, read from the folder: each round's
+/// points are judged once, as that round is computed.
+pub fn scan_points(spec: &SweepSpec, grid: &[Point], root: &Path) -> (Vec<Point>, Ledger) {
+    let mut ledger = Ledger::scan(root, spec, grid);
+    let mut known = grid.len();
+    loop {
+        let points = all_points(spec, grid, &ledger);
+        if points.len() == known {
+            return (points, ledger);
+        }
+        for p in &points[known..] {
+            ledger.settle(root, spec, p);
+        }
+        known = points.len();
+    }
 }
