@@ -2,7 +2,7 @@
 """The phase-diagram page in headless Chromium, by WebDriver (Debian's python3-selenium).
 
 Usage: browser_test.py RESULTS_DIR... [--screenshot PNG] [--rates DIR [--rates-screenshot PNG]]
-                       [--facets DIR [--facets-screenshot PNG]]
+                       [--facets DIR [--facets-screenshot PNG]] [--large DIR]
 
 Each RESULTS_DIR is a sweep's results folder on which `vesphase plot` has run
 (phase-diagram.html, points/<key>/trajectory.svg); its page is opened from the file system.
@@ -16,8 +16,9 @@ each migration label shows its drift rate, corrected standard error, significanc
 threshold as summary.csv has them. With --facets, DIR is a sweep with facet axes after `vesphase
 plot`: its selector lists every facet under facets/, shows the first facet's page in its frame
 with one marker per row of that facet's summary.csv, and switching the selector shows the next
-facet's page and points. Prints `browser test: N passed, M failed`; exit 1 on any
-failure.
+facet's page and points. With --large, DIR is a dense sweep (10,000 points): its page loads,
+has a marker per row, hovers the points it is asked to and filters (timed). Prints
+`browser test: N passed, M failed`; exit 1 on any failure.
 """
 
 import csv
@@ -55,6 +56,7 @@ FACETS_SHOT = option("--facets-screenshot")
 FACETS = option("--facets")
 RATES_SHOT = option("--rates-screenshot")
 RATES = option("--rates")
+LARGE = option("--large")
 FOLDERS = [os.path.abspath(a) for a in argv]
 assert FOLDERS, __doc__
 ROOT = PAGE = None
@@ -424,7 +426,51 @@ def facets_folder(root, shot):
         check(f"screenshot {shot}", screenshot)
 
 
+def large_folder(root):
+    """A dense map (thousands of points): the page loads, every point has a marker, hovering
+    points across the map shows each one's own numbers (no neighbour's target covers it), and
+    a filter leaves the expected count; each step's time is printed."""
+    use_folder(root)
+    t = time.time()
+    driver.set_page_load_timeout(120)
+    driver.get(PAGE)
+    WebDriverWait(driver, 120).until(lambda d: d.execute_script("return window.vesphasePageReady === true"))
+    print(f"     large map: {len(ROWS)} points, page ready in {time.time() - t:.1f} s")
+
+    def every_point_present():
+        n = driver.execute_script("return document.querySelectorAll('#points .pt').length")
+        assert n == len(ROWS), f"{n} markers vs {len(ROWS)} rows"
+
+    check(f"{len(ROWS)} points: one marker each", every_point_present)
+
+    def hovers(row):
+        t = time.time()
+        park_mouse()
+        ActionChains(driver).move_to_element(marker(row["key"])).perform()
+        WebDriverWait(driver, 30).until(
+            lambda d: d.find_element(By.ID, "tip").get_attribute("data-i") == str(KEYS.index(row["key"])))
+        assert tip_field("migration") == row["migration"].replace("_", "-")
+        print(f"     hover {row['key']}: {time.time() - t:.2f} s")
+
+    for row in [ROWS[0], ROWS[len(ROWS) // 2 + 7], ROWS[-1]]:
+        check(f"hovering point {row['key']} shows its own numbers", lambda row=row: hovers(row))
+
+    def filter_counts():
+        t = time.time()
+        Select(driver.find_element(By.ID, "f-migration")).select_by_value("inward")
+        want = sum(r["migration"] == "inward" for r in ROWS)
+        assert 0 < want < len(ROWS)
+        WebDriverWait(driver, 30).until(
+            lambda d: d.find_element(By.ID, "shown").text == f"{want} of {len(ROWS)} points shown")
+        print(f"     filter: {time.time() - t:.2f} s")
+        Select(driver.find_element(By.ID, "f-migration")).select_by_value("")
+
+    check("the migration filter leaves the inward points", filter_counts)
+
+
 try:
+    if LARGE:
+        large_folder(LARGE)
     if FACETS:
         facets_folder(FACETS, FACETS_SHOT)
     for n, folder in enumerate(FOLDERS):

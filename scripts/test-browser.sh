@@ -8,7 +8,8 @@
 # folder, runs `vesphase plot` on it, and once more on a second copy with a boundary.csv, then
 # scripts/browser_test.py opens both pages from file:// and checks every point, the hover /
 # focus numbers against summary.csv and summary.json, the click's figure, the filters, the
-# boundary and the browser log. SCREENSHOT=path also saves a picture of the page with a point
+# boundary and the browser log; then a dense map of 10,000 trivial points (it sweeps them, about
+# a minute on 2 cores), whose page must load, hover and filter. SCREENSHOT=path also saves a picture of the page with a point
 # selected; RATES_SCREENSHOT=path one of the paper sweep's page (results/figures/phase-diagram-page.png
 # is made so); FACETS_SCREENSHOT=path one of the ν family's facet selector. The family's
 # committed tables (results/reduced-area/tg-phase-nu/) are plotted too and their selector checked. Fails rather than hangs: every
@@ -72,7 +73,44 @@ mkdir -p "$tmp/facets"
 cp -r results/reduced-area/tg-phase-nu/{summary.csv,boundary.csv,spec.json,facets} "$tmp/facets/"
 timeout 60 "$bin" plot "$tmp/facets" 2>"$tmp/facets.log" || { cat "$tmp/facets.log"; say "FAIL: vesphase plot facets"; echo "browser test: 0 passed, 1 failed"; exit 1; }
 
-args=("$tmp/plain" "$tmp/boundary" --rates "$tmp/paper" --facets "$tmp/facets")
+# A dense map: 10,000 trivial points (100 × 100, N = 16, 20 steps each; no point figures),
+# their labels then set in summary.csv by Ca (inward below Ca = 1) and λ (tumbling above 10)
+# so that the filter has something to sort, and plotted again: the page must stay usable.
+cat >"$tmp/large.json" <<'EOF'
+{ "name": "large",
+  "base": { "flow": {"kind": "taylor_green", "vortex_size": 18},
+    "vesicle": {"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90},
+    "duration": 0.2, "resolution": {"points": 16, "dt": 0.01, "order": 2}, "output": {"every": 10} },
+  "capillary": {"min": 0.1, "max": 10, "count": 100}, "viscosity_ratio": {"min": 1, "max": 100, "count": 100},
+  "extend_up_to": 1, "point_figures": false }
+EOF
+start=$SECONDS
+timeout 900 "$bin" sweep "$tmp/large.json" --results "$tmp" --jobs 2 2>"$tmp/large.log" || {
+    tail -n 5 "$tmp/large.log"
+    say "FAIL: the 10,000-point sweep"
+    echo "browser test: 0 passed, 1 failed"
+    exit 1
+}
+"$py" - "$tmp/large/summary.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+for r in rows:
+    r["migration"] = "inward" if float(r["capillary"]) < 1 else "outward"
+    r["dynamics"] = "tumbling" if float(r["viscosity_ratio"]) > 10 else "tank_treading"
+with open(sys.argv[1], "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0]), lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+PY
+timeout 120 "$bin" plot "$tmp/large" 2>>"$tmp/large.log" || {
+    tail -n 5 "$tmp/large.log"
+    say "FAIL: vesphase plot large"
+    echo "browser test: 0 passed, 1 failed"
+    exit 1
+}
+say "the 10,000-point sweep and its plot took $((SECONDS - start)) s; page $(stat -c %s "$tmp/large/phase-diagram.html") bytes"
+
+args=("$tmp/plain" "$tmp/boundary" --rates "$tmp/paper" --facets "$tmp/facets" --large "$tmp/large")
 [[ -n ${FACETS_SCREENSHOT:-} ]] && args+=(--facets-screenshot "$FACETS_SCREENSHOT")
 [[ -n ${SCREENSHOT:-} ]] && args+=(--screenshot "$SCREENSHOT")
 [[ -n ${RATES_SCREENSHOT:-} ]] && args+=(--rates-screenshot "$RATES_SCREENSHOT")

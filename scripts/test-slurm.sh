@@ -14,7 +14,10 @@
 #      `vesphase status` flags them stale;
 #   4. re-submits the same command, which takes the stale claims over and finishes the sweep;
 #   5. asserts summary.csv and every point's trajectory and shapes are byte-identical to the
-#      plain run's, no claim is left, and the dependent plot job wrote the same figure.
+#      plain run's, no claim is left, and the dependent plot job wrote the same figure;
+#   6. runs tests/many_processes.rs's 2,000 trivial points as an 8-task array, all running at
+#      once (--oversubscribe), and asserts each point ran once and summary.csv and boundary.csv
+#      equal a plain run's.
 # Every daemon it started is stopped on exit; every wait and every long command has a time limit
 # within SLURM_TEST_BUDGET seconds (default 480), past which the script fails (non-zero).
 # VESPHASE=path uses that binary instead of target/release/vesphase (built if out of date).
@@ -223,7 +226,9 @@ MailProg=/bin/true
 KillWait=10
 MinJobAge=600
 $node_line NodeAddr=127.0.0.1 State=UNKNOWN
-PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
+# OverSubscribe=YES:4: jobs that ask (--oversubscribe) may share a core, up to 4 to a core, so the
+# 8-task array of part 6 runs all at once on 2 CPUs; the others keep a core each.
+PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES:4
 EOF
 export SLURM_CONF=$tmp/slurm.conf
 say "starting slurmctld and slurmd for node $node (${node_line#NodeName="$node" })"
@@ -443,5 +448,59 @@ timeout 10 scontrol -o show job "$plot_job" | grep -q 'JobState=COMPLETED' || fa
 cmp "$ref/$name/phase-diagram.svg" "$sweep_dir/phase-diagram.svg" ||
     fail "phase-diagram.svg differs from the plain run's"
 say "the plot job (afterany:$array_job) wrote $sweep_dir/phase-diagram.svg, identical to the plain run's"
+# --- 6. eight tasks at once on 2,000 trivial points (tests/many_processes.rs's sweep) ---------
+# The claims and each process's own tables (written from its ledger of verified points, whole,
+# renamed into place) under an 8-task array: every point run once, the tables equal to one
+# process's.
+many=$tmp/many.json
+cat >"$many" <<'EOF'
+{ "name": "slurm-many",
+  "base": { "flow": {"kind": "taylor_green", "vortex_size": 18},
+    "vesicle": {"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90},
+    "duration": 0.2, "resolution": {"points": 16, "dt": 0.01, "order": 2}, "output": {"every": 10} },
+  "capillary": {"min": 0.1, "max": 10, "count": 50}, "viscosity_ratio": {"min": 1, "max": 10, "count": 40},
+  "extend_up_to": 1, "checkpoint_every": 1000 }
+EOF
+many_points=2000
+say "reference: $VESPHASE sweep $many --results $tmp/many-reference --jobs 2"
+start=$SECONDS
+timeout "$(left)" "$VESPHASE" sweep "$many" --results "$tmp/many-reference" --jobs 2 2>"$tmp/log/many-reference.log" ||
+    fail "reference sweep: $(tail -n 3 "$tmp/log/many-reference.log")"
+say "reference done in $((SECONDS - start)) s: $(tail -n 1 "$tmp/log/many-reference.log")"
+out=$(cd "$tmp/jobs" && timeout 30 "$repo/scripts/slurm/submit.sh" "$many" "$tmp/many-cluster" 8 \
+    --cpus-per-task=1 --oversubscribe --time=00:20:00) || fail "submit.sh: $out"
+echo "$out" | sed 's/^/    /'
+many_array=$(sed -n 's/^array job \([0-9]*\):.*/\1/p' <<<"$out")
+many_plot=$(sed -n 's/^plot job \([0-9]*\):.*/\1/p' <<<"$out")
+[[ -n $many_array && -n $many_plot ]] || fail "no job ids in: $out"
+running_at_once=0
+# Also keeps the largest number of the array's tasks seen running at once.
+many_done() {
+    local n
+    n=$(timeout 5 squeue -h -j "$many_array" -t R -o %i 2>/dev/null | wc -l) || return 1
+    ((n > running_at_once)) && running_at_once=$n
+    jobs_gone "$many_array,$many_plot"
+}
+start=$SECONDS
+wait_until 600 "array $many_array and plot job $many_plot to end" many_done
+say "8-task array ended in $((SECONDS - start)) s, at most $running_at_once task(s) seen running at once:"
+task_states "$many_array" | sed 's/^/    /'
+((running_at_once >= 4)) || fail "at most $running_at_once tasks ran at once: not a concurrent test"
+many_ran=0
+for t in $(seq 0 7); do
+    log=$(task_log "$many_array" "$t")
+    line=$(grep -E '^sweep: [0-9]+ points, ' "$log" | tail -n 1) || fail "task $t: no final line: $(tail -n 3 "$log")"
+    say "    task $t: $line"
+    r=$(sed -n 's/.*, \([0-9]*\) run now.*/\1/p' <<<"$line")
+    many_ran=$((many_ran + r))
+done
+((many_ran == many_points)) || fail "points run to the end: $many_ran over the 8 tasks, expected $many_points"
+for f in summary.csv boundary.csv; do
+    cmp "$tmp/many-reference/slurm-many/$f" "$tmp/many-cluster/slurm-many/$f" ||
+        fail "$f of the 8-task array differs from the plain run's"
+done
+[[ -z $(find "$tmp/many-cluster/slurm-many/points" -name claim.json -print -quit) ]] || fail "a claim was left behind"
+say "8 tasks ran the $many_points points once each; summary.csv and boundary.csv are byte-identical to the plain run's"
+
 ok=1
 say "PASS in $((SECONDS - t0)) s"
