@@ -51,9 +51,10 @@ pub fn path(dir: &Path) -> PathBuf {
     dir.join("checkpoint.json")
 }
 
-/// fsyncs a file's data (any descriptor of it will do).
+/// fsyncs a file's data (any descriptor of it will do), unless this process commits in groups
+/// ([`crate::atomic::commit`]).
 fn sync(path: &Path) -> std::io::Result<()> {
-    std::fs::File::open(path)?.sync_data()
+    crate::atomic::sync_file(&std::fs::File::open(path)?)
 }
 
 /// Saves the state with what the output files hold (the writer must have flushed), after

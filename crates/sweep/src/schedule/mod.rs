@@ -30,7 +30,8 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-/// How often, at most, a running sweep rewrites its tables while points finish. Each rewrite
+/// How often, at most, a running sweep rewrites its tables while points finish (and makes
+/// what it wrote durable: [`crate::atomic::commit`]). Each rewrite
 /// costs O(points) (every row, and a `stat` of each point not yet known to be settled), so
 /// rewriting after every point made a sweep's own cost grow like P²; once a second keeps the
 /// tables at most a second behind for a user watching them, and is amortised over all the
@@ -107,6 +108,7 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
         source,
     };
     check_identity(&root, &spec)?;
+    crate::atomic::group_commits();
     std::fs::create_dir_all(root.join("points")).map_err(|e| io(&root, e))?;
     write_json_atomic(&root.join("spec.json"), &spec).map_err(|e| io(&root, e))?;
     let mut report = SweepReport {
@@ -152,6 +154,8 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     let mut ledger = ledger.into_inner().unwrap();
     ledger.learn(&root, &spec, &points);
     let finished = write_table(&root, &spec, &points, &ledger).map_err(|e| io(&root, e))?;
+    // Everything this process wrote is durable before it says what it did.
+    crate::atomic::commit(&root).map_err(|e| io(&root, e))?;
     report.total = points.len();
     report.ran = ran.into_inner();
     report.damaged = damaged.into_inner();
@@ -341,6 +345,11 @@ impl<'a> Pool<'a> {
         ledger.learn(self.root, self.spec, self.points);
         if let Err(e) = self.tables.write(self.root, &ledger) {
             self.progress.log(&format!("summary.csv: {e}"));
+        }
+        // The second's results made durable in one call (`atomic`'s group commits).
+        if let Err(e) = crate::atomic::commit(self.root) {
+            self.progress
+                .log(&format!("{}: cannot sync: {e}", self.root.display()));
         }
         *last = Instant::now();
     }
