@@ -48,13 +48,21 @@ fn a_sweep_with_failed_points_finishes_the_rest_and_exits_3() {
         .lines()
         .rfind(|l| l.starts_with("results: "))
         .unwrap_or_default();
-    assert_eq!(
-        last,
-        format!(
-            "results: {} (summary.csv, phase diagram {})",
-            root.display(),
-            root.join("phase-diagram.svg").display()
-        )
+    // Per label, the settled points decided (the failed one is not counted), the failed
+    // count, and the table, figure and page.
+    assert!(
+        last.starts_with("results: migration decided at ")
+            && last.contains(" of 1") | last.contains(" all 1;"),
+        "{last}"
+    );
+    assert!(
+        last.ends_with(&format!(
+            "; 1 failed; {}, {}, {}",
+            root.join("summary.csv").display(),
+            root.join("phase-diagram.svg").display(),
+            root.join("phase-diagram.html").display()
+        )),
+        "{last}"
     );
     let csv = std::fs::read_to_string(root.join("summary.csv")).unwrap();
     assert_eq!(

@@ -350,6 +350,33 @@ fn a_changed_spec_under_the_same_name_is_refused() {
         "{}",
         stderr(&o)
     );
+    // A shrunk one is refused, naming the axis and the values it drops, and nothing is
+    // written: its finished points would drop out of the tables.
+    let stored = read(&root.join("spec.json"));
+    let summary = read(&root.join("summary.csv"));
+    std::fs::write(
+        &spec,
+        SPEC.replace(r#""capillary": [1, 2]"#, r#""capillary": [1, 3]"#),
+    )
+    .unwrap();
+    let o = sweep(&spec, &results, 2);
+    assert_exit(&o, 2, "shrunk grid");
+    let err = stderr(&o);
+    assert!(
+        err.contains("the axis capillary drops 1 of its 3 stored values (2)")
+            && err.contains("may only grow"),
+        "{err}"
+    );
+    assert_eq!(
+        read(&root.join("spec.json")),
+        stored,
+        "spec.json was overwritten"
+    );
+    assert_eq!(
+        read(&root.join("summary.csv")),
+        summary,
+        "summary.csv was rewritten"
+    );
 }
 
 #[test]

@@ -61,22 +61,20 @@ fn assert_success(o: &Output, what: &str) {
     );
 }
 
-/// `(already done, run now)` from the sweep's final line
-/// `sweep: 4 points, A already done, R run now, F failed`.
+/// `(already done, run now)` from the sweep's count line
+/// `sweep: 4 points, A already done, R run now[ (K continued from a checkpoint)], F failed`.
 fn counts(stderr: &str) -> (usize, usize) {
     let line = stderr
         .lines()
         .rev()
         .find(|l| l.starts_with("sweep: ") && l.contains(" run now"))
         .unwrap_or_else(|| panic!("no final sweep line in: {stderr}"));
-    let nums: Vec<usize> = line
-        .split(|c: char| !c.is_ascii_digit())
-        .filter(|s| !s.is_empty())
-        .map(|s| s.parse().unwrap())
-        .collect();
-    assert_eq!(nums.len(), 4, "{line}");
-    assert_eq!(nums[0], POINTS, "{line}");
-    (nums[1], nums[2])
+    let before = |phrase: &str| -> usize {
+        let head = &line[..line.find(phrase).unwrap_or_else(|| panic!("{line}"))];
+        head.rsplit(' ').next().unwrap().parse().unwrap()
+    };
+    assert_eq!(before(" points"), POINTS, "{line}");
+    (before(" already done"), before(" run now"))
 }
 
 /// The reference: the spec run once, uninterrupted, with `--jobs 2` (shared by the tests).
@@ -219,6 +217,20 @@ fn resume_after_sigkill_gives_identical_summary() {
         t.elapsed().as_secs_f64()
     );
     assert_eq!(already, done_before, "{stderr}");
+    // The count line says how many continued from a checkpoint (every point killed mid-run),
+    // and the last line counts the labels and names the table, the figure and the page.
+    assert!(
+        stderr.contains(&format!("({} continued from a checkpoint)", killed.len())),
+        "{stderr}"
+    );
+    let last = stderr.lines().last().unwrap();
+    assert!(
+        last.starts_with("results: migration ")
+            && last.contains("; dynamics ")
+            && last.contains("; 0 failed; ")
+            && last.ends_with("phase-diagram.html"),
+        "{last}"
+    );
     assert!(
         !stderr.contains("damaged"),
         "a plain SIGKILL damages nothing: {stderr}"

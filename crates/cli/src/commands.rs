@@ -154,6 +154,45 @@ fn run_command(scene: &Path, out: &Path, force: bool, no_early_stop: bool) -> Re
     Ok(())
 }
 
+/// The last line of a finished sweep: per label how many points are decided and how many not
+/// (with what gives those time to settle), how many failed, and where the table, the figure
+/// and the page are.
+fn last_words(r: &vesphase_sweep::schedule::SweepReport) -> String {
+    let settled = r.total.saturating_sub(r.failed);
+    let label = |name: &str, undecided: usize| match undecided {
+        0 => format!("{name} decided at all {settled}"),
+        u => format!(
+            "{name} decided at {} of {settled}, undetermined at {u}",
+            settled - u
+        ),
+    };
+    let advice = if r.undecided_migration + r.undecided_dynamics == 0 {
+        String::new()
+    } else if r.extend_up_to > 1.0 {
+        format!(
+            " (they ran up to {} × the duration: a longer \"duration\" or a larger \"extend_up_to\" gives them more time)",
+            r.extend_up_to
+        )
+    } else {
+        " (extension is off, \"extend_up_to\": 1: a larger one, or a longer \"duration\", gives them more time)".into()
+    };
+    let root = r.root.display();
+    let figures = match &r.figure {
+        Some(f) => format!(
+            ", {}, {}",
+            f.display(),
+            r.root.join(vesphase_sweep::plot::html::PAGE).display()
+        ),
+        None => String::new(),
+    };
+    format!(
+        "results: {}; {}{advice}; {} failed; {root}/summary.csv{figures}",
+        label("migration", r.undecided_migration),
+        label("dynamics", r.undecided_dynamics),
+        r.failed,
+    )
+}
+
 /// `vesphase sweep`: runs (or resumes) the sweep on `jobs` cores (default all), then says
 /// what it did and where the results are; interrupted and failed points end it with their
 /// own exit codes.
@@ -180,8 +219,13 @@ fn sweep_command(spec: PathBuf, results: PathBuf, jobs: Option<usize>) -> Result
     } else {
         String::new()
     };
+    let resumed = if r.resumed > 0 {
+        format!(" ({} continued from a checkpoint)", r.resumed)
+    } else {
+        String::new()
+    };
     eprintln!(
-        "sweep: {} points, {} already done, {} run now, {} failed{damaged}",
+        "sweep: {} points, {} already done, {} run now{resumed}, {} failed{damaged}",
         r.total, r.already_done, r.ran, r.failed
     );
     if r.interrupted {
@@ -193,12 +237,7 @@ fn sweep_command(spec: PathBuf, results: PathBuf, jobs: Option<usize>) -> Result
             code: EXIT_INTERRUPTED,
         });
     }
-    let figure = r
-        .figure
-        .as_ref()
-        .map(|f| format!(", phase diagram {}", f.display()))
-        .unwrap_or_default();
-    eprintln!("results: {} (summary.csv{figure})", r.root.display());
+    eprintln!("{}", last_words(&r));
     if r.failed > 0 {
         return Err(CliError {
             message: format!(

@@ -47,6 +47,7 @@ pub fn sweep_exit_code(e: &SweepError) -> i32 {
         | SweepError::Scene(_)
         | SweepError::StoredSpec { .. }
         | SweepError::OtherSweep { .. }
+        | SweepError::ShrunkAxes { .. }
         | SweepError::AlreadyHoldsResults { .. }
         | SweepError::Remove { .. }
         | SweepError::Create { .. }

@@ -63,6 +63,15 @@ pub enum SweepError {
         /// The sweep's results folder.
         root: PathBuf,
     },
+    /// The sweep file drops axis values (or a whole axis) of the sweep stored under its name.
+    ShrunkAxes {
+        /// The stored `spec.json`.
+        path: PathBuf,
+        /// The sweep's name.
+        name: String,
+        /// What is dropped, one phrase per axis.
+        lost: Vec<String>,
+    },
     /// An output folder already holds a run's files, and overwriting was not asked for.
     AlreadyHoldsResults {
         /// The folder.
@@ -148,6 +157,14 @@ impl fmt::Display for SweepError {
                 path.display(),
                 differences.join("; "),
                 root.display()
+            ),
+            Self::ShrunkAxes { path, name, lost } => write!(
+                f,
+                "{}: the sweep {name:?} stored there has points this sweep file no longer has: {}. \
+                 Under one name a sweep's axes may only grow (its finished points would drop out of its tables); \
+                 keep those values, or give this sweep another \"name\" or another --results folder",
+                path.display(),
+                lost.join("; ")
             ),
             Self::AlreadyHoldsResults { dir, files } => write!(
                 f,

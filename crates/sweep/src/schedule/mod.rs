@@ -10,7 +10,11 @@
 
 pub mod claims;
 pub mod cost;
+mod point;
 pub mod report;
+
+pub use point::Counts;
+use point::{PointRun, run_point};
 
 pub use report::{Reporter, Silent};
 
@@ -18,16 +22,15 @@ use crate::atomic::{write_derived_atomic, write_json_atomic};
 use crate::error::SweepError;
 pub use crate::folder::{Ledger, all_points, is_settled, load_spec, point_dir, standing};
 use crate::plot::folder::render_figure;
-use crate::policy::{escalate, extend};
 use crate::run::PointStatus;
-use crate::run::{RunOptions, execute, interrupted, stored};
+use crate::run::interrupted;
 use crate::spec::{Point, SweepSpec};
 use crate::tables::{Tables, write_table};
 use claims::Attempt;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 /// How often, at most, a running sweep rewrites its tables while points finish (and makes
@@ -37,7 +40,6 @@ use std::time::{Duration, Instant};
 /// tables at most a second behind for a user watching them, and is amortised over all the
 /// points that finished in that second. The tables are written whole when the sweep ends.
 pub const TABLE_EVERY: Duration = Duration::from_secs(1);
-use vesphase_solver::{Observer, ObserverError, Sample, State};
 
 /// What `vesphase sweep` was asked to do.
 pub struct SweepArgs {
@@ -64,6 +66,14 @@ pub struct SweepReport {
     pub failed: usize,
     /// Points whose stored files were found damaged and were rerun from their start.
     pub damaged: usize,
+    /// Points this invocation continued from a checkpoint an earlier run left.
+    pub resumed: usize,
+    /// Settled points, not failed, whose migration label is undetermined.
+    pub undecided_migration: usize,
+    /// Settled points, not failed, whose dynamics label is undetermined.
+    pub undecided_dynamics: usize,
+    /// The spec's `extend_up_to` (how much longer an undecided point was run).
+    pub extend_up_to: f64,
     /// Whether Ctrl-C stopped it.
     pub interrupted: bool,
     /// The phase diagram written at the end (not when interrupted).
@@ -71,8 +81,8 @@ pub struct SweepReport {
 }
 
 /// Refuses to mix two different sweeps of one name in one results folder: the stored
-/// `spec.json` must describe the same sweep (the axes may grow; see
-/// [`SweepSpec::identity_differences`]).
+/// `spec.json` must describe the same sweep ([`SweepSpec::identity_differences`]), and its
+/// axes may grow but not lose a value ([`crate::spec::range::lost_values`]).
 fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
     let stored_path = root.join("spec.json");
     let Ok(text) = std::fs::read_to_string(&stored_path) else {
@@ -85,7 +95,16 @@ fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
         })?;
     let d = spec.identity_differences(&stored);
     if d.is_empty() {
-        return Ok(());
+        let axes = |s: &SweepSpec| s.axes_values().unwrap_or_default();
+        let lost = crate::spec::range::lost_values(&axes(&stored), &axes(spec));
+        if lost.is_empty() {
+            return Ok(());
+        }
+        return Err(SweepError::ShrunkAxes {
+            path: stored_path,
+            name: spec.name.clone(),
+            lost,
+        });
     }
     Err(SweepError::OtherSweep {
         path: stored_path,
@@ -118,14 +137,12 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     let (first, ledger) = crate::folder::scan_points(&spec, &grid, &root);
     report.already_done = first.iter().filter(|p| ledger.contains(&p.key)).count();
     progress.begin(first.len(), report.already_done);
-    let ran = AtomicUsize::new(0);
-    let damaged = AtomicUsize::new(0);
+    let counts = Counts::default();
     let ledger = Mutex::new(ledger);
     let mut points = first;
     loop {
         write_scenes(&root, &points)?;
-        let counts = (&ran, &damaged);
-        run_points(&spec, &root, &points, args.jobs, progress, counts, &ledger)?;
+        run_points(&spec, &root, &points, args.jobs, progress, &counts, &ledger)?;
         if interrupted() {
             break;
         }
@@ -157,13 +174,21 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     // Everything this process wrote is durable before it says what it did.
     crate::atomic::commit(&root).map_err(|e| io(&root, e))?;
     report.total = points.len();
-    report.ran = ran.into_inner();
-    report.damaged = damaged.into_inner();
+    report.ran = counts.ran.into_inner();
+    report.damaged = counts.damaged.into_inner();
+    report.resumed = counts.resumed.into_inner();
     report.interrupted = interrupted();
     report.failed = finished
         .iter()
         .filter(|s| s.status == PointStatus::Failed)
         .count();
+    let decided = finished.iter().filter(|s| s.status != PointStatus::Failed);
+    report.undecided_migration = decided
+        .clone()
+        .filter(|s| !s.migration.is_decided())
+        .count();
+    report.undecided_dynamics = decided.filter(|s| !s.dynamics.is_decided()).count();
+    report.extend_up_to = spec.extend_up_to;
     if !report.interrupted {
         report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
     }
@@ -193,15 +218,15 @@ fn write_scenes(root: &Path, points: &[Point]) -> Result<(), SweepError> {
 }
 
 /// Runs every unsettled point of `points` on a pool of `jobs` threads, longest first; returns
-/// when all are settled, or Ctrl-C was pressed. `counts` are the points run and the damaged
-/// ones found; `ledger` takes in each point as it settles.
+/// when all are settled, or Ctrl-C was pressed. `counts` counts what became of the points;
+/// `ledger` takes in each point as it settles.
 fn run_points(
     spec: &SweepSpec,
     root: &Path,
     points: &[Point],
     jobs: usize,
     progress: &dyn Reporter,
-    counts: (&AtomicUsize, &AtomicUsize),
+    counts: &Counts,
     ledger: &Mutex<Ledger>,
 ) -> Result<(), SweepError> {
     let pending = longest_first(spec, points, &ledger.lock().unwrap());
@@ -218,8 +243,7 @@ fn run_points(
         points,
         tables,
         progress,
-        ran: counts.0,
-        damaged: counts.1,
+        counts,
         queue: Mutex::new(pending.into_iter().collect()),
         elsewhere: Mutex::new(Vec::new()),
         waiting: Mutex::new(claims::Waiting::default()),
@@ -273,8 +297,7 @@ struct Pool<'a> {
     points: &'a [Point],
     tables: Tables<'a>,
     progress: &'a dyn Reporter,
-    ran: &'a AtomicUsize,
-    damaged: &'a AtomicUsize,
+    counts: &'a Counts,
     queue: Mutex<VecDeque<&'a Point>>,
     elsewhere: Mutex<Vec<&'a Point>>,
     waiting: Mutex<claims::Waiting>,
@@ -310,7 +333,7 @@ impl<'a> Pool<'a> {
                 point,
                 &mut held,
                 self.progress,
-                self.damaged,
+                self.counts,
             );
             self.progress.finished(point);
             // Judged before the claim goes, so no other process can be moving its files.
@@ -321,7 +344,7 @@ impl<'a> Pool<'a> {
             drop(held);
             match outcome {
                 PointRun::Ran => {
-                    self.ran.fetch_add(1, Ordering::Relaxed);
+                    self.counts.ran.fetch_add(1, Ordering::Relaxed);
                     self.progress.point_done();
                 }
                 PointRun::Failed => self.progress.point_done(),
@@ -401,164 +424,6 @@ impl<'a> Pool<'a> {
     }
 }
 
-/// How one claimed point's turn ended.
-enum PointRun {
-    /// Another process had finished it in the meantime.
-    AlreadySettled,
-    /// Run to its end (completed or stopped early).
-    Ran,
-    /// Failed at the top of the escalation ladder.
-    Failed,
-    /// Interrupted, or its files could not be set aside.
-    Stopped,
-}
-
-/// Runs the claimed point in `dir` until it is settled: judges what is stored ([`settle`]:
-/// damaged files are named and set aside, a failure climbs the escalation ladder, an undecided
-/// run begins its extension), resumes or starts its current attempt, and judges again.
-fn run_point(
-    spec: &SweepSpec,
-    root: &Path,
-    point: &Point,
-    held: &mut claims::Held,
-    progress: &dyn Reporter,
-    damaged: &AtomicUsize,
-) -> PointRun {
-    let dir = &point_dir(root, point);
-    let mut ran = false;
-    loop {
-        let current = standing(root, point, spec);
-        match settle(&current, point, dir, progress, damaged) {
-            Turn::Again => continue,
-            Turn::Done(failed) => {
-                return match (ran, failed) {
-                    (false, _) => PointRun::AlreadySettled,
-                    (true, true) => PointRun::Failed,
-                    (true, false) => PointRun::Ran,
-                };
-            }
-            Turn::Stop => return PointRun::Stopped,
-            Turn::Run => {}
-        }
-        let mut beat = Heartbeat {
-            held: &mut *held,
-            point,
-            progress,
-        };
-        let result = execute(
-            &current.scene,
-            dir,
-            RunOptions {
-                resume: true,
-                checkpoint_every: Some(spec.checkpoint_every),
-                early_stop: spec.early_stop,
-                extra: vec![&mut beat],
-                keep_final_state: Some(&|s| extend::wants_final_state(spec, s)),
-            },
-        );
-        ran = true;
-        match result {
-            Ok(_) => {}
-            Err(e) if e.is_interrupted() => return PointRun::Stopped,
-            Err(e) => {
-                progress.log(&format!("{}: {e}", point_label(point, current.points)));
-                // A failure that left no summary (an I/O error, a scene the solver refuses) is
-                // not a run's verdict: leave the point for a later sweep instead of retrying.
-                if !dir.join("summary.json").exists() {
-                    return PointRun::Stopped;
-                }
-            }
-        }
-        if interrupted() {
-            return PointRun::Stopped;
-        }
-    }
-}
-
-/// What to do next with a claimed point, given what is stored.
-enum Turn {
-    /// Run (or resume) its current attempt.
-    Run,
-    /// Look again: its files were just moved on (a failure set aside, an extension begun).
-    Again,
-    /// Settled; whether it failed.
-    Done(bool),
-    /// Leave it (its files could not be moved on).
-    Stop,
-}
-
-/// Judges what is stored for a point and moves it on: a failure with a finer N left is set
-/// aside for the next rung, an undecided finished run begins its extension, damaged files are
-/// set aside for a rerun from the start.
-fn settle(
-    current: &escalate::Current,
-    point: &Point,
-    dir: &Path,
-    progress: &dyn Reporter,
-    damaged: &AtomicUsize,
-) -> Turn {
-    let label = point_label(point, current.points);
-    match &current.stored {
-        stored::Stored::Finished(s) if s.status == PointStatus::Failed && current.can_escalate => {
-            match escalate::set_aside_failed(dir, current.points) {
-                Ok(to) => progress.log(&format!(
-                    "{label}: failed ({}); kept in {}, rerun from its start at the next N",
-                    s.reason.as_deref().unwrap_or("no reason given"),
-                    to.display()
-                )),
-                Err(e) => {
-                    progress.log(&format!("{label}: cannot set the failed run aside: {e}"));
-                    return Turn::Stop;
-                }
-            }
-            Turn::Again
-        }
-        stored::Stored::Finished(_) if current.extend.is_some() => {
-            let e = current.extend.as_ref().unwrap();
-            if let Err(err) = extend::begin(dir, e) {
-                progress.log(&format!("{label}: cannot start its extension: {err}"));
-                return Turn::Stop;
-            }
-            progress.log(&format!(
-                "{label}: {} at t = {}; continued from its last state up to t = {}",
-                e.reason, e.from, e.until
-            ));
-            Turn::Again
-        }
-        stored::Stored::Finished(s) => Turn::Done(s.status == PointStatus::Failed),
-        stored::Stored::Damaged(d) => {
-            damaged.fetch_add(1, Ordering::Relaxed);
-            match stored::set_aside(dir) {
-                Ok(to) => {
-                    progress.log(&format!(
-                        "{label}: {d}; its files are moved to {} and it is run again from its start",
-                        to.display()
-                    ));
-                    Turn::Run
-                }
-                Err(e) => {
-                    progress.log(&format!(
-                        "{label}: {d}; cannot set its files aside ({e}): skipped, fix or remove {} by hand",
-                        dir.display()
-                    ));
-                    Turn::Stop
-                }
-            }
-        }
-        stored::Stored::Resumable(_) | stored::Stored::Empty => Turn::Run,
-    }
-}
-
-/// How messages name a point at N nodes.
-fn point_label(point: &Point, n: usize) -> String {
-    format!(
-        "point {} (Ca = {}, λ = {}, N = {n})",
-        point.key,
-        point.scene.capillary_or_zero(),
-        point.scene.viscosity_ratio
-    )
-}
-
 /// What a waiting sweep says, once per claim it waits on.
 fn wait_message(point: &Point, claim: &claims::Claim, timeout: f64) -> String {
     let now = claims::now();
@@ -580,19 +445,4 @@ fn wait_message(point: &Point, claim: &claims::Claim, timeout: f64) -> String {
         point.scene.capillary_or_zero(),
         point.scene.viscosity_ratio
     )
-}
-
-/// Heartbeat of the claim and the point's progress, as an observer of the run.
-struct Heartbeat<'a> {
-    held: &'a mut claims::Held,
-    point: &'a Point,
-    progress: &'a dyn Reporter,
-}
-
-impl Observer for Heartbeat<'_> {
-    fn observe(&mut self, sample: &Sample, _: &State) -> Result<bool, ObserverError> {
-        self.held.beat();
-        self.progress.advanced(self.point, sample.t);
-        Ok(true)
-    }
 }

@@ -173,3 +173,38 @@ pub struct AxisValues {
     /// Its values.
     pub values: Vec<f64>,
 }
+
+/// What of the `stored` axes (a results folder's `spec.json`) the axes `here` no longer hold,
+/// one phrase per axis: a path that is gone, or values that are not among this axis' values
+/// (compared bit for bit, as the points' keys are). Empty when `here` only adds: under one
+/// name a sweep's axes may only grow, so that no finished point is left out of its tables.
+pub fn lost_values(stored: &[AxisValues], here: &[AxisValues]) -> Vec<String> {
+    let mut out = Vec::new();
+    for s in stored {
+        let Some(h) = here.iter().find(|h| h.path == s.path) else {
+            out.push(format!(
+                "the axis {} ({} values stored) is gone",
+                s.field,
+                s.values.len()
+            ));
+            continue;
+        };
+        let lost: Vec<String> = s
+            .values
+            .iter()
+            .filter(|v| !h.values.iter().any(|w| w.to_bits() == v.to_bits()))
+            .map(|v| v.to_string())
+            .collect();
+        if !lost.is_empty() {
+            let shown = lost.iter().take(4).cloned().collect::<Vec<_>>().join(", ");
+            let more = if lost.len() > 4 { ", …" } else { "" };
+            out.push(format!(
+                "the axis {} drops {} of its {} stored values ({shown}{more})",
+                h.field,
+                lost.len(),
+                s.values.len()
+            ));
+        }
+    }
+    out
+}
