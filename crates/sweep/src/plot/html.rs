@@ -232,7 +232,7 @@ fn filters_form(page: &Page) -> String {
         h.push_str(&format!(
             "<label><input type=\"checkbox\" id=\"f-boundary\" checked> regime boundary \
              ({} brackets from <code>boundary.csv</code>: <span class=\"bm\">━</span> migration, \
-             <span class=\"bd\">┅</span> dynamics)</label>\n",
+             <span class=\"bd\">━</span> dynamics)</label>\n",
             page.boundary.len()
         ));
     }
@@ -297,7 +297,7 @@ fn detail_field(p: &PagePoint) -> impl Fn(&str) -> String {
 }
 
 /// The caption of a point's figure: its parameters, start, labels, status, time and N; its
-/// drift and dynamics numbers; and why it stopped, wrapped at about 125 characters, three
+/// drift and dynamics numbers; and why it stopped, wrapped at about 125 characters, six
 /// lines at most.
 pub(crate) fn point_caption(p: &PagePoint) -> Vec<String> {
     let field = detail_field(p);
@@ -324,9 +324,11 @@ pub(crate) fn point_caption(p: &PagePoint) -> Vec<String> {
     caption.push(second.join("; "));
     if let Some(reason) = &p.reason {
         let mut lines = wrap_words(reason.split_whitespace(), 125);
-        if lines.len() > 3 {
-            lines.truncate(3);
-            lines[2].push_str(" …");
+        // Up to six lines (the figure's header grows with them): an extended run's reasons
+        // name both labels and the horizon; longer ones end in " …".
+        if lines.len() > 6 {
+            lines.truncate(6);
+            lines[5].push_str(" …");
         }
         caption.extend(lines);
     }

@@ -31,6 +31,9 @@ pub const SNAPSHOTS: usize = 5;
 /// The curves' ink (α is its dash ink, drawn dashed).
 const INK: RGBColor = RGBColor(0x14, 0x14, 0x14);
 const DASH_INK: RGBColor = RGBColor(0x14, 0x14, 0x15);
+/// θ's curve: vermillion (Okabe–Ito), so that its key is not d(t)'s, and it stands out of the
+/// blue-green curvature bands.
+const THETA_INK: RGBColor = RGBColor(0xD5, 0x5E, 0x00);
 const HALO: RGBColor = RGBColor(0xFF, 0xFF, 0xFE);
 const PATH_INK: RGBColor = RGBColor(0x78, 0x78, 0x78);
 const STREAM_INK: RGBColor = RGBColor(0xB4, 0xB4, 0xB4);
@@ -388,7 +391,7 @@ fn draw_dispersion(area: &Area, ctx: &Context, rows: &[Row], tr: (f64, f64)) -> 
     haloed(&mut ch, d, INK)
 }
 
-/// θ (solid) over α (dashed), unwrapped, on one range.
+/// θ (solid, vermillion) over α (dashed), unwrapped, on one range.
 fn draw_angles(area: &Area, ctx: &Context, rows: &[Row], tr: (f64, f64)) -> DResult {
     let theta = segments(rows, |r| r.theta_unwrapped);
     let alpha = segments(rows, |r| r.alpha_unwrapped);
@@ -396,18 +399,18 @@ fn draw_angles(area: &Area, ctx: &Context, rows: &[Row], tr: (f64, f64)) -> DRes
         theta.iter().chain(alpha.iter()).flatten().map(|p| p.1),
         0.06,
     );
-    let mut ch = chart(area, tr, yr, &ctx.time_label, "angle (rad)")?;
+    let mut ch = chart(area, tr, yr, &ctx.time_label, "θ, α unwrapped (rad)")?;
     bands(&mut ch, rows, yr)?;
     haloed(&mut ch, alpha, DASH_INK)?;
-    haloed(&mut ch, theta, INK)
+    haloed(&mut ch, theta, THETA_INK)
 }
 
 /// The key of the time series' curves, at the top of the strip right of them.
 fn draw_curve_legend(bar: &Area) -> DResult {
     let entries: [(RGBColor, &str); 3] = [
         (INK, "d(t), top"),
-        (INK, "θ unwrapped"),
-        (DASH_INK, "α unwrapped"),
+        (THETA_INK, "θ, middle"),
+        (DASH_INK, "α, middle"),
     ];
     for (k, (ink, label)) in entries.iter().enumerate() {
         let y = 20 + 22 * k as i32;

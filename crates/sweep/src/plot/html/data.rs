@@ -61,7 +61,8 @@ pub struct PagePoint {
     pub reason: Option<String>,
     /// The node count N it finished at.
     pub resolution: Option<u64>,
-    /// The scene's duration (for "t = … of …").
+    /// The horizon its run aimed at (for "t = … of …"): the extension's end for an extended
+    /// run, else the scene's duration.
     pub duration: Option<f64>,
     /// Whether `points/<key>/trajectory.svg` exists.
     pub figure: bool,
@@ -232,8 +233,12 @@ impl PagePoint {
                 "completed" => "ran its whole duration".into(),
                 _ => dash(),
             });
+        let extended = self
+            .num("extended_from")
+            .map(|f| format!(" (extended from t = {})", sig(f)))
+            .unwrap_or_default();
         let time = match (self.num("final_time"), self.duration) {
-            (Some(t), Some(d)) => format!("t = {} of {}", sig(t), sig(d)),
+            (Some(t), Some(d)) => format!("t = {} of {}{extended}", sig(t), sig(d)),
             (Some(t), None) => format!("t = {}", sig(t)),
             _ => dash(),
         };
@@ -310,9 +315,12 @@ pub fn read_points_from(
             reason: summary
                 .as_ref()
                 .and_then(|s| s.get("reason")?.as_str().map(String::from)),
-            duration: summary
-                .as_ref()
-                .and_then(|s| s.pointer("/scene/duration")?.as_f64()),
+            // The horizon it ran to: an extended run's, else the scene's duration.
+            duration: summary.as_ref().and_then(|s| {
+                s.pointer("/extension/until")
+                    .or_else(|| s.pointer("/scene/duration"))?
+                    .as_f64()
+            }),
             resolution,
             row,
             phase,
