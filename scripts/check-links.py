@@ -11,6 +11,10 @@ Slugs as GitHub makes them: the heading's text, lower-cased; every character tha
 a digit (any script), a space, a hyphen or an underscore removed; spaces turned into hyphens; the
 second heading with the same slug gets -1, the third -2, and so on.
 
+Source paths named in inline code (`crates/solver/src/curve/shape.rs`, `scripts/scale.sh`,
+`tests/damage.rs`: a path under crates/, scripts/ or tests/ ending in a source extension) must
+exist too, so that a moved file does not leave the manual pointing at nothing.
+
 Prints `FILE:LINE: dead link TARGET (reason)` for each dead link and exits 1 if there is any,
 else prints `links: N checked, 0 dead` and exits 0.
 
@@ -34,6 +38,8 @@ INLINE = re.compile(r"!?\[(?:[^\[\]]|\[[^\[\]]*\])*\]\(\s*(<[^>]*>|[^\s()]*(?:\(
 REFDEF = re.compile(r"^ {0,3}\[[^\]]+\]:\s*(<[^>]*>|\S+)")
 SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
 CODE_SPAN = re.compile(r"(`+)(.+?)(?<!`)\1(?!`)")
+# A source path in inline code: crates/…, scripts/… or tests/… with a source extension.
+CODE_PATH = re.compile(r"^(?:crates|scripts|tests)/[A-Za-z0-9_./-]+\.(?:rs|py|sh|toml|sbatch|js|css)$")
 
 
 def lines_outside_fences(text):
@@ -141,6 +147,13 @@ def check(md, rel, dead):
                 reason = f"no heading #{anchor} in {os.path.relpath(file, ROOT)}"
         if reason:
             dead.append(f"{rel}:{number}: dead link {target} ({reason})")
+    for number, line in lines_outside_fences(text):
+        for m in CODE_SPAN.finditer(line):
+            path = m.group(2).strip()
+            if CODE_PATH.match(path):
+                count += 1
+                if not os.path.exists(os.path.join(ROOT, path)):
+                    dead.append(f"{rel}:{number}: dead path {path} (no such file)")
     return count
 
 
