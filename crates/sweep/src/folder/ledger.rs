@@ -19,6 +19,20 @@ use crate::spec::{Point, SweepSpec};
 use std::collections::HashMap;
 use std::path::Path;
 
+/// The verified summary of `point` when its files say it is settled, else `None`: what
+/// [`Ledger::settle`] records, for a caller that judges outside a lock on the ledger. Cost:
+/// one point's [`standing`] (a read of its summary and a pass over its output files).
+pub fn judge(root: &Path, spec: &SweepSpec, point: &Point) -> Option<PointSummary> {
+    let current = standing(root, point, spec);
+    if !is_settled(&current) {
+        return None;
+    }
+    match current.stored {
+        crate::run::stored::Stored::Finished(s) => Some(*s),
+        _ => None,
+    }
+}
+
 /// Key → summary of every settled point this process has verified.
 #[derive(Debug, Default)]
 pub struct Ledger {
@@ -42,17 +56,18 @@ impl Ledger {
         if self.settled.contains_key(&point.key) {
             return true;
         }
-        let current = standing(root, point, spec);
-        if !is_settled(&current) {
-            return false;
-        }
-        match current.stored {
-            crate::run::stored::Stored::Finished(s) => {
-                self.settled.insert(point.key.clone(), *s);
+        match judge(root, spec, point) {
+            Some(s) => {
+                self.record(point, s);
                 true
             }
-            _ => false,
+            None => false,
         }
+    }
+
+    /// Records `point` as settled with the verified summary `s` ([`judge`]'s).
+    pub fn record(&mut self, point: &Point, s: PointSummary) {
+        self.settled.insert(point.key.clone(), s);
     }
 
     /// Takes in the points of `points` that settled since this ledger last looked (another

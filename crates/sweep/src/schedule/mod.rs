@@ -314,14 +314,13 @@ impl<'a> Pool<'a> {
                 continue;
             }
             let dir = point_dir(self.root, point);
-            if dir.join("summary.json").exists()
-                && self
-                    .ledger
-                    .lock()
-                    .unwrap()
-                    .settle(self.root, self.spec, point)
-            {
-                continue;
+            // Judged outside the ledger's lock (a pass over the point's files), so the other
+            // workers are not held up by it.
+            if dir.join("summary.json").exists() {
+                if let Some(s) = crate::folder::ledger::judge(self.root, self.spec, point) {
+                    self.ledger.lock().unwrap().record(point, s);
+                    continue;
+                }
             }
             let Some(mut held) = self.claim(point, &dir) else {
                 continue;
@@ -337,10 +336,9 @@ impl<'a> Pool<'a> {
             );
             self.progress.finished(point);
             // Judged before the claim goes, so no other process can be moving its files.
-            self.ledger
-                .lock()
-                .unwrap()
-                .settle(self.root, self.spec, point);
+            if let Some(s) = crate::folder::ledger::judge(self.root, self.spec, point) {
+                self.ledger.lock().unwrap().record(point, s);
+            }
             drop(held);
             match outcome {
                 PointRun::Ran => {
