@@ -47,7 +47,7 @@ pub fn flow_line_curvature(l: f64, x: f64, y: f64) -> Option<f64> {
 /// Cost: 60 bisection steps (120 sines) for each of the `n` rays, so a figure's 9 levels over a
 /// few cells were most of `vesphase plot`'s time; the result is a function of its arguments
 /// alone and every point figure of a sweep draws the same cells, so it is remembered
-/// ([`remembered`]): the same bits, computed once per process.
+/// (`remembered`): the same bits, computed once per process.
 pub fn streamline(l: f64, cell: (i64, i64), level: f64, n: usize) -> Vec<(f64, f64)> {
     remembered((l.to_bits(), cell, level.to_bits(), n), || {
         bisected_streamline(l, cell, level, n)

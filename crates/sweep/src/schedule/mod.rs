@@ -117,7 +117,7 @@ fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
 /// Runs (or resumes) the sweep; returns once every point is done or Ctrl-C was pressed.
 /// Every stored file is checked before it is trusted ([`crate::run::stored::inspect`]): a point
 /// whose files are damaged is said so by name and path, its files are set aside, and it is
-/// run again from its start. A failed point climbs the escalation ladder ([`escalate`]);
+/// run again from its start. A failed point climbs the escalation ladder ([`crate::policy::escalate`]);
 /// after the grid, refinement rounds add points along the spec's boundary ([`crate::policy::refine`]).
 pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, SweepError> {
     let (spec, grid) = load_spec(&args.spec_path)?;
