@@ -115,6 +115,19 @@ fn eight_processes_on_one_folder_run_each_point_once_and_write_whole_tables() {
         "{POINTS} points: one process (--jobs 2) {single_wall:.1} s; \
          {PROCESSES} processes (--jobs 1) {shared_wall:.1} s, points run {counts:?}"
     );
+    // A process says it waits only once nothing else is left, once per claim (each other
+    // process holds one point at a time): not once per point it passed over. No claim is
+    // ever read half-written ("? pid 0": an empty claim between its create and its write).
+    for l in &logs {
+        let log = std::fs::read_to_string(l).unwrap();
+        let waits = log.lines().filter(|l| l.contains(" is held by ")).count();
+        assert!(
+            waits <= 2 * PROCESSES,
+            "{waits} wait messages in {}",
+            l.display()
+        );
+        assert!(!log.contains("held by ? pid 0"), "{}", l.display());
+    }
     // Each point ran to its end exactly once, and the work was shared.
     assert_eq!(counts.iter().sum::<usize>(), POINTS, "{counts:?}");
     assert!(

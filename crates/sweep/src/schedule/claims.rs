@@ -14,8 +14,6 @@
 //! for the timeout on the waiter's own clock, it is taken over ([`Waiting`]).
 
 use serde::{Deserialize, Serialize};
-use std::fs::OpenOptions;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
@@ -118,6 +116,22 @@ pub fn try_claim(dir: &Path, timeout: f64) -> std::io::Result<Attempt> {
     try_claim_judged(dir, timeout, &|_: &[u8]| false)
 }
 
+/// Creates `path` holding `bytes`, or fails with `AlreadyExists` if it is there: the bytes go
+/// to a file of this process's own first and are hard-linked into place, so no other process
+/// ever reads a claim half-written (it used to see an empty one, "held by ? pid 0", between
+/// the create and the write); a link is atomic on local and network file systems alike. No
+/// fsync: a claim speaks for a live process only, and after a crash of the machine a lost or
+/// empty one is judged like any silent claim (taken over once unchanged for the timeout).
+fn create_whole(dir: &Path, path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let own = dir.join(format!("claim.new.{}.{n}", std::process::id()));
+    std::fs::write(&own, bytes)?;
+    let linked = std::fs::hard_link(&own, path);
+    let _ = std::fs::remove_file(&own);
+    linked
+}
+
 /// [`try_claim`], also taking over a claim whose bytes `abandoned` says are abandoned (the
 /// waiter saw them unchanged for the timeout).
 pub fn try_claim_judged(
@@ -133,13 +147,8 @@ pub fn try_claim_judged(
             since: now(),
             heartbeat: now(),
         };
-        match OpenOptions::new().write(true).create_new(true).open(&path) {
-            Ok(mut f) => {
-                // No fsync: a claim speaks for a live process only. After a crash of the
-                // machine an empty or lost claim is judged like any silent one (taken over
-                // once it has not changed for the timeout), and the fsync was one of a
-                // trivial point's few milliseconds.
-                f.write_all(serde_json::to_string(&claim)?.as_bytes())?;
+        match create_whole(dir, &path, serde_json::to_string(&claim)?.as_bytes()) {
+            Ok(()) => {
                 let last_beat = claim.heartbeat;
                 return Ok(Attempt::Won(Held {
                     path,

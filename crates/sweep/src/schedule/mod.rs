@@ -30,7 +30,7 @@ use claims::Attempt;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// How often, at most, a running sweep rewrites its tables while points finish (and makes
@@ -249,6 +249,8 @@ fn run_points(
         waiting: Mutex::new(claims::Waiting::default()),
         ledger,
         last_table: Mutex::new(Instant::now()),
+        draining: AtomicBool::new(false),
+        said: Mutex::default(),
     };
     let threads = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
@@ -303,6 +305,10 @@ struct Pool<'a> {
     waiting: Mutex<claims::Waiting>,
     ledger: &'a Mutex<Ledger>,
     last_table: Mutex<Instant>,
+    /// Whether the queue has run dry and the workers wait on points other processes hold.
+    draining: AtomicBool,
+    /// The claims whose wait was said.
+    said: Mutex<std::collections::HashSet<PathBuf>>,
 }
 
 impl<'a> Pool<'a> {
@@ -394,21 +400,31 @@ impl<'a> Pool<'a> {
             if waiting_on.is_empty() {
                 return None;
             }
+            // Only now is this process waiting on others: say so, once per claim.
+            self.draining.store(true, Ordering::Relaxed);
             std::thread::sleep(Duration::from_millis(500));
             self.queue.lock().unwrap().extend(waiting_on);
         }
     }
 
     /// Claims `point` in `dir`; a point another live process holds is put aside to wait on
-    /// (said once per claim).
+    /// (said once per claim, once only waiting is left).
     fn claim(&self, point: &'a Point, dir: &Path) -> Option<claims::Held> {
         let timeout = self.spec.claim_timeout;
         let abandoned = |b: &[u8]| self.waiting.lock().unwrap().unchanged_for(dir, b, timeout);
         match claims::try_claim_judged(dir, timeout, &abandoned) {
             Ok(Attempt::Won(h)) => Some(h),
             Ok(Attempt::Busy(claim, bytes)) => {
-                if self.waiting.lock().unwrap().observe(dir, &bytes) {
-                    self.progress.log(&wait_message(point, &claim, timeout));
+                // Every sight is recorded (a claim unchanged for the timeout is taken over);
+                // it is said only once this process has nothing else to do but wait, and
+                // then once per claim (a point passed over while other work remains is not
+                // waited on: 8 processes on one folder said so hundreds of times each).
+                let news = self.waiting.lock().unwrap().observe(dir, &bytes);
+                if self.draining.load(Ordering::Relaxed) {
+                    let first = self.said.lock().unwrap().insert(dir.to_path_buf());
+                    if news || first {
+                        self.progress.log(&wait_message(point, &claim, timeout));
+                    }
                 }
                 self.elsewhere.lock().unwrap().push(point);
                 None
