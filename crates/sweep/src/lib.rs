@@ -114,6 +114,7 @@ pub mod atomic;
 pub mod error;
 pub mod folder;
 pub mod json;
+pub mod number;
 pub mod plot;
 pub mod policy;
 pub mod run;

@@ -17,7 +17,7 @@ use crate::error::SweepError;
 use crate::run::PointStatus;
 use crate::run::stored::Stored;
 use crate::schedule::claims::{self, Claim, UNREADABLE_AFTER};
-use crate::schedule::{is_settled, load_spec, point_dir, standing};
+use crate::schedule::{is_settled, point_dir, standing};
 use crate::spec::{Point, SweepSpec};
 use std::fmt::Write as _;
 use std::io::{Read, Seek, SeekFrom};
@@ -275,7 +275,7 @@ fn last_time(path: &Path) -> Option<f64> {
 
 /// Reads where the sweep in `root` (a folder holding `spec.json`) stands.
 pub fn sweep_status(root: &Path) -> Result<SweepStatus, SweepError> {
-    let (spec, grid) = load_spec(&root.join("spec.json"))?;
+    let (spec, grid) = crate::folder::load_stored(&root.join("spec.json"))?;
     let (points, _) = crate::folder::scan_points(&spec, &grid, root);
     let now = claims::now();
     let mut st = SweepStatus {

@@ -27,6 +27,19 @@ pub fn load_spec(path: &Path) -> Result<(SweepSpec, Vec<Point>), SweepError> {
     })
 }
 
+/// Reads a results folder's stored `spec.json` as the folder means it
+/// ([`SweepSpec::as_stored`]: a file that names no rounding was made with unrounded log
+/// values), and expands its grid; errors as [`load_spec`].
+pub fn load_stored(path: &Path) -> Result<(SweepSpec, Vec<Point>), SweepError> {
+    let (spec, _) = load_spec(path)?;
+    let spec = spec.as_stored();
+    let grid = spec.points().map_err(|source| SweepError::Spec {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok((spec, grid))
+}
+
 /// `points/<key>/` of a point.
 pub fn point_dir(root: &Path, p: &Point) -> PathBuf {
     root.join("points").join(&p.key)
@@ -63,7 +76,7 @@ pub fn all_points(spec: &SweepSpec, grid: &[Point], ledger: &Ledger) -> Vec<Poin
     let mut points = grid.to_vec();
     if let Some(r) = &spec.refine {
         for round in 1..=r.levels {
-            match refine::next_round(r, &points, &|p| ledger.outcome(p), round) {
+            match refine::next_round(r, &points, &|p| ledger.outcome(p), round, spec.rounding()) {
                 Some(new) if !new.is_empty() => points.extend(new),
                 _ => break,
             }

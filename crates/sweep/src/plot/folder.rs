@@ -131,7 +131,8 @@ fn plot_axes(spec: &SweepSpec) -> PlotAxes {
 
 fn read_spec(root: &Path) -> std::io::Result<SweepSpec> {
     let spec_text = std::fs::read_to_string(root.join("spec.json"))?;
-    serde_json::from_str(&spec_text).map_err(std::io::Error::other)
+    let spec: SweepSpec = serde_json::from_str(&spec_text).map_err(std::io::Error::other)?;
+    Ok(spec.as_stored())
 }
 
 /// The phase diagrams of two sweeps side by side in one SVG at `out` (e.g. a converged map and

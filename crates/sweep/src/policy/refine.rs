@@ -25,7 +25,7 @@
 use crate::run::PointStatus;
 use crate::spec::fields;
 pub use crate::spec::refine::{Decided, Label, MAX_LEVELS, Refine, RefineAxes, RefineAxis};
-use crate::spec::{Point, scene_key};
+use crate::spec::{AxisRounding, Point, scene_key};
 use std::collections::{HashMap, HashSet};
 use vesphase_classify::{Dynamics, Migration};
 
@@ -114,12 +114,14 @@ pub fn changes<T: PartialEq + Copy>(values: &[Option<T>]) -> Vec<(usize, usize, 
 /// The points round `round` adds to `points`, given each point's outcome (`None`: not
 /// finished). `None` when some point is not finished yet (the round cannot be computed);
 /// an empty list when no bracket is left to halve. New points are in line order, each at the
-/// geometric mean of its bracket, deduplicated against `points` and each other by key.
+/// geometric mean of its bracket (rounded as the sweep's axis values are: `rounding`),
+/// deduplicated against `points` and each other by key.
 pub fn next_round(
     refine: &Refine,
     points: &[Point],
     outcome: &dyn Fn(&Point) -> Option<Outcome>,
     round: usize,
+    rounding: AxisRounding,
 ) -> Option<Vec<Point>> {
     let outcomes: HashMap<&str, Outcome> = points
         .iter()
@@ -151,6 +153,10 @@ pub fn next_round(
         for (i, j) in pairs {
             let (a, b) = (line[i], line[j]);
             let mid = (axis.value(a) * axis.value(b)).sqrt();
+            let mid = match rounding {
+                AxisRounding::TwelveDigits => crate::number::round(mid),
+                AxisRounding::LinearOnly => mid,
+            };
             let at_mid = |q: &Point| (axis.value(q) / mid - 1.0).abs() < 1e-9;
             if line.iter().any(|q| at_mid(q)) || new[added..].iter().any(at_mid) {
                 continue;

@@ -85,14 +85,9 @@ pub struct SweepReport {
 /// axes may grow but not lose a value ([`crate::spec::range::lost_values`]).
 fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
     let stored_path = root.join("spec.json");
-    let Ok(text) = std::fs::read_to_string(&stored_path) else {
+    let Some(stored) = stored_spec(root)? else {
         return Ok(());
     };
-    let stored: SweepSpec =
-        crate::json::parse(&text, "spec.json").map_err(|source| SweepError::StoredSpec {
-            path: stored_path.clone(),
-            source,
-        })?;
     let d = spec.identity_differences(&stored);
     if d.is_empty() {
         let axes = |s: &SweepSpec| s.axes_values().unwrap_or_default();
@@ -114,18 +109,40 @@ fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
     })
 }
 
+/// The folder's stored `spec.json` as the folder means it ([`SweepSpec::as_stored`]), or
+/// `None` for a new folder.
+fn stored_spec(root: &Path) -> Result<Option<SweepSpec>, SweepError> {
+    let stored_path = root.join("spec.json");
+    let Ok(text) = std::fs::read_to_string(&stored_path) else {
+        return Ok(None);
+    };
+    let stored: SweepSpec =
+        crate::json::parse(&text, "spec.json").map_err(|source| SweepError::StoredSpec {
+            path: stored_path.clone(),
+            source,
+        })?;
+    Ok(Some(stored.as_stored()))
+}
+
 /// Runs (or resumes) the sweep; returns once every point is done or Ctrl-C was pressed.
 /// Every stored file is checked before it is trusted ([`crate::run::stored::inspect`]): a point
 /// whose files are damaged is said so by name and path, its files are set aside, and it is
 /// run again from its start. A failed point climbs the escalation ladder ([`crate::policy::escalate`]);
 /// after the grid, refinement rounds add points along the spec's boundary ([`crate::policy::refine`]).
 pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, SweepError> {
-    let (spec, grid) = load_spec(&args.spec_path)?;
+    let (mut spec, mut grid) = load_spec(&args.spec_path)?;
     let root = args.results.join(&spec.name);
     let io = |p: &Path, source: std::io::Error| SweepError::Io {
         path: p.to_path_buf(),
         source,
     };
+    // An existing folder's points keep the keys its rounding gave them.
+    if spec.adopt_rounding(stored_spec(&root)?.as_ref()) {
+        grid = spec.points().map_err(|source| SweepError::Spec {
+            path: args.spec_path.clone(),
+            source,
+        })?;
+    }
     check_identity(&root, &spec)?;
     crate::atomic::group_commits();
     std::fs::create_dir_all(root.join("points")).map_err(|e| io(&root, e))?;
@@ -456,7 +473,7 @@ fn wait_message(point: &Point, claim: &claims::Claim, timeout: f64) -> String {
     format!(
         "point {} (Ca = {}, λ = {}) is held by {who}; waiting for it to finish; {until}",
         point.key,
-        point.scene.capillary_or_zero(),
-        point.scene.viscosity_ratio
+        crate::number::show(point.scene.capillary_or_zero()),
+        crate::number::show(point.scene.viscosity_ratio)
     )
 }

@@ -182,8 +182,8 @@ fn point_label(point: &Point, n: usize) -> String {
     format!(
         "point {} (Ca = {}, λ = {}, N = {n})",
         point.key,
-        point.scene.capillary_or_zero(),
-        point.scene.viscosity_ratio
+        crate::number::show(point.scene.capillary_or_zero()),
+        crate::number::show(point.scene.viscosity_ratio)
     )
 }
 

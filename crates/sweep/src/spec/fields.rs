@@ -47,7 +47,7 @@ impl Facet {
     pub fn label(&self) -> String {
         self.0
             .iter()
-            .map(|(p, v)| format!("{p}={v}"))
+            .map(|(p, v)| format!("{p}={}", crate::number::show(*v)))
             .collect::<Vec<_>>()
             .join(",")
     }
@@ -254,7 +254,9 @@ mod tests {
             spacing: crate::spec::Spacing::Linear,
         };
         assert_eq!(
-            seven.values("v", true).unwrap(),
+            seven
+                .values("v", true, crate::spec::AxisRounding::TwelveDigits)
+                .unwrap(),
             [0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9]
         );
         let facets = spec.facets().unwrap();

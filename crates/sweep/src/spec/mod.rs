@@ -7,11 +7,13 @@
 //! `viscosity_ratio` makes the same scenes, so the same keys.
 
 pub mod fields;
+pub mod identity;
 pub mod point;
 pub mod range;
 pub mod refine;
 
 use fields::{Facet, MapAxes};
+pub use identity::{AxisRounding, NOT_RESULT_FIELDS};
 pub use point::{Point, scene_key};
 pub use range::{Axis, AxisValues, Spacing};
 use serde::{Deserialize, Serialize};
@@ -58,6 +60,10 @@ pub struct SweepSpec {
     /// their results (the figure is 32 of a trivial point's 56 kB on disk). Decides no result.
     #[serde(default = "default_true", skip_serializing_if = "is_true")]
     pub point_figures: bool,
+    /// How axis values are rounded ([`AxisRounding`]): twelve significant digits unless a
+    /// results folder made before this field existed says otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axis_rounding: Option<AxisRounding>,
     /// Refinement of the regime boundary after the grid ([`crate::policy::refine`]); none by default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refine: Option<refine::Refine>,
@@ -380,7 +386,7 @@ impl SweepSpec {
                 || path == fields::VISCOSITY_RATIO
                 || path == map.x
                 || path == map.y;
-            let values = axis.values(&field, on_log)?;
+            let values = axis.values(&field, on_log, self.rounding())?;
             // The path must name a numeric field of the scene: try the first value.
             let mut probe = self.base.clone();
             probe.capillary = probe.capillary.or(Some(1.0));
@@ -442,86 +448,6 @@ impl SweepSpec {
                 .collect();
         }
         Ok(out)
-    }
-}
-
-impl SweepSpec {
-    /// How this spec differs from `stored` in what decides its points' results; empty when they
-    /// are the same sweep. Each entry names the field. Every field of the sweep file takes
-    /// part except [`NOT_RESULT_FIELDS`] — so a field added later decides results until it is
-    /// listed there on purpose.
-    pub fn identity_differences(&self, stored: &SweepSpec) -> Vec<String> {
-        let identity = |s: &SweepSpec| {
-            let mut v = serde_json::to_value(s).unwrap_or_default();
-            if let Some(o) = v.as_object_mut() {
-                o.retain(|k, _| !NOT_RESULT_FIELDS.contains(&k.as_str()));
-            }
-            v
-        };
-        let (here, there) = (identity(self), identity(stored));
-        let null = serde_json::Value::Null;
-        let keys: std::collections::BTreeSet<&String> = here
-            .as_object()
-            .into_iter()
-            .chain(there.as_object())
-            .flat_map(|o| o.keys())
-            .collect();
-        let mut d = Vec::new();
-        for k in keys {
-            let (a, b) = (here.get(k).unwrap_or(&null), there.get(k).unwrap_or(&null));
-            if a == b {
-                continue;
-            }
-            if k == "base" {
-                let mut fields = Vec::new();
-                differing_fields("base", a, b, &mut fields);
-                d.push(format!("{} differ", fields.join(", ")));
-            } else {
-                d.push(format!("{k}: {a} here, {b} stored"));
-            }
-        }
-        d
-    }
-}
-
-/// The fields of a sweep file that decide no point's result: the axes and `refine` (they may
-/// add points: a sweep's axes may grow), the map (how it is drawn), and `checkpoint_every` and
-/// `claim_timeout` (how it is run), and `point_figures` (what is drawn).
-pub const NOT_RESULT_FIELDS: [&str; 8] = [
-    "capillary",
-    "viscosity_ratio",
-    "axes",
-    "map",
-    "refine",
-    "checkpoint_every",
-    "claim_timeout",
-    "point_figures",
-];
-
-/// Dotted paths at which two JSON values differ (objects compared key by key).
-fn differing_fields(
-    path: &str,
-    a: &serde_json::Value,
-    b: &serde_json::Value,
-    out: &mut Vec<String>,
-) {
-    match (a, b) {
-        (serde_json::Value::Object(x), serde_json::Value::Object(y)) => {
-            let mut keys: Vec<&String> = x.keys().chain(y.keys()).collect();
-            keys.sort();
-            keys.dedup();
-            for k in keys {
-                let null = serde_json::Value::Null;
-                differing_fields(
-                    &format!("{path}.{k}"),
-                    x.get(k).unwrap_or(&null),
-                    y.get(k).unwrap_or(&null),
-                    out,
-                );
-            }
-        }
-        _ if a != b => out.push(format!("{path} ({a} here, {b} stored)")),
-        _ => {}
     }
 }
 

@@ -1,7 +1,7 @@
 //! One axis of a sweep: its values, given as a list or as a range spaced in log or linearly,
 //! and checked before anything runs (the error names the axis as the spec spells it).
 
-use super::MAX_AXIS_VALUES;
+use super::{AxisRounding, MAX_AXIS_VALUES};
 use serde::{Deserialize, Serialize};
 use vesphase_solver::SceneError;
 
@@ -86,8 +86,15 @@ impl<'de> Deserialize<'de> for Axis {
 
 impl Axis {
     /// The values, or an error naming `field`; `positive`: every value must be > 0 (an axis
-    /// drawn on a log scale: Ca, λ, a map's axes).
-    pub fn values(&self, field: &str, positive: bool) -> Result<Vec<f64>, SceneError> {
+    /// drawn on a log scale: Ca, λ, a map's axes). A linear range's values are rounded to
+    /// 12 significant digits, and with [`AxisRounding::TwelveDigits`] every value is
+    /// ([`crate::number::round`]).
+    pub fn values(
+        &self,
+        field: &str,
+        positive: bool,
+        rounding: AxisRounding,
+    ) -> Result<Vec<f64>, SceneError> {
         let err = |m: String| SceneError {
             field: field.to_string(),
             message: m,
@@ -130,10 +137,16 @@ impl Axis {
                     // To 12 significant digits, so that 0.6 + 0.3·5/6 is 0.85, as a user
                     // writes it (and names it in a facet's folder), not 0.8500000000000001.
                     (0..*count)
-                        .map(|i| format!("{:.11e}", step(*min, *max, i)).parse().unwrap())
+                        .map(|i| crate::number::round(step(*min, *max, i)))
                         .collect()
                 }
             }
+        };
+        // And so is every value (exp(ln 0.01) is 0.010000000000000004), unless the folder was
+        // made before values were rounded and its points' keys are those of unrounded values.
+        let v: Vec<f64> = match rounding {
+            AxisRounding::TwelveDigits => v.into_iter().map(crate::number::round).collect(),
+            AxisRounding::LinearOnly => v,
         };
         if v.len() > MAX_AXIS_VALUES {
             return Err(err(format!(
@@ -193,7 +206,7 @@ pub fn lost_values(stored: &[AxisValues], here: &[AxisValues]) -> Vec<String> {
             .values
             .iter()
             .filter(|v| !h.values.iter().any(|w| w.to_bits() == v.to_bits()))
-            .map(|v| v.to_string())
+            .map(|v| crate::number::show(*v))
             .collect();
         if !lost.is_empty() {
             let shown = lost.iter().take(4).cloned().collect::<Vec<_>>().join(", ");

@@ -99,16 +99,16 @@ pub fn boundary_csv(brackets: &[LabelChange], facet_paths: &[String]) -> std::io
         let mut row = vec![
             b.axis.name().to_string(),
             b.fixed_axis.name().to_string(),
-            b.fixed_value.to_string(),
+            crate::number::show(b.fixed_value),
             b.label.name().to_string(),
-            b.low.0.to_string(),
-            b.high.0.to_string(),
+            crate::number::show(b.low.0),
+            crate::number::show(b.high.0),
             b.low.1.name().to_string(),
             b.high.1.name().to_string(),
             b.start.to_string(),
             b.undecided_between.to_string(),
         ];
-        row.extend(b.facet.0.iter().map(|(_, v)| v.to_string()));
+        row.extend(b.facet.0.iter().map(|(_, v)| crate::number::show(*v)));
         w.write_record(row)?;
     }
     String::from_utf8(w.into_inner().map_err(|e| e.into_error())?).map_err(std::io::Error::other)

@@ -63,8 +63,8 @@ pub fn stale_rows(spec_text: &str, summary_csv: &str) -> Result<Vec<String>, Str
         if !keys.contains(&p.key) {
             stale.push(format!(
                 "grid point Ca = {}, λ = {} [{}] has no row",
-                p.scene.capillary_or_zero(),
-                p.scene.viscosity_ratio,
+                crate::number::show(p.scene.capillary_or_zero()),
+                crate::number::show(p.scene.viscosity_ratio),
                 p.key
             ));
         }

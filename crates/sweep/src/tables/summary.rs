@@ -17,9 +17,8 @@ pub struct Row {
     pub summary: PointSummary,
 }
 
-fn opt(v: Option<f64>) -> String {
-    v.map(|x| x.to_string()).unwrap_or_default()
-}
+/// A number as the tables print every number: 12 significant digits, no float noise.
+use crate::number::{show, show_opt as opt};
 
 /// The rows, in order (the grid's, then each refinement round's), as CSV text. `points` is the
 /// N the point finished at (above the scene's after escalation); `round` its refinement round;
@@ -66,12 +65,12 @@ pub fn summary_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
         let sc = &s.scene;
         let record = [
             row.key.clone(),
-            sc.capillary_or_zero().to_string(),
-            sc.viscosity_ratio.to_string(),
+            show(sc.capillary_or_zero()),
+            show(sc.viscosity_ratio),
             start.to_string(),
-            sc.vesicle.center[0].to_string(),
-            sc.vesicle.center[1].to_string(),
-            sc.vesicle.angle_deg.to_string(),
+            show(sc.vesicle.center[0]),
+            show(sc.vesicle.center[1]),
+            show(sc.vesicle.angle_deg),
             s.migration.to_string(),
             s.dynamics.to_string(),
             opt(s.mean_inclination_deg),
@@ -87,10 +86,10 @@ pub fn summary_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
             s.status.to_string(),
             s.stopped_early.to_string(),
             s.steps.to_string(),
-            s.final_time.to_string(),
+            show(s.final_time),
             opt(s.extension.as_ref().map(|e| e.from)),
-            s.max_area_error.to_string(),
-            s.max_length_error.to_string(),
+            show(s.max_area_error),
+            show(s.max_length_error),
             sc.resolution.points.to_string(),
             row.round.to_string(),
             crate::run::provenance::label_of(s.build.as_ref()),
@@ -138,14 +137,14 @@ pub fn timing_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
         let s = &row.summary;
         let record = [
             row.key.clone(),
-            s.scene.capillary_or_zero().to_string(),
-            s.scene.viscosity_ratio.to_string(),
+            show(s.scene.capillary_or_zero()),
+            show(s.scene.viscosity_ratio),
             format!("{:.3}", s.wall_seconds),
             format!("{:.0}", s.steps_per_second),
             opt(s.extension.as_ref().map(|e| e.from)),
             s.extension
                 .as_ref()
-                .map(|_| s.final_time.to_string())
+                .map(|_| show(s.final_time))
                 .unwrap_or_default(),
             s.extension
                 .as_ref()

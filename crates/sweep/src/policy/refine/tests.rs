@@ -2,7 +2,10 @@
 //! undecided points are stepped over; the spec's axis field reads both forms.
 
 use super::*;
+use crate::spec::AxisRounding;
 use vesphase_classify::{Dynamics, Migration};
+
+const TWELVE: AxisRounding = AxisRounding::TwelveDigits;
 
 fn grid(lambdas: &[f64]) -> Vec<Point> {
     let base = vesphase_solver::Scene::from_json(
@@ -53,7 +56,7 @@ fn rounds_halve_the_bracket_in_log_around_the_transition() {
     let mut points = grid(&[2.0, 3.0, 4.0, 5.0]);
     let critical = 3.3;
     for round in 1..=4 {
-        let new = next_round(&refine, &points, &outcome(critical), round).unwrap();
+        let new = next_round(&refine, &points, &outcome(critical), round, TWELVE).unwrap();
         assert_eq!(new.len(), 1, "one bracket, one new point a round");
         points.extend(new);
     }
@@ -77,10 +80,10 @@ fn rounds_halve_the_bracket_in_log_around_the_transition() {
     );
     assert!(lo < critical && critical <= hi);
     // Not computable while a point is unfinished; nothing to add without a change.
-    assert!(next_round(&refine, &points, &|_| None, 5).is_none());
+    assert!(next_round(&refine, &points, &|_| None, 5, TWELVE).is_none());
     let flat = grid(&[2.0, 3.0]);
     assert!(
-        next_round(&refine, &flat, &outcome(10.0), 1)
+        next_round(&refine, &flat, &outcome(10.0), 1, TWELVE)
             .unwrap()
             .is_empty()
     );
@@ -97,7 +100,7 @@ fn rounds_halve_the_bracket_in_log_around_the_transition() {
         })
     };
     assert!(
-        next_round(&refine, &flat, &undecided, 1)
+        next_round(&refine, &flat, &undecided, 1, TWELVE)
             .unwrap()
             .is_empty()
     );
@@ -131,7 +134,11 @@ fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
     // and boundary.csv keeps the bracket [2, 8] with one undecided point inside.
     let points = grid(&[2.0, 4.0, 8.0]);
     let of = with_failure(4.0);
-    assert!(next_round(&refine, &points, &of, 1).unwrap().is_empty());
+    assert!(
+        next_round(&refine, &points, &of, 1, TWELVE)
+            .unwrap()
+            .is_empty()
+    );
     let b = crate::tables::boundary::brackets(
         &points,
         &RefineAxis::viscosity_ratio(),
@@ -151,7 +158,7 @@ fn a_failed_point_inside_a_bracket_is_stepped_over_not_rerun() {
     );
     // Elsewhere in the bracket the midpoint is new, and is added.
     let points = grid(&[2.0, 3.0, 8.0]);
-    let new = next_round(&refine, &points, &with_failure(3.0), 1).unwrap();
+    let new = next_round(&refine, &points, &with_failure(3.0), 1, TWELVE).unwrap();
     assert_eq!(new.len(), 1);
     assert!((new[0].scene.viscosity_ratio - 4.0).abs() < 1e-12);
 }
@@ -191,7 +198,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
     };
     let mut points = plane(&[1.0, 4.0], &[1.0, 16.0]);
     for round in 1..=3 {
-        points.extend(next_round(&both, &points, &of, round).unwrap());
+        points.extend(next_round(&both, &points, &of, round, TWELVE).unwrap());
     }
     // Every bracket along either axis holds the line λ = 3 Ca; those along λ on the grid's
     // lines (Ca = 1, critical 3; Ca = 4, critical 12) are 16^(1/8) wide.
@@ -205,7 +212,8 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
         assert!(br.low.0 < critical && critical <= br.high.0, "{br:?}");
         if br.fixed_value == 1.0 || br.fixed_value == 4.0 {
             assert!(
-                (br.high.0 / br.low.0 - 16f64.powf(0.125)).abs() < 1e-12,
+                // Each midpoint rounded to 12 significant digits: ≤ 5·10⁻¹² relative each.
+                (br.high.0 / br.low.0 - 16f64.powf(0.125)).abs() < 2e-11,
                 "{br:?}"
             );
         }
@@ -235,7 +243,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
     };
     let mut points = plane(&[1.0, 4.0], &[8.0]);
     for round in 1..=4 {
-        let new = next_round(&along_ca, &points, &of, round).unwrap();
+        let new = next_round(&along_ca, &points, &of, round, TWELVE).unwrap();
         assert_eq!(new.len(), 1, "one bracket along Ca, one point a round");
         assert_eq!(new[0].scene.viscosity_ratio, 8.0);
         points.extend(new);
@@ -252,7 +260,7 @@ fn refinement_along_capillary_and_both_axes_halves_each_bracket_along_its_own_ax
     let (lo, hi) = (b[0].low.0, b[0].high.0);
     assert!(lo < 8.0 / 3.0 && 8.0 / 3.0 <= hi, "[{lo}, {hi}]");
     assert!(
-        (hi / lo - 4f64.powf(1.0 / 16.0)).abs() < 1e-12,
+        (hi / lo - 4f64.powf(1.0 / 16.0)).abs() < 2e-11, // midpoints to 12 digits
         "[{lo}, {hi}]"
     );
     assert_eq!(
