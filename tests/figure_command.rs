@@ -3,7 +3,10 @@
 //! each). Every figure is re-plotted without simulating, and each SVG carries its axis
 //! labels, legend entries, title and exactly one curve per run (counted by the run's ink, as
 //! `vesphase_study::paper::draw` draws it); a missing run is simulated, `--rerun` and an edited scene force a
-//! new run, and bad input exits 2 naming the path.
+//! new run, and bad input exits 2 naming the path. Every figure of `vesphase plot` and
+//! `vesphase figure` is also a PDF and a PNG of the same drawing (`--format`): their page and
+//! pixel sizes follow the SVG's and they are not blank (the PDF rendered by poppler's
+//! `pdftoppm`, which `.ci/run` installs).
 
 use std::path::{Path, PathBuf};
 use vesphase_study::paper::draw::{FIG3_INK, RUN_INKS, SNAPSHOT_INKS, TRAJECTORY_INK, dash_ink};
@@ -402,4 +405,134 @@ fn bad_input_exits_2_naming_the_path() {
         "0",
     ]);
     assert_eq!(o.status.code(), Some(2));
+}
+
+/// `width` and `height` of an SVG's root element, in px.
+fn svg_size(svg: &str) -> (f64, f64) {
+    let head = &svg[..svg.find('>').unwrap()];
+    let attr = |name: &str| -> f64 {
+        let v = head.split(&format!(" {name}=\"")).nth(1).unwrap();
+        v[..v.find('"').unwrap()]
+            .trim_end_matches("px")
+            .parse()
+            .unwrap()
+    };
+    (attr("width"), attr("height"))
+}
+
+/// The page's `/MediaBox` in pt (svg2pdf leaves the page dictionary uncompressed).
+fn media_box(pdf: &[u8]) -> Vec<f64> {
+    let text = String::from_utf8_lossy(pdf);
+    let rest = text
+        .split("/MediaBox [")
+        .nth(1)
+        .expect("the PDF has a /MediaBox");
+    let nums = rest[..rest.find(']').unwrap()].split_whitespace();
+    nums.map(|n| n.parse().unwrap()).collect()
+}
+
+/// A PNG's width, height and fraction of pixels that are not white.
+fn png_ink(bytes: &[u8]) -> (u32, u32, f64) {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let samples = info.color_type.samples();
+    let pixels = buf[..info.buffer_size()].chunks(samples);
+    // Grey or RGB, alpha ignored: white is every colour sample at 255.
+    let colour = samples - usize::from(samples % 2 == 0);
+    let inked = pixels
+        .filter(|p| p[..colour].iter().any(|&v| v < 250))
+        .count();
+    let total = f64::from(info.width) * f64::from(info.height);
+    (info.width, info.height, inked as f64 / total)
+}
+
+/// The PDF rendered by poppler at 30 dpi: the fraction of its pixels that are not white.
+/// Fails, not skips, without `pdftoppm`: a PDF nobody looked at is not checked.
+fn pdf_ink(pdf: &Path) -> f64 {
+    let prefix = pdf.with_extension("rendered");
+    let o = std::process::Command::new("pdftoppm")
+        .args(["-png", "-r", "30", "-singlefile"])
+        .arg(pdf)
+        .arg(&prefix)
+        .output()
+        .unwrap_or_else(|e| {
+            panic!("pdftoppm ({e}): install poppler-utils (Debian: apt-get install poppler-utils)")
+        });
+    assert!(
+        o.status.success(),
+        "pdftoppm: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    png_ink(&std::fs::read(prefix.with_extension("rendered.png")).unwrap()).2
+}
+
+#[test]
+fn plot_writes_the_figure_as_pdf_and_png_too_and_format_picks() {
+    let dir = scratch("formats");
+    let sweep = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/sweep-page");
+    let root = dir.join("all");
+    copy_dir(&sweep, &root);
+    let o = vesphase(&["plot", root.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (w, h) = svg_size(&assert_svg(&root.join("phase-diagram.svg")));
+    // PDF: the SVG's size at 1 px = 0.75 pt, and something on the page.
+    let pdf = std::fs::read(root.join("phase-diagram.pdf")).unwrap();
+    assert!(pdf.starts_with(b"%PDF-"));
+    assert_eq!(media_box(&pdf), [0.0, 0.0, w * 0.75, h * 0.75]);
+    let ink = pdf_ink(&root.join("phase-diagram.pdf"));
+    assert!(ink > 0.01, "the PDF renders blank: {ink}");
+    // PNG: twice the SVG's pixels, not blank.
+    let (pw, ph, ink) = png_ink(&std::fs::read(root.join("phase-diagram.png")).unwrap());
+    assert_eq!((f64::from(pw), f64::from(ph)), (2.0 * w, 2.0 * h));
+    assert!(ink > 0.01, "the PNG is blank: {ink}");
+    // Point figures stay SVG only.
+    let points = std::fs::read_dir(root.join("points")).unwrap();
+    for p in points.map(|e| e.unwrap().path()) {
+        assert!(p.join("trajectory.svg").exists() && !p.join("trajectory.pdf").exists());
+    }
+
+    // --format pdf: the PDF alone.
+    let only = dir.join("pdf");
+    copy_dir(&sweep, &only);
+    let o = vesphase(&["plot", only.to_str().unwrap(), "--format", "pdf"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(only.join("phase-diagram.pdf").exists());
+    assert!(!only.join("phase-diagram.svg").exists() && !only.join("phase-diagram.png").exists());
+
+    // A format that is none: exit 2 naming the flag and the allowed ones, nothing drawn.
+    let bad = dir.join("bad");
+    copy_dir(&sweep, &bad);
+    let o = vesphase(&["plot", bad.to_str().unwrap(), "--format", "svg,bmp"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--format") && err.contains("\"bmp\"") && err.contains("svg, pdf, png"),
+        "{err}"
+    );
+    assert!(!bad.join("phase-diagram.svg").exists() && !bad.join("phase-diagram.html").exists());
+}
+
+#[test]
+fn figure_writes_the_formats_asked_for() {
+    let (out, scenes) = stored("figure-formats");
+    figure("fig5", &out, &scenes, &["--format", "png,pdf"]);
+    assert!(!out.join("fig5.svg").exists());
+    // One drawing: the PNG is 2 px, the PDF 0.75 pt, to a pixel of the SVG.
+    let (w, h, ink) = png_ink(&std::fs::read(out.join("fig5.png")).unwrap());
+    let page = media_box(&std::fs::read(out.join("fig5.pdf")).unwrap());
+    assert_eq!(page, [0.0, 0.0, f64::from(w) * 0.375, f64::from(h) * 0.375]);
+    assert!(ink > 0.01, "{ink}");
+    let o = vesphase(&[
+        "figure",
+        "fig5",
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "bmp",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--format"));
 }

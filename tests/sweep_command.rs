@@ -550,7 +550,10 @@ key,capillary,viscosity_ratio,start,center_x,center_y,angle_deg,migration,dynami
     eprintln!("plot of the fixture: {took:.3} s, markers {got:?}");
     assert_eq!(got, (1, 1, 1, 1));
     assert_eq!(expected_markers(summary), got);
-    // Both region colours: inward and outward points exist.
-    assert!(svg.contains("#7B3294") && svg.contains("#008837"));
+    // Both cell colours: inward and outward points exist.
+    use vesphase_sweep::plot::phase_diagram::marks::CELL_INKS;
+    for c in &CELL_INKS[..2] {
+        assert!(svg.contains(&format!("fill=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2)));
+    }
     let _ = std::fs::remove_dir_all(&dir); // kept only when the test fails
 }

@@ -72,10 +72,12 @@ pub fn assert_figure(svg: &str, title: &str) {
     for entry in [
         "inward",
         "outward",
+        "no net migration",
+        "undetermined or failed",
         "tumbling",
         "tank-treading",
-        "undetermined",
-        "failed",
+        "dynamics undetermined",
+        "failed run",
     ] {
         assert_eq!(
             texts.iter().filter(|t| *t == entry).count(),

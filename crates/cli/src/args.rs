@@ -40,17 +40,20 @@ pub enum Command {
         #[arg(long)]
         jobs: Option<usize>,
     },
-    /// Regenerate phase-diagram.svg of a sweep from its stored results (no simulation).
+    /// Regenerate phase-diagram.svg (and .pdf, .png: --format) of a sweep from its stored
+    /// results (no simulation).
     Plot {
         /// The sweep's results folder, e.g. results/tg-phase-quick.
         dir: PathBuf,
         /// Instead: draw DIR's map beside this sweep's (same kind of grid, e.g. other
-        /// numerics) into --out as one SVG; nothing else is written.
+        /// numerics) into --out as one figure; nothing is written into either folder.
         #[arg(long, requires = "out")]
         beside: Option<PathBuf>,
-        /// The side-by-side SVG's path (with --beside).
+        /// The side-by-side SVG's path (with --beside); its PDF and PNG beside it (--format).
         #[arg(long, requires = "beside")]
         out: Option<PathBuf>,
+        #[arg(long, value_name = "LIST", default_value = FORMATS, help = FORMAT_HELP)]
+        format: String,
     },
     /// Relabel a finished run from its trajectory.csv (no simulation); prints the verdict.
     Classify {
@@ -69,7 +72,7 @@ pub enum Command {
     Accuracy(AccuracyArgs),
     /// Regenerate a figure of the paper under --out (default results/paper): simulate the runs
     /// it needs that --out/runs does not hold yet (scenes from --scenes), then draw the SVGs
-    /// and write --out/summary.json.
+    /// (and PDFs, PNGs: --format) and write --out/summary.json.
     Figure(FigureArgs),
 }
 
@@ -91,7 +94,17 @@ pub struct FigureArgs {
     /// Runs simulated at once (one core each).
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
+    #[arg(long, value_name = "LIST", default_value = FORMATS, help = FORMAT_HELP)]
+    pub format: String,
 }
+
+/// `--format`'s default: every figure in every format.
+const FORMATS: &str = "svg,pdf,png";
+
+/// `--format`'s help, the same for `plot` and `figure`.
+const FORMAT_HELP: &str = "Formats of each figure, comma-separated: svg (the drawing), pdf (its \
+    size at 1 px = 0.75 pt, real text: for LaTeX), png (2 x its pixels, on white: for slides), \
+    written side by side (fig2.svg, fig2.pdf, fig2.png). Point figures stay SVG only";
 
 /// `vesphase accuracy` arguments.
 #[derive(Args)]

@@ -11,6 +11,7 @@ use vesphase_study::accuracy::{
     self, Rung, RungResult, ladder, run_ladder, step_rungs, write_outputs,
 };
 use vesphase_study::paper::{self, FigureOptions};
+use vesphase_sweep::plot::export::{Format, font_warning};
 use vesphase_sweep::run::{
     PointSummary, RunOptions, classifier_context, execute, install_interrupt_handler, load_scene,
     prepare_output_dir,
@@ -55,8 +56,9 @@ pub fn dispatch(cli: Cli) -> Result<(), CliError> {
             dir,
             beside: Some(other),
             out: Some(out),
-        } => plot_beside_command(&dir, &other, &out),
-        Command::Plot { dir, .. } => plot_command(&dir),
+            format,
+        } => plot_beside_command(&dir, &other, &out, &formats(&format)?),
+        Command::Plot { dir, format, .. } => plot_command(&dir, &formats(&format)?),
         Command::Classify { dir } => classify_command(&dir),
         Command::Status { dir } => {
             print_out(&vesphase_sweep::status::status_report(&dir)?);
@@ -238,6 +240,7 @@ fn sweep_command(spec: PathBuf, results: PathBuf, jobs: Option<usize>) -> Result
         });
     }
     eprintln!("{}", last_words(&r));
+    warn_fonts(&Format::ALL);
     if r.failed > 0 {
         return Err(CliError {
             message: format!(
@@ -252,18 +255,46 @@ fn sweep_command(spec: PathBuf, results: PathBuf, jobs: Option<usize>) -> Result
     Ok(())
 }
 
-/// `vesphase plot DIR --beside OTHER --out FILE`: the two maps side by side into one SVG.
-fn plot_beside_command(dir: &Path, other: &Path, out: &Path) -> Result<(), CliError> {
-    vesphase_sweep::plot::folder::render_side_by_side(dir, other, out).map_err(|e| {
+/// `--format LIST` as formats; a bad list is bad input (exit 2) that names the flag.
+fn formats(list: &str) -> Result<Vec<Format>, CliError> {
+    Format::parse_list(list).map_err(|e| CliError::input(format!("--format {list:?}: {e}")))
+}
+
+/// Says, once for the whole command, that its PDFs and PNGs carry no text when the system
+/// has no font.
+fn warn_fonts(formats: &[Format]) {
+    if let Some(w) = font_warning(formats) {
+        eprintln!("warning: {w}");
+    }
+}
+
+/// The files written for a figure at `svg` in `formats`: `a.svg, a.pdf, a.png`.
+fn written(svg: &Path, formats: &[Format]) -> String {
+    let files: Vec<String> = formats
+        .iter()
+        .map(|f| svg.with_extension(f.extension()).display().to_string())
+        .collect();
+    files.join(", ")
+}
+
+/// `vesphase plot DIR --beside OTHER --out FILE`: the two maps side by side into one figure.
+fn plot_beside_command(
+    dir: &Path,
+    other: &Path,
+    out: &Path,
+    formats: &[Format],
+) -> Result<(), CliError> {
+    vesphase_sweep::plot::folder::render_side_by_side(dir, other, out, formats).map_err(|e| {
         CliError::input(format!("{} beside {}: {e}", dir.display(), other.display()))
     })?;
-    eprintln!("wrote {}", out.display());
+    eprintln!("wrote {}", written(out, formats));
+    warn_fonts(formats);
     Ok(())
 }
 
 /// `vesphase plot DIR`: the figure and the page again from the stored results; a sweep with
 /// no finished point yet is said to be one, and its empty map drawn.
-fn plot_command(dir: &Path) -> Result<(), CliError> {
+fn plot_command(dir: &Path, formats: &[Format]) -> Result<(), CliError> {
     if dir.join("gaps.csv").exists() && dir.join("summary.json").exists() {
         let figure = vesphase_sweep::plot::suspension_figure::render_suspension(dir)
             .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
@@ -280,14 +311,15 @@ fn plot_command(dir: &Path) -> Result<(), CliError> {
             dir.display()
         );
     }
-    let out = vesphase_sweep::plot::folder::render_figure(dir)
+    let out = vesphase_sweep::plot::folder::render_figure(dir, formats)
         .map_err(|e| CliError::input(format!("{}: {e}", dir.display())))?;
     eprintln!(
         "wrote {} and {}",
-        out.display(),
+        written(&out, formats),
         out.with_file_name(vesphase_sweep::plot::html::PAGE)
             .display()
     );
+    warn_fonts(formats);
     Ok(())
 }
 
@@ -321,6 +353,7 @@ fn stored_scene(dir: &Path) -> Result<Scene, CliError> {
 /// `vesphase figure`: the paper's figure (simulating what is missing), a line per run on
 /// stdout.
 fn figure_command(a: FigureArgs) -> Result<(), CliError> {
+    let formats = formats(&a.format)?;
     let lines = paper::figure_command(&FigureOptions {
         name: a.name,
         out: a.out,
@@ -328,7 +361,9 @@ fn figure_command(a: FigureArgs) -> Result<(), CliError> {
         rerun: a.rerun,
         jobs: a.jobs,
         progress: RunBar::boxed,
+        formats: formats.clone(),
     })?;
+    warn_fonts(&formats);
     print_out(&lines.iter().map(|l| format!("{l}\n")).collect::<String>());
     Ok(())
 }

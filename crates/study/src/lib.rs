@@ -40,7 +40,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! The paper's Fig. 2 from stored runs (simulating those not stored yet: hours):
+//! The paper's Fig. 2 from stored runs (simulating those not stored yet: hours), as
+//! `fig2.svg`, `fig2.pdf` and `fig2.png`:
 //!
 //! ```no_run
 //! use vesphase_study::paper::{FigureName, FigureOptions, figure_command};
@@ -51,6 +52,7 @@
 //!     rerun: false,
 //!     jobs: 1,
 //!     progress: vesphase_sweep::run::no_progress,
+//!     formats: vesphase_sweep::plot::export::Format::ALL.to_vec(),
 //! })?;
 //! for l in lines {
 //!     println!("{l}");

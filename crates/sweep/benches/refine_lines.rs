@@ -90,7 +90,7 @@ fn main() {
         row(
             "`refine::next_round`",
             time(reps, || {
-                refine::next_round(&r, &points, &outcome, 1)
+                refine::next_round(&r, &points, &outcome, 1, Default::default())
                     .expect("every point has an outcome")
                     .len()
             }),

@@ -65,7 +65,7 @@ mod tests {
         assert_eq!(show(t), "410.9");
         // A midpoint keeps exactly 12 significant digits: √(3.16227766017 · 3.72759372031).
         assert_eq!(show(3.4333200182819943), "3.43332001828");
-        assert_eq!(show(2.7431243967841630e-5), "0.0000274312439678");
+        assert_eq!(show(2.743124396784163e-5), "0.0000274312439678");
         assert_eq!(show(-1.5), "-1.5");
         assert_eq!(show(0.0), "0");
         assert_eq!(show(100.0), "100");

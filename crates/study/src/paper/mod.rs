@@ -7,7 +7,8 @@
 //! `vesphase run` ([`vesphase_sweep::run::execute`]), plus the scene as `scene.json` so `vesphase
 //! classify` works on it. A stored run is re-plotted, not re-simulated, unless `--rerun` is
 //! given, its scene file has changed since, or it was stopped early and the figure now needs
-//! the full time series. An interrupted run (Ctrl-C) resumes from its checkpoint. After the
+//! the full time series. An interrupted run (Ctrl-C) resumes from its checkpoint. Each figure
+//! is written as SVG, PDF and PNG side by side (`--format`, [`write_formats`]). After the
 //! figures, `<out>/summary.json` lists every stored run (name, scene file, status, final time,
 //! labels, start and end dispersion, inclination or tumbling period) and one line per run of
 //! this command is printed.
@@ -28,6 +29,7 @@ use std::sync::Mutex;
 use vesphase_solver::Scene;
 use vesphase_sweep::SweepError;
 use vesphase_sweep::atomic::{write_bytes_atomic, write_json_atomic};
+use vesphase_sweep::plot::export::{Format, write_formats};
 use vesphase_sweep::run::{
     PointSummary, ProgressFactory, RunOptions, execute, load_scene, prepare_output_dir,
 };
@@ -46,6 +48,8 @@ pub struct FigureOptions {
     pub jobs: usize,
     /// A progress display for each run simulated while only one runs at a time.
     pub progress: ProgressFactory,
+    /// The formats each figure is written in (`--format`; the PDF and PNG beside the SVG).
+    pub formats: Vec<Format>,
 }
 
 /// Why a run must be simulated, or `None` if its stored result is reused.
@@ -125,31 +129,32 @@ fn simulate(
     }
 }
 
-fn write_svg(
-    out: &Path,
-    file: &str,
-    svg: &str,
-    written: &mut Vec<PathBuf>,
-) -> Result<(), StudyError> {
-    let p = out.join(file);
-    write_bytes_atomic(&p, svg.as_bytes()).map_err(|source| StudyError::Write {
-        path: p.clone(),
-        source,
-    })?;
-    written.push(p);
-    Ok(())
+/// Where the figures go: the folder, the formats, and every file written so far.
+struct Figures<'a> {
+    out: &'a Path,
+    formats: &'a [Format],
+    written: Vec<PathBuf>,
+}
+
+impl Figures<'_> {
+    /// The figure `svg` as `out/file` (an SVG's name) in each format.
+    fn write(&mut self, file: &str, svg: &str) -> Result<(), StudyError> {
+        let p = self.out.join(file);
+        write_formats(&p, svg, self.formats).map_err(|source| StudyError::Write {
+            path: p.clone(),
+            source,
+        })?;
+        let files = self.formats.iter().map(|f| p.with_extension(f.extension()));
+        self.written.extend(files);
+        Ok(())
+    }
 }
 
 /// Title prefix of every figure.
 const SOURCE: &str = "vesphase, after Kabacaoglu & Lushi";
 
-/// Draws figure `f` from loaded runs into `out`.
-fn draw(
-    f: FigureName,
-    loaded: &[RunData],
-    out: &Path,
-    written: &mut Vec<PathBuf>,
-) -> Result<(), StudyError> {
+/// Draws figure `f` from loaded runs into `figures`.
+fn draw(f: FigureName, loaded: &[RunData], figures: &mut Figures) -> Result<(), StudyError> {
     let get = |n: &str| -> &RunData {
         loaded
             .iter()
@@ -171,7 +176,7 @@ fn draw(
                     get(a),
                     get(b),
                 );
-                write_svg(out, file, &svg, written)?;
+                figures.write(file, &svg)?;
             }
         }
         FigureName::Fig2 => {
@@ -180,7 +185,7 @@ fn draw(
                 &format!("Fig. 2 ({SOURCE}): vesicles in Taylor–Couette flow, a = −40, r0 = 10 R"),
                 &runs,
             );
-            write_svg(out, "fig2.svg", &svg, written)?;
+            figures.write("fig2.svg", &svg)?;
         }
         FigureName::Fig3 => {
             let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
@@ -188,7 +193,7 @@ fn draw(
                 &format!("Fig. 3 ({SOURCE}): dispersion and angles of the Fig. 1 vesicles"),
                 &runs,
             );
-            write_svg(out, "fig3.svg", &svg, written)?;
+            figures.write("fig3.svg", &svg)?;
         }
         FigureName::Fig5 => {
             let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
@@ -196,7 +201,7 @@ fn draw(
                 &format!("Fig. 5 ({SOURCE}): shear flow, Ca = 2, ν = 0.6, λ = 2 … 5"),
                 &runs,
             );
-            write_svg(out, "fig5.svg", &svg, written)?;
+            figures.write("fig5.svg", &svg)?;
         }
         FigureName::Robustness => {
             let runs: Vec<&RunData> = f.runs().into_iter().map(get).collect();
@@ -204,7 +209,7 @@ fn draw(
                 &format!("Robustness ({SOURCE}): dispersion d(t), Ca = 17"),
                 &runs,
             );
-            write_svg(out, "robustness.svg", &svg, written)?;
+            figures.write("robustness.svg", &svg)?;
         }
         FigureName::All => unreachable!("expanded before drawing"),
     }
@@ -230,9 +235,13 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
     for name in &names {
         loaded.push(load_run(name, &runs_dir.join(name))?);
     }
-    let mut written = Vec::new();
+    let mut figures = Figures {
+        out: &opts.out,
+        formats: &opts.formats,
+        written: Vec::new(),
+    };
     for f in opts.name.expand() {
-        draw(f, &loaded, &opts.out, &mut written)?;
+        draw(f, &loaded, &mut figures)?;
     }
     let records = summary_records(opts, &loaded, &runs_dir);
     let summary_path = write_summary(&opts.out, &records)?;
@@ -241,7 +250,7 @@ pub fn figure_command(opts: &FigureOptions) -> Result<Vec<String>, StudyError> {
         .filter(|r| names.contains(&r.name.as_str()))
         .map(one_line)
         .collect();
-    for p in &written {
+    for p in &figures.written {
         eprintln!("wrote {}", p.display());
     }
     eprintln!("wrote {}", summary_path.display());

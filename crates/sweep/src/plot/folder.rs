@@ -17,8 +17,9 @@ const OVERVIEW_COLUMNS: usize = 3;
 
 /// `vesphase plot results/<name>`: writes `<root>/phase-diagram.svg` and the page from the
 /// stored results alone (`spec.json` for the name, axes and reduced area, `summary.csv` for the
-/// labels), per facet too where the sweep has facet axes; returns its path.
-pub fn render_figure(root: &Path) -> std::io::Result<PathBuf> {
+/// labels), per facet too where the sweep has facet axes; returns its path. Each figure in
+/// each of `formats`, beside the SVG ([`plot::export::write_formats`]).
+pub fn render_figure(root: &Path, formats: &[plot::export::Format]) -> std::io::Result<PathBuf> {
     let spec = read_spec(root)?;
     let facets = spec.facets().map_err(std::io::Error::other)?;
     let out = root.join("phase-diagram.svg");
@@ -28,7 +29,9 @@ pub fn render_figure(root: &Path) -> std::io::Result<PathBuf> {
         let dir = map_dir(root, &facets, facet);
         std::fs::create_dir_all(&dir)?;
         let (svg, points) = draw_map(&dir, root, &spec, facet, true)?;
-        write_bytes_atomic(&dir.join("phase-diagram.svg"), svg.as_bytes())?;
+        plot::export::write_formats(&dir.join("phase-diagram.svg"), &svg.labels, formats)?;
+        plot::export::write_formats(&dir.join(RATES_FIGURE), &svg.rates, formats)?;
+        let svg = svg.labels;
         panels.push(svg);
         entries.push(plot::facet_page::FacetEntry {
             label: facet.label(),
@@ -37,12 +40,21 @@ pub fn render_figure(root: &Path) -> std::io::Result<PathBuf> {
         });
     }
     if !unfaceted(&facets) {
-        write_bytes_atomic(&out, plot::tiled(&panels, OVERVIEW_COLUMNS).as_bytes())?;
+        plot::export::write_formats(&out, &plot::tiled(&panels, OVERVIEW_COLUMNS), formats)?;
         let title = format!("{}: {} maps", spec.name, facets.len());
         let page = plot::facet_page::render(&title, &entries);
         write_bytes_atomic(&root.join(plot::html::PAGE), page.as_bytes())?;
     }
     Ok(out)
+}
+
+/// The rates figure beside each `phase-diagram.svg`: the same cells coloured by drift rate.
+pub const RATES_FIGURE: &str = "drift-rate.svg";
+
+/// A map's two figures: the labels (`phase-diagram.svg`) and the rates ([`RATES_FIGURE`]).
+struct MapFigures {
+    labels: String,
+    rates: String,
 }
 
 /// Whether a sweep has no facet axis: its one map (facet of no axis) is at its root.
@@ -59,15 +71,15 @@ fn map_dir(root: &Path, facets: &[Facet], facet: &Facet) -> PathBuf {
     }
 }
 
-/// The map of the table in `dir` (the root, or a facet's folder): its SVG and its number of
-/// points; writes its page there when `page`.
+/// The map of the table in `dir` (the root, or a facet's folder): its two figures and its
+/// number of points; writes its page there when `page`.
 fn draw_map(
     dir: &Path,
     root: &Path,
     spec: &SweepSpec,
     facet: &Facet,
     page: bool,
-) -> std::io::Result<(String, usize)> {
+) -> std::io::Result<(MapFigures, usize)> {
     let axes = plot_axes(spec);
     let points = plot::points_from_table(dir, &axes)?;
     let boundary =
@@ -108,14 +120,18 @@ fn draw_map(
             spec.point_figures,
         )?;
     }
-    let svg = plot::phase_diagram::render_svg_string(&plot::PhaseDiagram {
+    let diagram = plot::PhaseDiagram {
         axes,
         points: &points,
         reduced_area,
         title,
         boundary: &boundary,
-    });
-    Ok((svg, points.len()))
+    };
+    let figures = MapFigures {
+        labels: plot::phase_diagram::render_svg_string(&diagram),
+        rates: plot::phase_diagram::render_rates_svg_string(&diagram),
+    };
+    Ok((figures, points.len()))
 }
 
 /// The spec's map as the plot draws it.
@@ -137,14 +153,24 @@ fn read_spec(root: &Path) -> std::io::Result<SweepSpec> {
 
 /// The phase diagrams of two sweeps side by side in one SVG at `out` (e.g. a converged map and
 /// the same grid at the paper's numerics), each panel as [`render_figure`] draws it (its
-/// overview, for a sweep with facets); nothing is written into the two folders.
-pub fn render_side_by_side(left: &Path, right: &Path, out: &Path) -> std::io::Result<()> {
+/// overview, for a sweep with facets), in each of `formats`; nothing is written into the two
+/// folders.
+pub fn render_side_by_side(
+    left: &Path,
+    right: &Path,
+    out: &Path,
+    formats: &[plot::export::Format],
+) -> std::io::Result<()> {
     let panel = |root: &Path| -> std::io::Result<String> {
         let spec = read_spec(root)?;
         let facets = spec.facets().map_err(std::io::Error::other)?;
         let mut panels = facets
             .iter()
-            .map(|f| Ok(draw_map(&map_dir(root, &facets, f), root, &spec, f, false)?.0))
+            .map(|f| {
+                Ok(draw_map(&map_dir(root, &facets, f), root, &spec, f, false)?
+                    .0
+                    .labels)
+            })
             .collect::<std::io::Result<Vec<_>>>()?;
         Ok(match unfaceted(&facets) {
             true => panels.remove(0),
@@ -152,5 +178,5 @@ pub fn render_side_by_side(left: &Path, right: &Path, out: &Path) -> std::io::Re
         })
     };
     let svg = plot::side_by_side(&[panel(left)?, panel(right)?]);
-    write_bytes_atomic(out, svg.as_bytes())
+    plot::export::write_formats(out, &svg, formats)
 }

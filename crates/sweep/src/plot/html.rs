@@ -194,9 +194,10 @@ fn page_header(title: &str, points: &[PagePoint], drawn: usize) -> String {
     format!(
         "<header><h1>{}</h1>\n<p class=\"sub\">{n} points ({failed} failed{}) from <code>summary.csv</code>; \
          hover or Tab to a point for its numbers, click it (or Enter) for its trajectory. \
-         Regions: purple inward, green outward, amber no net migration, grey undetermined or \
-         failed; the chip under a marker: its drift rate (colour bar); markers: \
-         ● tumbling, ▲ tank-treading, □ undetermined, <span class=\"red\">×</span> failed.</p>\n</header>\n",
+         Cells: blue inward, orange outward, purple no net migration, grey undetermined or \
+         failed; markers: ● tumbling, ▲ tank-treading, ◇ dynamics undetermined, \
+         <span class=\"red\">×</span> failed; the drift rates are in \
+         <a href=\"drift-rate.svg\">drift-rate.svg</a>.</p>\n</header>\n",
         escape(title),
         if drawn < n {
             format!(", {} not on the log axes", n - drawn)
@@ -232,7 +233,7 @@ fn filters_form(page: &Page) -> String {
         h.push_str(&format!(
             "<label><input type=\"checkbox\" id=\"f-boundary\" checked> regime boundary \
              ({} brackets from <code>boundary.csv</code>: <span class=\"bm\">━</span> migration, \
-             <span class=\"bd\">━</span> dynamics)</label>\n",
+             <span class=\"bd\">╍</span> dynamics)</label>\n",
             page.boundary.len()
         ));
     }

@@ -5,6 +5,7 @@
 //! adds the spec's name and reduced area.
 
 pub mod contour;
+pub mod export;
 pub mod facet_page;
 pub mod folder;
 pub mod html;

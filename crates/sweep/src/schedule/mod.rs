@@ -21,6 +21,7 @@ pub use report::{Reporter, Silent};
 use crate::atomic::{write_derived_atomic, write_json_atomic};
 use crate::error::SweepError;
 pub use crate::folder::{Ledger, all_points, is_settled, load_spec, point_dir, standing};
+use crate::plot::export::Format;
 use crate::plot::folder::render_figure;
 use crate::run::PointStatus;
 use crate::run::interrupted;
@@ -76,7 +77,8 @@ pub struct SweepReport {
     pub extend_up_to: f64,
     /// Whether Ctrl-C stopped it.
     pub interrupted: bool,
-    /// The phase diagram written at the end (not when interrupted).
+    /// The phase diagram written at the end (not when interrupted), its SVG's path; its PDF and
+    /// PNG beside it, so that a finished sweep's figure is ready for a paper or a slide.
     pub figure: Option<PathBuf>,
 }
 
@@ -207,7 +209,7 @@ pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepRepor
     report.undecided_dynamics = decided.filter(|s| !s.dynamics.is_decided()).count();
     report.extend_up_to = spec.extend_up_to;
     if !report.interrupted {
-        report.figure = Some(render_figure(&root).map_err(|e| io(&root, e))?);
+        report.figure = Some(render_figure(&root, &Format::ALL).map_err(|e| io(&root, e))?);
     }
     Ok(report)
 }

@@ -148,6 +148,13 @@ fn points_svg(points: &[PagePoint], frame: &Frame) -> (String, usize) {
     let mut drawn = 0;
     let places = spread(points, &frame.markers);
     let hits = hit_radii(&places);
+    // The figure's marker size; where it left them out (a dense map) the page draws them at
+    // 0.4 so that a filtered subset still shows, the hover targets doing the rest.
+    let scale = if frame.marker_scale > 0.0 {
+        frame.marker_scale
+    } else {
+        0.4
+    };
     for (i, ((p, at), hit)) in points.iter().zip(&places).zip(hits).enumerate() {
         let Some((x, y)) = *at else { continue };
         drawn += 1;
@@ -155,7 +162,8 @@ fn points_svg(points: &[PagePoint], frame: &Frame) -> (String, usize) {
             "<g class=\"pt\" id=\"pt-{i}\" data-i=\"{i}\" data-key=\"{}\" data-migration=\"{}\" \
              data-dynamics=\"{}\" data-status=\"{}\" tabindex=\"0\" role=\"button\" \
              aria-label=\"{}\" transform=\"translate({x:.1} {y:.1})\">\
-             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"{hit:.1}\"/></g>\n",
+             <circle class=\"halo\" r=\"10\"/><g transform=\"scale({scale:.2})\">{}</g>\
+             <circle class=\"hit\" r=\"{hit:.1}\"/></g>\n",
             escape(p.key()),
             escape(p.get("migration")),
             escape(p.get("dynamics")),
@@ -234,7 +242,8 @@ fn spread(points: &[PagePoint], markers: &[Option<(i32, i32)>]) -> Vec<Option<(f
     out
 }
 
-/// The marker shape, in pixels about (0, 0), as the SVG draws it.
+/// The marker shape, in pixels about (0, 0), as the SVG draws it at full size (the page
+/// scales it as the figure did: [`Frame::marker_scale`]).
 fn marker_svg(p: &PhasePoint) -> &'static str {
     if p.failed {
         return r#"<polyline class="mk failed" points="-6,-6 6,6 0,0 -6,6 6,-6"/>"#;
@@ -243,7 +252,7 @@ fn marker_svg(p: &PhasePoint) -> &'static str {
         PlotDynamics::Tumbling => r#"<circle class="mk tumbling" r="5"/>"#,
         PlotDynamics::TankTreading => r#"<polygon class="mk tank" points="0,-7 6,4 -6,4"/>"#,
         PlotDynamics::Undetermined => {
-            r#"<polyline class="mk undet" points="0,-5 5,-5 5,5 -5,5 -5,-5 0,-5"/>"#
+            r#"<polyline class="mk undet" points="0,-6 6,0 0,6 -6,0 0,-6"/>"#
         }
     }
 }

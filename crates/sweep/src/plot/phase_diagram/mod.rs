@@ -2,38 +2,32 @@
 //!
 //! # What is drawn
 //!
-//! * **Axes.** Capillary number `Ca` on the x axis and viscosity contrast `λ` on the y axis,
-//!   both logarithmic (base 10). Each range is the data's `[min / 1.3, max · 1.3]`; a range
-//!   narrower than one decade (a single point, or a single `Ca` or `λ` value) is widened
-//!   symmetrically in log space to exactly one decade around its geometric centre. With no
-//!   plottable point at all the axes default to `[0.1, 10]`.
-//! * **Ticks.** Decades (`…, 0.01, 0.1, 1, 10, 100, …`) when at least three fall inside the
-//!   range, with light grid lines at `2…9 × 10^k`; otherwise the `1, 2, 5 × 10^k` sequence (a
-//!   range of one decade or more always holds at least three of those). Labels are plain
-//!   decimals rounded to six significant digits (`0.01`, `0.5`, `100`), switching to `1e-5`
-//!   style only below `10^-4` or from `10^6` up.
-//! * **Regions.** The plotting rectangle is cut into [`GRID_CELLS`] × [`GRID_CELLS`] cells that
-//!   are uniform in `(log10 Ca, log10 λ)`. Each cell takes the migration label of the data
-//!   point nearest to its centre in the normalised log metric
-//!   `d² = ((log10 Ca − log10 Ca_i) / Sx)² + ((log10 λ − log10 λ_i) / Sy)²`,
-//!   where `Sx`, `Sy` are the log10 spans of the plotted axis ranges (so both axes weigh the
-//!   same regardless of how many decades they cover). Ties go to the earlier point in
-//!   [`PhaseDiagram::points`]. Inward cells are translucent purple and outward cells
-//!   translucent green (the paper: purple = inward, green = outward), cells of
-//!   [`PlotMigration::None`] (no net migration, bounded) translucent amber; cells whose nearest
-//!   point is [`PlotMigration::Undetermined`] or `failed` are a very light translucent grey.
-//!   Horizontal runs of equal cells are merged into one rectangle, so the SVG stays small.
-//! * **Markers**, drawn above the regions, exactly one per plotted point: tumbling = filled
-//!   circle, tank-treading = filled triangle, dynamics undetermined = hollow square, failed =
-//!   red `×` (a failed point shows the cross whatever its labels say, and its region is grey).
-//!   A point that ended at the vortex centre, co-rotating there ([`PhasePoint::centred`]), has
-//!   a ring around its marker.
-//! * **Boundary** ([`PhaseDiagram::boundary`], from `boundary.csv`): each bracket in which a
-//!   label changes is a bar between its two points (orange for migration, blue for dynamics;
-//!   the orange twice as wide, so both show where they coincide),
-//!   and the brackets of one label are joined by a line through their geometric midpoints.
-//! * **Legend**, in a strip right of the axes, with the entries [`LEGEND_ENTRIES`] in order,
-//!   then one entry per label with a boundary.
+//! Two figures over the same cells: the **labels** (`phase-diagram.svg`, the paper's Fig. 4)
+//! and the **rates** (`drift-rate.svg`). Each encodes a label once ([`marks`]):
+//!
+//! * **Axes.** Both logarithmic. Each range is the data's `[min / 1.3, max · 1.3]`; a single
+//!   value is widened to a decade about it; no plottable point gives `[0.1, 10]`.
+//! * **Ticks.** At the grid's values where they read as a user wrote them (a list of 2, 3, 5,
+//!   8), else decades with light lines at `2…9 × 10^k`, or `1, 2, 5 × 10^k` on a short range
+//!   ([`crate::plot::svg::ticks`]).
+//! * **Cells.** Each point's cell is the part of the plot nearer to it than to any other point
+//!   in the normalised log plane (its Voronoi cell, [`cells`]): straight-edged regions that
+//!   meet at the bisectors between neighbours. In the labels figure a cell's fill is its
+//!   point's migration (inward blue, outward orange, no net migration reddish purple,
+//!   undetermined or failed light grey); in the rates figure its drift rate on the diverging
+//!   scale of [`rate_scale`] (grey: no rate).
+//! * **Markers** (labels figure): the dynamics by shape — tumbling ●, tank-treading ▲,
+//!   undetermined ◇ — a ring round a point that ended at the vortex centre, a red `×` for a
+//!   failed run (whatever its labels). Markers shrink to fit where points are closer than
+//!   [`MARKER_SPACING`] px; below [`MIN_MARKER_SCALE`] of it a tumbling point is a dot and
+//!   the others have no mark (the dynamics reads as a texture and from its boundary); failed
+//!   runs keep a small `×`.
+//! * **Boundary** ([`PhaseDiagram::boundary`], from `boundary.csv`): per label, the contour
+//!   through its brackets' midpoints on the grid ([`crate::plot::contour`]) — migration
+//!   solid black, dynamics dashed vermilion over it, so both show where they coincide.
+//! * **Legend**, in a strip right of the axes: a row for every class of mark the figure can
+//!   draw, in the legend twin of its ink ([`marks::MARK_CLASSES`]); the rates figure's colour
+//!   bar below it.
 //! * **Title**: `Phase diagram, reduced area ν = 0.60`, or `<custom title>, reduced area
 //!   ν = 0.60` when [`PhaseDiagram::title`] is set (ν printed with two decimals).
 //!
@@ -42,30 +36,29 @@
 //!
 //! # Auditing the SVG
 //!
-//! Each data marker is a single SVG element (`<circle>`, `<polygon>`, or `<polyline>`) in an
-//! ink colour used by nothing else in the figure — the legend glyphs use plain black and a
-//! different red — so markers can be counted in the SVG text by colour. The inks are near-black
-//! shades that look identical on screen.
+//! Each data mark is a single SVG element in an ink used by nothing else in the figure, and
+//! its legend glyph is in that ink's twin, so marks can be counted and matched to their legend
+//! entries by colour ([`marks`]). The inks are near-black shades that look identical.
 
 use std::io;
 use std::path::Path;
 
-mod marks;
+pub mod cells;
+mod chart;
+mod layers;
+mod legend;
+pub mod marks;
 pub mod rate_scale;
-mod regions;
 
 use super::svg::FONT;
-use super::svg::ticks::{format_tick, log_ticks};
 use crate::tables::boundary::Bracket;
+use chart::{MapChart, draw_mesh, map_chart};
+use layers::{draw_cells, draw_failed, draw_markers, marker_scale};
+use legend::Drawn;
 use marks::*;
-pub use marks::{BOUNDARY_INKS, INK_CENTRED, MARKER_INKS};
+pub use marks::{BOUNDARY_INKS, INK_CENTRED, MARK_CLASSES, MARKER_INKS, legend_twin};
 use plotters::coord::Shift;
-use plotters::coord::combinators::{LogCoord, WithKeyPoints};
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
-use regions::region_runs;
-#[cfg(test)]
-use regions::{edges, region_grid};
 
 /// Migration direction of a vesicle relative to the vortex centre (shown as the region colour).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -143,26 +136,25 @@ pub struct PhaseDiagram<'a> {
 
 /// Figure size in pixels.
 pub const SIZE: (u32, u32) = (820, 760);
-/// Region cells per axis (uniform in log10 of each axis).
-pub const GRID_CELLS: usize = 120;
+/// Marker spacing (px) at which markers are drawn full size: closer points shrink them.
+pub const MARKER_SPACING: f64 = 22.0;
+/// The smallest marker scale drawn (a circle of 1.5 px radius, a triangle 4 px wide, for
+/// points 6.6 px apart: a 60 × 60 map's are 8); below it markers are left out.
+pub const MIN_MARKER_SCALE: f64 = 0.3;
 /// Multiplicative padding on each side of the data range.
 const PAD_FACTOR: f64 = 1.3;
 /// Width of the legend strip on the right.
 const LEGEND_WIDTH: u32 = 236;
 
-/// Legend labels, in order.
-pub const LEGEND_ENTRIES: [&str; 8] = [
-    "inward",
-    "outward",
-    "no net migration",
-    "tumbling",
-    "tank-treading",
-    "undetermined",
-    "ended at the centre",
-    "failed",
-];
-/// Legend labels of the boundary lines (migration, dynamics), shown when drawn.
-pub const BOUNDARY_LEGEND: [&str; 2] = ["migration boundary", "dynamics boundary"];
+/// Which of the two figures over the cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// `phase-diagram.svg`: migration by cell, dynamics by marker, both boundaries.
+    Labels,
+    /// `drift-rate.svg`: each cell in its point's drift rate, the migration boundary.
+    Rates,
+}
+
 /// x axis description.
 pub const X_LABEL: &str = "capillary number Ca";
 /// y axis description.
@@ -207,6 +199,12 @@ pub fn render_svg_string(diagram: &PhaseDiagram) -> String {
     render_svg_with_frame(diagram).0
 }
 
+/// The rates figure (`drift-rate.svg`) as an SVG document: the same cells, each in its
+/// point's drift rate ([`rate_scale`]), with the migration boundary and the colour bar.
+pub fn render_rates_svg_string(diagram: &PhaseDiagram) -> String {
+    render(diagram, Kind::Rates).0
+}
+
 /// Where the data sit in the figure's pixels: what an overlay on the SVG (the HTML page's
 /// interactive markers, the regime boundary) needs to line up with it.
 #[derive(Debug, Clone, PartialEq)]
@@ -222,6 +220,8 @@ pub struct Frame {
     /// The marker centre of each of [`PhaseDiagram::points`], in order, as drawn; `None` for
     /// a point left out (Ca or λ not finite and positive).
     pub markers: Vec<Option<(i32, i32)>>,
+    /// The markers' size, 1 for full size ([`MARKER_SPACING`]); 0 where they were left out.
+    pub marker_scale: f64,
 }
 
 impl Frame {
@@ -241,13 +241,19 @@ impl Frame {
 
 /// The figure as [`render_svg_string`] draws it, with its [`Frame`].
 pub fn render_svg_with_frame(diagram: &PhaseDiagram) -> (String, Frame) {
+    render(diagram, Kind::Labels)
+}
+
+/// The figure of `kind` and its frame.
+fn render(diagram: &PhaseDiagram, kind: Kind) -> (String, Frame) {
     let mut buf = String::new();
     let frame;
     {
         let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
         // The in-memory SVG backend has no I/O and the built-in (font-less) text layout never
         // fails, so drawing errors cannot occur here.
-        frame = draw(diagram, &root).expect("drawing into an in-memory SVG buffer does not fail");
+        frame =
+            draw(diagram, &root, kind).expect("drawing into an in-memory SVG buffer does not fail");
         root.present()
             .expect("finishing an in-memory SVG buffer does not fail");
     }
@@ -347,171 +353,108 @@ fn axis_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (10f64.powf(a), 10f64.powf(b))
 }
 
-/// The boundary's lines: a bar between the two points of each bracket and, per label, the
-/// contour through the brackets' midpoints on the grid of `points` ([`super::contour`]), as
-/// (ink, width, points); and which labels have any.
-fn boundary_paths(
-    brackets: &[Bracket],
-    points: &[PhasePoint],
-) -> (Vec<(ShapeStyle, Vec<(f64, f64)>)>, [bool; 2]) {
-    let mut paths = Vec::new();
-    let mut drawn = [false; 2];
+/// One boundary polyline: the label's index (0 migration, 1 dynamics) and its points.
+type BoundaryLine = (usize, Vec<(f64, f64)>);
+
+/// The boundary's lines: per label, the contour through its brackets' midpoints on the grid
+/// of `points` ([`super::contour`]), its segments chained into polylines (so that a dashed
+/// line keeps its rhythm across a dense map's short segments), as (label index, points); and
+/// which labels have any.
+fn boundary_paths(brackets: &[Bracket], points: &[PhasePoint]) -> (Vec<BoundaryLine>, [bool; 2]) {
     let (cas, lambdas) = grid_values(points);
+    let mut drawn = [false; 2];
     let segments = super::contour::contour(brackets, &cas, &lambdas);
+    let mut paths = Vec::new();
     for (k, label) in ["migration", "dynamics"].iter().enumerate() {
-        let shown = |b: &&Bracket| super::contour::shown(b, &cas, &lambdas);
-        for b in brackets
+        let ends: Vec<[(f64, f64); 2]> = segments
             .iter()
-            .filter(|b| b.label.name() == *label)
-            .filter(shown)
-        {
-            let Some((a, z)) = b.ends() else { continue };
-            if !(plottable(a.0) && plottable(a.1) && plottable(z.0) && plottable(z.1)) {
-                continue;
-            }
-            // Bars faint, under the contour: a refined map has a hundred of them, most short.
-            // Migration bars (drawn first) are wider than dynamics bars, so where both labels
-            // change between the same two points the orange shows round the blue.
-            let width = if k == 0 { 5 } else { 3 };
-            paths.push((BOUNDARY_INKS[k].mix(0.35).stroke_width(width), vec![a, z]));
-            drawn[k] = true;
-        }
-        for s in segments.iter().filter(|s| s.label.name() == *label) {
-            paths.push((BOUNDARY_INKS[k].stroke_width(3), vec![s.a, s.b]));
-        }
+            .filter(|s| s.label.name() == *label)
+            .map(|s| [s.a, s.b])
+            .collect();
+        drawn[k] = !ends.is_empty();
+        paths.extend(chain(ends).into_iter().map(|p| (k, p)));
     }
     (paths, drawn)
 }
 
-/// The map's chart: both axes logarithmic, ticked as [`log_ticks`] chooses.
-type MapChart<'a, DB> =
-    ChartContext<'a, DB, Cartesian2d<WithKeyPoints<LogCoord<f64>>, WithKeyPoints<LogCoord<f64>>>>;
+/// Segments joined into polylines where one ends exactly where another starts or ends (the
+/// contour computes a shared crossing once, so shared ends are bitwise equal). Cost
+/// O(segments²), a few hundred on a dense map.
+fn chain(mut left: Vec<[(f64, f64); 2]>) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    while let Some([a, b]) = left.pop() {
+        let mut line = vec![a, b];
+        loop {
+            let end = *line.last().expect("a line has two points at least");
+            let Some(i) = left.iter().position(|s| s[0] == end || s[1] == end) else {
+                break;
+            };
+            let s = left.swap_remove(i);
+            line.push(if s[0] == end { s[1] } else { s[0] });
+        }
+        out.push(line);
+    }
+    out
+}
 
-/// The whole figure, in the order its layers stack: title, regions, mesh and frame, rate
-/// chips, markers, boundary, then the legend beside the plot. Returns where the data sit.
+/// The whole figure of `kind`, in the order its layers stack: title, cells, mesh and frame,
+/// markers (labels) or failed crosses (rates), boundary, then the legend beside the plot.
+/// Returns where the data sit.
 fn draw<DB: DrawingBackend>(
     diagram: &PhaseDiagram,
     root: &DrawingArea<DB, Shift>,
+    kind: Kind,
 ) -> Result<Frame, DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
-    let body = root.titled(&title_text(diagram), (FONT, 24).into_font())?;
+    let title = match kind {
+        Kind::Labels => title_text(diagram),
+        Kind::Rates => format!("{}: drift rate", title_text(diagram)),
+    };
+    let body = root.titled(&title, (FONT, 24).into_font())?;
     let (plot_area, legend_area) = body.split_horizontally(SIZE.0 - LEGEND_WIDTH);
     let points = place(diagram.points);
     let xr = axis_range(points.iter().map(|p| p.ca));
     let yr = axis_range(points.iter().map(|p| p.lambda));
-    let mut chart = map_chart(&plot_area, xr, yr)?;
-    // Regions first, so the grid lines and markers stay on top.
-    chart.draw_series(region_runs(&points, xr, yr, GRID_CELLS))?;
+    let (gx, gy) = grid_values(diagram.points);
+    let mut chart = map_chart(&plot_area, (xr, yr), (&gx, &gy))?;
+    draw_cells(&mut chart, &points, (xr, yr), kind)?;
     draw_mesh(&mut chart, &diagram.axes, xr, yr)?;
-    draw_chips(&mut chart, &points)?;
-    draw_markers(&mut chart, &points)?;
-    let (paths, drawn) = boundary_paths(diagram.boundary, diagram.points);
-    for (style, pts) in paths {
-        chart.draw_series(std::iter::once(PathElement::new(pts, style)))?;
+    let scale = match kind {
+        Kind::Labels => marker_scale(&chart, &points),
+        Kind::Rates => 0.0,
+    };
+    match kind {
+        Kind::Labels => draw_markers(&mut chart, &points, scale)?,
+        Kind::Rates => draw_failed(&mut chart, &points, scale)?,
     }
-    let frame = frame_of(&chart, diagram.points, xr, yr);
-    draw_legend(&legend_area, drawn)?;
+    let (paths, mut boundary) = boundary_paths(diagram.boundary, diagram.points);
+    if kind == Kind::Rates {
+        boundary[1] = false;
+    }
+    for (k, line) in paths.into_iter().filter(|(k, _)| boundary[*k]) {
+        let style = BOUNDARY_INKS[k].stroke_width(BOUNDARY_WIDTH[k]);
+        if k == 1 {
+            let (on, off) = DYNAMICS_DASH;
+            chart.draw_series(std::iter::once(plotters::element::DashedPathElement::new(
+                line, on as i32, off as i32, style,
+            )))?;
+        } else {
+            chart.draw_series(std::iter::once(PathElement::new(line, style)))?;
+        }
+    }
+    let mut frame = frame_of(&chart, diagram.points, xr, yr);
+    frame.marker_scale = scale;
+    let drawn = Drawn {
+        boundary,
+        marker_scale: scale,
+    };
+    legend::draw_legend(&legend_area, kind, drawn)?;
     Ok(frame)
 }
 
-/// The chart on the plotting area over the ranges `xr`, `yr`, with room for the tick labels
-/// and axis titles left and below.
-fn map_chart<'a, DB: DrawingBackend>(
-    plot_area: &'a DrawingArea<DB, Shift>,
-    xr: (f64, f64),
-    yr: (f64, f64),
-) -> Result<MapChart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let (x_bold, x_light) = log_ticks(xr.0, xr.1);
-    let (y_bold, y_light) = log_ticks(yr.0, yr.1);
-    ChartBuilder::on(plot_area)
-        .margin_top(10)
-        .margin_left(10)
-        .margin_right(15)
-        .margin_bottom(5)
-        .x_label_area_size(55)
-        .y_label_area_size(75)
-        .build_cartesian_2d(
-            (xr.0..xr.1)
-                .log_scale()
-                .with_key_points(x_bold)
-                .with_light_points(x_light),
-            (yr.0..yr.1)
-                .log_scale()
-                .with_key_points(y_bold)
-                .with_light_points(y_light),
-        )
-}
-
-/// The grid lines, tick labels and axis titles, then the frame closed on the top and right
-/// (the mesh draws the left and bottom axes only).
-fn draw_mesh<DB: DrawingBackend>(
-    chart: &mut MapChart<DB>,
-    axes: &PlotAxes,
-    xr: (f64, f64),
-    yr: (f64, f64),
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let fmt = |v: &f64| format_tick(*v);
-    chart
-        .configure_mesh()
-        .x_desc(axes.x_title.as_str())
-        .y_desc(axes.y_title.as_str())
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
-        .label_style((FONT, 19).into_font())
-        .axis_desc_style((FONT, 21).into_font())
-        .bold_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.35))
-        .light_line_style(RGBColor(0x90, 0x90, 0x90).mix(0.15))
-        .axis_style(BLACK.stroke_width(1))
-        .draw()?;
-    chart.draw_series([Rectangle::new(
-        [(xr.0, yr.0), (xr.1, yr.1)],
-        BLACK.stroke_width(1),
-    )])?;
-    Ok(())
-}
-
-/// A rate chip under the marker of each point with a drift rate ([`rate_scale::chip`]).
-fn draw_chips<DB: DrawingBackend>(
-    chart: &mut MapChart<DB>,
-    points: &[Placed],
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    for p in points.iter() {
-        if let Some(r) = p.rate {
-            let (fill, edge, disc) = rate_scale::chip(r);
-            let chip = EmptyElement::at((p.ca, p.lambda)) + fill + edge + disc;
-            chart.draw_series(std::iter::once(chip))?;
-        }
-    }
-    Ok(())
-}
-
-/// The markers, one series per shape (tumbling, tank-treading, undetermined, failed), then
-/// the rings of the centred points over them.
-fn draw_markers<DB: DrawingBackend>(
-    chart: &mut MapChart<DB>,
-    points: &[Placed],
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let at = |m: Marker| {
-        points
-            .iter()
-            .filter(move |p| p.marker == m)
-            .map(|p| EmptyElement::at((p.ca, p.lambda)))
-    };
-    chart.draw_series(at(Marker::Tumbling).map(|e| e + circle_marker(&INK_TUMBLING)))?;
-    chart.draw_series(at(Marker::TankTreading).map(|e| e + triangle_marker(&INK_TANK_TREADING)))?;
-    chart.draw_series(at(Marker::Undetermined).map(|e| e + square_marker(&INK_UNDETERMINED)))?;
-    chart.draw_series(at(Marker::Failed).map(|e| e + cross_marker(&INK_FAILED)))?;
-    chart.draw_series(
-        points
-            .iter()
-            .filter(|p| p.centred)
-            .map(|p| EmptyElement::at((p.ca, p.lambda)) + ring(&INK_CENTRED)),
-    )?;
-    Ok(())
-}
-
 /// Where the chart put the data: the plot rectangle's pixel edges, the ranges, and every
-/// point's marker centre (`None` for a point off the log axes).
+/// point's marker centre (`None` for a point off the log axes); the marker scale is the
+/// caller's.
 fn frame_of<DB: DrawingBackend>(
     chart: &MapChart<DB>,
     points: &[PhasePoint],
@@ -531,60 +474,8 @@ fn frame_of<DB: DrawingBackend>(
             .iter()
             .map(|p| (plottable(p.x) && plottable(p.y)).then(|| chart.backend_coord(&(p.x, p.y))))
             .collect(),
+        marker_scale: 1.0,
     }
-}
-
-/// The legend: [`LEGEND_ENTRIES`], then the boundary lines drawn (`drawn`: migration,
-/// dynamics), in pixel coordinates of the legend strip.
-fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    drawn: [bool; 2],
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let (x0, y0, row_h) = (8, 20, 30);
-    let extra: Vec<usize> = (0..2).filter(|&k| drawn[k]).collect();
-    let rows = LEGEND_ENTRIES.len() + extra.len();
-    let (w, h) = (LEGEND_WIDTH as i32 - 22, row_h * rows as i32 + 14);
-    area.draw(&Rectangle::new(
-        [(x0, y0), (x0 + w, y0 + h)],
-        RGBColor(0x60, 0x60, 0x60).stroke_width(1),
-    ))?;
-    let font = (FONT, 17).into_font();
-    let gx = x0 + 20; // glyph centre
-    let labels = LEGEND_ENTRIES
-        .iter()
-        .copied()
-        .chain(extra.iter().map(|&k| BOUNDARY_LEGEND[k]));
-    for (i, label) in labels.enumerate() {
-        let cy = y0 + 7 + row_h * i as i32 + row_h / 2;
-        let swatch =
-            |style: ShapeStyle| Rectangle::new([(gx - 10, cy - 8), (gx + 10, cy + 8)], style);
-        match i {
-            0 => area.draw(&swatch(region_style(Region::Inward)))?,
-            1 => area.draw(&swatch(region_style(Region::Outward)))?,
-            2 => area.draw(&swatch(region_style(Region::NoMigration)))?,
-            3 => area.draw(&(EmptyElement::at((gx, cy)) + circle_marker(&LEGEND_INK)))?,
-            4 => area.draw(&(EmptyElement::at((gx, cy + 1)) + triangle_marker(&LEGEND_INK)))?,
-            5 => area.draw(&(EmptyElement::at((gx, cy)) + square_marker(&LEGEND_INK)))?,
-            6 => {
-                area.draw(&(EmptyElement::at((gx, cy)) + circle_marker(&LEGEND_INK)))?;
-                area.draw(&(EmptyElement::at((gx, cy)) + ring(&LEGEND_INK)))?
-            }
-            7 => area.draw(&(EmptyElement::at((gx, cy)) + cross_marker(&LEGEND_RED)))?,
-            _ => {
-                let k = extra[i - LEGEND_ENTRIES.len()];
-                area.draw(&PathElement::new(
-                    vec![(gx - 11, cy), (gx + 11, cy)],
-                    legend_boundary_ink(k).stroke_width(3),
-                ))?
-            }
-        }
-        area.draw(&Text::new(
-            label,
-            (gx + 20, cy),
-            font.color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center)),
-        ))?;
-    }
-    rate_scale::draw_colour_bar(area, x0 + 2, y0 + h + 24)
 }
 
 #[cfg(test)]

@@ -60,29 +60,6 @@ pub fn rate_colour(rate: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-/// Side of the square rate chip drawn behind each marker (pixels).
-pub(super) const CHIP: i32 = 17;
-
-/// The chip of a point with a drift rate, centred on the marker: the rate's colour, a grey
-/// edge, and a white disc under the marker so that a dark chip does not swallow it.
-pub(super) fn chip(
-    rate: f64,
-) -> (
-    Rectangle<(i32, i32)>,
-    Rectangle<(i32, i32)>,
-    Circle<(i32, i32), i32>,
-) {
-    let h = CHIP / 2;
-    (
-        Rectangle::new([(-h, -h), (h, h)], rate_colour(rate).filled()),
-        Rectangle::new(
-            [(-h, -h), (h, h)],
-            RGBColor(0x55, 0x55, 0x55).stroke_width(1),
-        ),
-        Circle::new((0, 0), 6, WHITE.filled()),
-    )
-}
-
 /// Height of the colour bar (pixels).
 pub(super) const BAR_HEIGHT: i32 = 300;
 
@@ -107,7 +84,7 @@ fn left_text<DB: DrawingBackend>(
     area.draw(&Text::new(text, at, style))
 }
 
-/// The colour bar in the legend strip from pixel row `y0` down: the chip's meaning above it,
+/// The colour bar in the legend strip from pixel row `y0` down: what it colours above it,
 /// then the bar (outward rates on top, 10⁻¹ at the top edge, inward below), its decade ticks
 /// and labels, and which half is which sign.
 pub(super) fn draw_colour_bar<DB: DrawingBackend>(
@@ -117,8 +94,8 @@ pub(super) fn draw_colour_bar<DB: DrawingBackend>(
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     for (k, line) in [
         "drift rate (R per time",
-        "unit) of the chip under",
-        "each marker:",
+        "unit) of the point in",
+        "each cell:",
     ]
     .into_iter()
     .enumerate()
