@@ -162,8 +162,7 @@ fn points_svg(points: &[PagePoint], frame: &Frame) -> (String, usize) {
             "<g class=\"pt\" id=\"pt-{i}\" data-i=\"{i}\" data-key=\"{}\" data-migration=\"{}\" \
              data-dynamics=\"{}\" data-status=\"{}\" tabindex=\"0\" role=\"button\" \
              aria-label=\"{}\" transform=\"translate({x:.1} {y:.1})\">\
-             <circle class=\"halo\" r=\"10\"/><g transform=\"scale({scale:.2})\">{}</g>\
-             <circle class=\"hit\" r=\"{hit:.1}\"/></g>\n",
+             <circle class=\"halo\" r=\"10\"/>{}<circle class=\"hit\" r=\"{hit:.1}\"/></g>\n",
             escape(p.key()),
             escape(p.get("migration")),
             escape(p.get("dynamics")),
@@ -175,7 +174,7 @@ fn points_svg(points: &[PagePoint], frame: &Frame) -> (String, usize) {
                 p.get("dynamics"),
                 p.get("status")
             )),
-            marker_svg(&p.phase),
+            marker_svg(&p.phase, scale),
         ));
     }
     out.push_str("</g>\n");
@@ -242,18 +241,37 @@ fn spread(points: &[PagePoint], markers: &[Option<(i32, i32)>]) -> Vec<Option<(f
     out
 }
 
-/// The marker shape, in pixels about (0, 0), as the SVG draws it at full size (the page
-/// scales it as the figure did: [`Frame::marker_scale`]).
-fn marker_svg(p: &PhasePoint) -> &'static str {
+/// The marker shape, in pixels about (0, 0), as the SVG draws it at `s` times full size
+/// (the figure's [`Frame::marker_scale`]): coordinates scaled here rather than by a nested
+/// transform, one element fewer per point on a page of thousands.
+fn marker_svg(p: &PhasePoint, s: f64) -> String {
+    let pts = |v: &[(f64, f64)]| {
+        v.iter()
+            .map(|(x, y)| format!("{:.1},{:.1}", x * s, y * s))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     if p.failed {
-        return r#"<polyline class="mk failed" points="-6,-6 6,6 0,0 -6,6 6,-6"/>"#;
+        let h = 6.0;
+        let cross = [(-h, -h), (h, h), (0.0, 0.0), (-h, h), (h, -h)];
+        return format!(r#"<polyline class="mk failed" points="{}"/>"#, pts(&cross));
     }
     match p.dynamics {
-        PlotDynamics::Tumbling => r#"<circle class="mk tumbling" r="5"/>"#,
-        PlotDynamics::TankTreading => r#"<polygon class="mk tank" points="0,-7 6,4 -6,4"/>"#,
-        PlotDynamics::Undetermined => {
-            r#"<polyline class="mk undet" points="0,-6 6,0 0,6 -6,0 0,-6"/>"#
-        }
+        PlotDynamics::Tumbling => format!(r#"<circle class="mk tumbling" r="{:.1}"/>"#, 5.0 * s),
+        PlotDynamics::TankTreading => format!(
+            r#"<polygon class="mk tank" points="{}"/>"#,
+            pts(&[(0.0, -7.0), (6.0, 4.0), (-6.0, 4.0)])
+        ),
+        PlotDynamics::Undetermined => format!(
+            r#"<polyline class="mk undet" points="{}"/>"#,
+            pts(&[
+                (0.0, -6.0),
+                (6.0, 0.0),
+                (0.0, 6.0),
+                (-6.0, 0.0),
+                (0.0, -6.0)
+            ])
+        ),
     }
 }
 

@@ -7,7 +7,8 @@ use super::{Kind, MARKER_SPACING, MIN_MARKER_SCALE, Marker, Placed, cells, rate_
 use plotters::prelude::*;
 
 /// Each point's cell ([`cells`]) filled with its migration (labels) or its drift rate
-/// (rates), and outlined in the same ink so that neighbours meet without a seam.
+/// (rates), at the opacity that tags it as a cell: [`seal_cells`] outlines each in its own ink
+/// afterwards, in the same element, so that neighbours meet without an antialiasing seam.
 pub(super) fn draw_cells<DB: DrawingBackend>(
     chart: &mut MapChart<DB>,
     points: &[Placed],
@@ -39,12 +40,7 @@ pub(super) fn draw_cells<DB: DrawingBackend>(
             (Kind::Rates, None) => CELL_INKS[3],
         };
         let poly: Vec<(f64, f64)> = cell.into_iter().map(back).collect();
-        let mut closed = poly.clone();
-        closed.push(poly[0]);
-        chart.draw_series([
-            Polygon::new(poly, ink.filled()).into_dyn(),
-            PathElement::new(closed, ink.stroke_width(1)).into_dyn(),
-        ])?;
+        chart.draw_series([Polygon::new(poly, ink.mix(CELL_OPACITY).filled())])?;
     }
     Ok(())
 }
@@ -142,4 +138,30 @@ pub(super) fn draw_failed<DB: DrawingBackend>(
             .map(|p| EmptyElement::at((p.ca, p.lambda)) + cross_marker(&INK_FAILED, s)),
     )?;
     Ok(())
+}
+
+/// The opacity cells are drawn at: a tag [`seal_cells`] finds them by (plotters writes each
+/// element on one line with its opacity), not a visible translucency.
+pub(super) const CELL_OPACITY: f64 = 0.999;
+
+/// The SVG with every cell (a polygon at [`CELL_OPACITY`]) made opaque and stroked 1 px in its
+/// own fill: one element a cell instead of a polygon and an outline (a 10,000-point map's page
+/// is 3 MB and seconds of layout lighter). Cost O(length of the SVG).
+pub(super) fn seal_cells(svg: String) -> String {
+    let tag = format!("<polygon opacity=\"{CELL_OPACITY}\" fill=\"");
+    let mut out = String::with_capacity(svg.len() + svg.len() / 8);
+    for line in svg.lines() {
+        match line.strip_prefix(tag.as_str()) {
+            Some(rest) => {
+                let ink = &rest[..rest.find('"').unwrap_or(0)];
+                out.push_str(&format!(
+                    "<polygon opacity=\"1\" fill=\"{ink}\" stroke=\"{ink}\" stroke-width=\"1\"{}",
+                    &rest[ink.len() + 1..]
+                ));
+            }
+            None => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    out
 }

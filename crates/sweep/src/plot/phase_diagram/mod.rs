@@ -257,7 +257,7 @@ fn render(diagram: &PhaseDiagram, kind: Kind) -> (String, Frame) {
         root.present()
             .expect("finishing an in-memory SVG buffer does not fail");
     }
-    (buf, frame)
+    (layers::seal_cells(buf), frame)
 }
 
 /// The title text: custom title or "Phase diagram", then the reduced area.
