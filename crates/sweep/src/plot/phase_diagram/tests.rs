@@ -5,6 +5,17 @@ use super::*;
 use crate::plot::svg::ticks::{format_tick, log_ticks};
 use crate::spec::refine::Label;
 
+/// A diagram of `points` with nothing else: default axes, no ν, no title, no boundary.
+fn plain(points: &[PhasePoint]) -> PhaseDiagram<'_> {
+    PhaseDiagram {
+        axes: Default::default(),
+        points,
+        reduced_area: None,
+        title: None,
+        boundary: &[],
+    }
+}
+
 /// The labels figure's legend rows, markers drawn.
 const LEGEND: [&str; 9] = [
     "inward",
@@ -252,13 +263,7 @@ fn a_failed_runs_cell_is_grey_whatever_its_labels() {
             )
         },
     ];
-    let svg = render_svg_string(&PhaseDiagram {
-        axes: Default::default(),
-        points: &points,
-        reduced_area: None,
-        title: None,
-        boundary: &[],
-    });
+    let svg = render_svg_string(&plain(&points));
     let cells = |k: usize| count(&svg, "polygon", "fill", CELL_INKS[k]);
     assert_eq!((cells(0), cells(1), cells(3)), (1, 1, 1));
     assert_eq!(markers(&svg), (1, 1, 0, 1));
@@ -519,13 +524,7 @@ fn dense(k: usize) -> Vec<PhasePoint> {
 fn markers_shrink_to_a_dense_maps_spacing_and_are_left_out_where_none_fits() {
     let render = |k: usize| {
         let points = dense(k);
-        let (svg, frame) = render_svg_with_frame(&PhaseDiagram {
-            axes: Default::default(),
-            points: &points,
-            reduced_area: None,
-            title: None,
-            boundary: &[],
-        });
+        let (svg, frame) = render_svg_with_frame(&plain(&points));
         let cells = count(&svg, "polygon", "fill", CELL_INKS[0])
             + count(&svg, "polygon", "fill", CELL_INKS[1]);
         assert_eq!(cells, k * k, "a cell per point");
@@ -557,13 +556,7 @@ fn markers_shrink_to_a_dense_maps_spacing_and_are_left_out_where_none_fits() {
 #[test]
 fn the_rates_figure_colours_each_cell_by_its_rate_and_has_its_colour_bar() {
     let points = dense(8);
-    let svg = render_rates_svg_string(&PhaseDiagram {
-        axes: Default::default(),
-        points: &points,
-        reduced_area: None,
-        title: None,
-        boundary: &[],
-    });
+    let svg = render_rates_svg_string(&plain(&points));
     let hex = |c: RGBColor| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
     for p in &points {
         let ink = hex(rate_scale::rate_colour(p.drift_rate.unwrap()));
@@ -586,13 +579,7 @@ fn ticks_sit_at_the_grid_values_of_a_short_list() {
             ]
         })
         .collect();
-    let svg = render_svg_string(&PhaseDiagram {
-        axes: Default::default(),
-        points: &points,
-        reduced_area: None,
-        title: None,
-        boundary: &[],
-    });
+    let svg = render_svg_string(&plain(&points));
     let words = texts(&svg);
     for tick in ["2", "3", "5", "8", "0.1", "1"] {
         assert!(words.iter().any(|t| t == tick), "tick {tick}: {words:?}");
