@@ -152,11 +152,7 @@ pub fn next_round(
         pairs.dedup();
         for (i, j) in pairs {
             let (a, b) = (line[i], line[j]);
-            let mid = (axis.value(a) * axis.value(b)).sqrt();
-            let mid = match rounding {
-                AxisRounding::TwelveDigits => crate::number::round(mid),
-                AxisRounding::LinearOnly => mid,
-            };
+            let mid = rounding.apply((axis.value(a) * axis.value(b)).sqrt());
             let at_mid = |q: &Point| (axis.value(q) / mid - 1.0).abs() < 1e-9;
             if line.iter().any(|q| at_mid(q)) || new[added..].iter().any(at_mid) {
                 continue;

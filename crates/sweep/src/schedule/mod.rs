@@ -85,15 +85,19 @@ pub struct SweepReport {
 /// Refuses to mix two different sweeps of one name in one results folder: the stored
 /// `spec.json` must describe the same sweep ([`SweepSpec::identity_differences`]), and its
 /// axes may grow but not lose a value ([`crate::spec::range::lost_values`]).
-fn check_identity(root: &Path, spec: &SweepSpec) -> Result<(), SweepError> {
+fn check_identity(
+    root: &Path,
+    spec: &SweepSpec,
+    stored: Option<&SweepSpec>,
+) -> Result<(), SweepError> {
     let stored_path = root.join("spec.json");
-    let Some(stored) = stored_spec(root)? else {
+    let Some(stored) = stored else {
         return Ok(());
     };
-    let d = spec.identity_differences(&stored);
+    let d = spec.identity_differences(stored);
     if d.is_empty() {
         let axes = |s: &SweepSpec| s.axes_values().unwrap_or_default();
-        let lost = crate::spec::range::lost_values(&axes(&stored), &axes(spec));
+        let lost = crate::spec::range::lost_values(&axes(stored), &axes(spec));
         if lost.is_empty() {
             return Ok(());
         }
@@ -126,26 +130,34 @@ fn stored_spec(root: &Path) -> Result<Option<SweepSpec>, SweepError> {
     Ok(Some(stored.as_stored()))
 }
 
+/// The sweep file, its grid and its results folder, checked against what the folder already
+/// holds: the folder's stored `spec.json` is read once, its rounding adopted (an existing
+/// folder's points keep the keys its rounding gave them) and its identity checked.
+fn open_folder(args: &SweepArgs) -> Result<(SweepSpec, Vec<Point>, PathBuf), SweepError> {
+    let (mut spec, mut grid) = load_spec(&args.spec_path)?;
+    let root = args.results.join(&spec.name);
+    let stored = stored_spec(&root)?;
+    if spec.adopt_rounding(stored.as_ref()) {
+        grid = spec.points().map_err(|source| SweepError::Spec {
+            path: args.spec_path.clone(),
+            source,
+        })?;
+    }
+    check_identity(&root, &spec, stored.as_ref())?;
+    Ok((spec, grid, root))
+}
+
 /// Runs (or resumes) the sweep; returns once every point is done or Ctrl-C was pressed.
 /// Every stored file is checked before it is trusted ([`crate::run::stored::inspect`]): a point
 /// whose files are damaged is said so by name and path, its files are set aside, and it is
 /// run again from its start. A failed point climbs the escalation ladder ([`crate::policy::escalate`]);
 /// after the grid, refinement rounds add points along the spec's boundary ([`crate::policy::refine`]).
 pub fn run_sweep(args: &SweepArgs, progress: &dyn Reporter) -> Result<SweepReport, SweepError> {
-    let (mut spec, mut grid) = load_spec(&args.spec_path)?;
-    let root = args.results.join(&spec.name);
+    let (spec, grid, root) = open_folder(args)?;
     let io = |p: &Path, source: std::io::Error| SweepError::Io {
         path: p.to_path_buf(),
         source,
     };
-    // An existing folder's points keep the keys its rounding gave them.
-    if spec.adopt_rounding(stored_spec(&root)?.as_ref()) {
-        grid = spec.points().map_err(|source| SweepError::Spec {
-            path: args.spec_path.clone(),
-            source,
-        })?;
-    }
-    check_identity(&root, &spec)?;
     crate::atomic::group_commits();
     std::fs::create_dir_all(root.join("points")).map_err(|e| io(&root, e))?;
     write_json_atomic(&root.join("spec.json"), &spec).map_err(|e| io(&root, e))?;

@@ -101,6 +101,18 @@ pub enum AxisRounding {
     LinearOnly,
 }
 
+impl AxisRounding {
+    /// A generated or listed axis value `x` as this rounding enters it into a scene: to 12
+    /// significant digits ([`crate::number::round`]), or as it is for
+    /// [`AxisRounding::LinearOnly`] (whose linear ranges are rounded where they are made).
+    pub fn apply(self, x: f64) -> f64 {
+        match self {
+            AxisRounding::TwelveDigits => crate::number::round(x),
+            AxisRounding::LinearOnly => x,
+        }
+    }
+}
+
 impl SweepSpec {
     /// The spec's rounding of axis values (twelve digits unless it says otherwise).
     pub fn rounding(&self) -> AxisRounding {

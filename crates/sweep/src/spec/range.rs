@@ -111,43 +111,11 @@ impl Axis {
                 max,
                 count,
                 spacing,
-            } => {
-                if *count == 0 || *count > MAX_AXIS_VALUES {
-                    return Err(err(format!(
-                        "count must be in [1, {MAX_AXIS_VALUES}], got {count}"
-                    )));
-                }
-                let log = *spacing == Spacing::Log;
-                if !(min.is_finite() && max.is_finite() && max >= min && (*min > 0.0 || !log)) {
-                    return Err(err(format!(
-                        "needs {}min <= max ({} spacing), got min = {min}, max = {max}",
-                        if log { "0 < " } else { "finite " },
-                        if log { "log" } else { "linear" }
-                    )));
-                }
-                // (b − a)·i/(n − 1), in this order: the values, and so the keys of stored
-                // points, are bitwise those of every earlier version.
-                let step = |a: f64, b: f64, i: usize| a + (b - a) * i as f64 / (*count - 1) as f64;
-                if *count == 1 {
-                    vec![*min]
-                } else if log {
-                    let (a, b) = (min.ln(), max.ln());
-                    (0..*count).map(|i| step(a, b, i).exp()).collect()
-                } else {
-                    // To 12 significant digits, so that 0.6 + 0.3·5/6 is 0.85, as a user
-                    // writes it (and names it in a facet's folder), not 0.8500000000000001.
-                    (0..*count)
-                        .map(|i| crate::number::round(step(*min, *max, i)))
-                        .collect()
-                }
-            }
+            } => range_values(*min, *max, *count, *spacing).map_err(err)?,
         };
-        // And so is every value (exp(ln 0.01) is 0.010000000000000004), unless the folder was
-        // made before values were rounded and its points' keys are those of unrounded values.
-        let v: Vec<f64> = match rounding {
-            AxisRounding::TwelveDigits => v.into_iter().map(crate::number::round).collect(),
-            AxisRounding::LinearOnly => v,
-        };
+        // Every value to 12 digits (exp(ln 0.01) is 0.010000000000000004), unless the folder
+        // was made before values were rounded and its points' keys are those of unrounded ones.
+        let v: Vec<f64> = v.into_iter().map(|x| rounding.apply(x)).collect();
         if v.len() > MAX_AXIS_VALUES {
             return Err(err(format!(
                 "holds {} values; at most {MAX_AXIS_VALUES} are allowed",
@@ -173,6 +141,40 @@ impl Axis {
         }
         Ok(v)
     }
+}
+
+/// The values of a `{"min", "max", "count"}` range, or what is wrong with it (the caller names
+/// the axis): `count` values equally spaced in log or linearly, a linear range's to 12
+/// significant digits. Cost O(count).
+fn range_values(min: f64, max: f64, count: usize, spacing: Spacing) -> Result<Vec<f64>, String> {
+    if count == 0 || count > MAX_AXIS_VALUES {
+        return Err(format!(
+            "count must be in [1, {MAX_AXIS_VALUES}], got {count}"
+        ));
+    }
+    let log = spacing == Spacing::Log;
+    if !(min.is_finite() && max.is_finite() && max >= min && (min > 0.0 || !log)) {
+        return Err(format!(
+            "needs {}min <= max ({} spacing), got min = {min}, max = {max}",
+            if log { "0 < " } else { "finite " },
+            if log { "log" } else { "linear" }
+        ));
+    }
+    // (b − a)·i/(n − 1), in this order: the values, and so the keys of stored
+    // points, are bitwise those of every earlier version.
+    let step = |a: f64, b: f64, i: usize| a + (b - a) * i as f64 / (count - 1) as f64;
+    Ok(if count == 1 {
+        vec![min]
+    } else if log {
+        let (a, b) = (min.ln(), max.ln());
+        (0..count).map(|i| step(a, b, i).exp()).collect()
+    } else {
+        // To 12 significant digits, so that 0.6 + 0.3·5/6 is 0.85, as a user
+        // writes it (and names it in a facet's folder), not 0.8500000000000001.
+        (0..count)
+            .map(|i| crate::number::round(step(min, max, i)))
+            .collect()
+    })
 }
 
 /// One axis of a spec, expanded: the field's path, how the spec names it in errors, and its
