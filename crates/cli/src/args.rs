@@ -127,14 +127,14 @@ pub struct AccuracyArgs {
     #[arg(long)]
     pub duration: Option<f64>,
     /// Fixed-step rungs at these steps (time units), each at every N of --step-points and
-    /// every order of --orders (order 1: correction only; order 2: correction and
-    /// redistribution). None by default.
+    /// every order of --orders (order 1: correction only; orders 2 and 3: correction,
+    /// redistribution and the shape filter). None by default.
     #[arg(long, value_delimiter = ',')]
     pub fixed_dt: Vec<f64>,
     /// Node counts of the fixed-step rungs.
     #[arg(long, value_delimiter = ',', default_values_t = [32])]
     pub step_points: Vec<usize>,
-    /// Orders of the fixed-step rungs (1, 2 or both).
+    /// Orders of the fixed-step rungs (any of 1, 2, 3).
     #[arg(long, value_delimiter = ',', default_values_t = [1, 2])]
     pub orders: Vec<u8>,
     /// Leave out the N × tolerance × aids rungs (keep the presets and the fixed-step rungs).

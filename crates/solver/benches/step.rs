@@ -7,7 +7,9 @@
 //! 2. whole steps of a real run (`Simulation::step`: the solve, the checks, the filter, the
 //!    correction, the measures) with `linear_solver` `direct` and `gmres`, run in alternating
 //!    blocks of 100 steps from the same start so the machine's load falls on both alike; the
-//!    median block, and the iterations and refactorisations of `gmres`.
+//!    median block, and the iterations and refactorisations of `gmres`;
+//! 3. whole steps of SBDF2, SBDF3 and their mean (`order` 2, 3, and 3 with `sbdf3_weight`
+//!    0.5; `gmres`), the same way: the longer history costs O(N) a step, the solve is the same.
 
 use std::time::Instant;
 use vesphase_solver::Simulation;
@@ -22,11 +24,27 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// A Taylor–Green scene of the paper's grid (vortex ℓ = 18 R, start (4.5, 9), 90°) at `balanced`
 /// with N and λ set, Ca = 1.7.
 fn scene(n: usize, lambda: f64, solver: &str) -> vesphase_solver::Scene {
+    scene_of_scheme(n, lambda, solver, (2, 1.0))
+}
+
+/// [`scene`] with the order and SBDF3's weight θ set (θ < 1: a blend, order 3 only).
+fn scene_of_scheme(
+    n: usize,
+    lambda: f64,
+    solver: &str,
+    (order, theta): (u8, f64),
+) -> vesphase_solver::Scene {
+    let blend = if theta < 1.0 {
+        format!(r#", "sbdf3_weight": {theta}"#)
+    } else {
+        String::new()
+    };
     let json = format!(
         r#"{{"flow": {{"kind": "taylor_green", "vortex_size": 18}},
             "vesicle": {{"reduced_area": 0.6, "center": [4.5, 9.0], "angle_deg": 90}},
             "duration": 500, "capillary": 1.7, "viscosity_ratio": {lambda},
-            "resolution": {{"preset": "balanced", "points": {n}, "linear_solver": "{solver}"}},
+            "resolution": {{"preset": "balanced", "points": {n}, "linear_solver": "{solver}",
+                "order": {order}{blend}}},
             "output": {{"every": 100}}}}"#
     );
     serde_json::from_str(&json).expect("bench scene")
@@ -83,9 +101,54 @@ fn whole_steps(quick: bool) {
     }
 }
 
+/// Whole steps, SBDF2 against SBDF3 and their mean (`gmres`): median ms per step over
+/// alternating blocks of 100 steps from the same start, after 200 warm-up steps.
+fn schemes(quick: bool) {
+    println!();
+    println!(
+        "| N | λ | SBDF2 step (ms) | SBDF3 (ms) | mean θ = 1/2 (ms) | SBDF3 / SBDF2 | mean / SBDF2 |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    let blocks = if quick { 6 } else { 30 };
+    for n in [32, 48, 64, 96] {
+        for lambda in [1.0, 10.0] {
+            let mut sims: Vec<Simulation> = [(2, 1.0), (3, 1.0), (3, 0.5)]
+                .iter()
+                .map(|&s| Simulation::new(&scene_of_scheme(n, lambda, "gmres", s)).expect("scene"))
+                .collect();
+            for sim in &mut sims {
+                for _ in 0..200 {
+                    sim.step().expect("warm-up step");
+                }
+            }
+            let mut times = [vec![], vec![], vec![]];
+            for _ in 0..blocks {
+                for (k, sim) in sims.iter_mut().enumerate() {
+                    let t0 = Instant::now();
+                    for _ in 0..100 {
+                        sim.step().expect("step");
+                    }
+                    times[k].push(t0.elapsed().as_secs_f64() / 100.0);
+                }
+            }
+            let [two, three, mean] = times.map(median);
+            println!(
+                "| {n} | {lambda} | {:.3} | {:.3} | {:.3} | {:.2} | {:.2} |",
+                two * 1e3,
+                three * 1e3,
+                mean * 1e3,
+                three / two,
+                mean / two
+            );
+        }
+    }
+    println!();
+}
+
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     whole_steps(quick);
+    schemes(quick);
     println!(
         "| N | λ | anti_alias | step (ms) | layer kernels S, D (ms) | operators B, S·B, S·T (ms) | LU + solve (ms) |"
     );

@@ -16,8 +16,16 @@ pub struct State {
     pub x: Vec<f64>,
     /// Node y coordinates.
     pub y: Vec<f64>,
-    /// Nodes one step back (second-order scheme only).
+    /// Nodes one step back (second- and third-order schemes).
     pub previous: Option<(Vec<f64>, Vec<f64>)>,
+    /// Nodes two steps back (third-order scheme only). Written only when present, so the
+    /// checkpoints of first- and second-order runs are those they always were.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub previous2: Option<(Vec<f64>, Vec<f64>)>,
+    /// Size of the accepted step before the last (time units; third-order scheme only, 0
+    /// before its second step).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub dt_before_last: f64,
     /// Tension of the last step.
     pub tension: Vec<f64>,
     /// Area at t = 0.
@@ -71,4 +79,9 @@ pub struct State {
     /// Solves by LU: every solve with `direct`, and with `gmres` the refactorisations.
     #[serde(default)]
     pub direct_solves: u64,
+}
+
+/// Whether a step size is unset (serde: left out of checkpoints that do not need it).
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }

@@ -258,7 +258,7 @@ impl Scene {
     }
 
     /// The duration and the discretisation: N even and in range, 0 < Δt ≤ duration, the
-    /// adaptive tolerance in (0, 1), the order 1 or 2.
+    /// adaptive tolerance in (0, 1), the order 1, 2 or 3.
     fn validate_resolution(&self) -> Result<(), SceneError> {
         if !(self.duration > 0.0 && self.duration.is_finite()) {
             return bad(
@@ -299,11 +299,22 @@ impl Scene {
                 );
             }
         }
-        if !matches!(self.resolution.order, 1 | 2) {
+        if !matches!(self.resolution.order, 1..=3) {
             return bad(
                 "resolution.order",
-                format!("must be 1 or 2, got {}", self.resolution.order),
+                format!("must be 1, 2 or 3, got {}", self.resolution.order),
             );
+        }
+        if let Some(w) = self.resolution.sbdf3_weight {
+            if self.resolution.order != 3 || !(0.0..=1.0).contains(&w) {
+                return bad(
+                    "resolution.sbdf3_weight",
+                    format!(
+                        "must be in [0, 1] with \"order\": 3, got {w} with order {}",
+                        self.resolution.order
+                    ),
+                );
+            }
         }
         Ok(())
     }
@@ -388,12 +399,29 @@ mod tests {
             ("/resolution/points", json!(63), "resolution.points"),
             ("/resolution/points", json!(8), "resolution.points"),
             ("/resolution/dt", json!(0.0), "resolution.dt"),
-            ("/resolution/order", json!(3), "resolution.order"),
+            ("/resolution/order", json!(4), "resolution.order"),
             ("/duration", json!(-5.0), "duration"),
         ];
         for (pointer, value, field) in cases {
             let err = with(pointer, value.clone()).unwrap_err();
             assert_eq!(err.field, field, "{pointer} = {value}: {err}");
+        }
+    }
+
+    #[test]
+    fn the_sbdf3_weight_needs_order_3_and_a_weight_in_0_1() {
+        let res = |r: &str| GOOD.replace(r#"{"points": 64, "dt": 0.001, "order": 1}"#, r);
+        let ok = res(r#"{"points": 64, "dt": 0.001, "order": 3, "sbdf3_weight": 0.5}"#);
+        assert_eq!(
+            Scene::from_json(&ok).unwrap().resolution.sbdf3_weight,
+            Some(0.5)
+        );
+        for bad in [
+            r#"{"points": 64, "dt": 0.001, "order": 3, "sbdf3_weight": 1.5}"#,
+            r#"{"points": 64, "dt": 0.001, "order": 2, "sbdf3_weight": 0.5}"#,
+        ] {
+            let err = Scene::from_json(&res(bad)).unwrap_err();
+            assert_eq!(err.field, "resolution.sbdf3_weight", "{bad}: {err}");
         }
     }
 

@@ -13,8 +13,11 @@ pub struct Numerics {
     pub dt: f64,
     /// Adaptive stepping ([`crate::stepping::adaptive`]); `None` for the fixed step `dt`.
     pub adaptive: Option<Controller>,
-    /// 1: semi-implicit Euler; 2: SBDF2 (first step by order 1).
+    /// 1: semi-implicit Euler; 2: SBDF2 (first step by order 1); 3: SBDF3 (first steps by
+    /// orders 1 and 2).
     pub order: u8,
+    /// Order 3: the weight θ of SBDF3's coefficients against SBDF2's (1: SBDF3).
+    pub sbdf3_weight: f64,
     /// Restore A0 and L0 after every step.
     pub area_length_correction: bool,
     /// Redistribute the nodes to `redistribute_density` (by default the curvature density,
@@ -63,6 +66,7 @@ impl Numerics {
                 .tolerance
                 .map(|tol| Controller::new(tol, scene.duration, scene.resolution.dt)),
             order: scene.resolution.order,
+            sbdf3_weight: scene.resolution.sbdf3_weight.unwrap_or(1.0),
             area_length_correction: scene.resolution.area_length_correction,
             redistribute: scene.resolution.redistribute,
             redistribute_ratio: 2.0,

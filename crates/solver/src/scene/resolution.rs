@@ -33,7 +33,8 @@ pub struct Resolution {
     /// accumulate over its whole duration. `None`: the fixed step `dt`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
-    /// Time-stepping order: 1 (semi-implicit Euler) or 2 (SBDF2 with extrapolated geometry).
+    /// Time-stepping order: 1 (semi-implicit Euler), 2 (SBDF2 with extrapolated geometry) or
+    /// 3 (SBDF3, [`crate::stepping::sbdf`]).
     pub order: u8,
     /// After each step, restore the initial area and length by the smallest normal
     /// displacement ([`crate::curve::correction`]). Off by default.
@@ -56,6 +57,15 @@ pub struct Resolution {
     /// Form the geometry's products with derivatives in the implicit step on `anti_alias`·N
     /// points and truncate back ([`crate::curve::antialias`]); 1 (default): at the nodes.
     pub anti_alias: usize,
+    /// Order 3 only: θ, the weight of SBDF3's coefficients against SBDF2's on the same three
+    /// time levels ([`crate::stepping::sbdf::blended_weights`]); `None` is 1, SBDF3 itself.
+    /// θ = 1/2, the mean of the two schemes, is formally second order; on the slow tumblers
+    /// measured the two schemes' drift errors are of opposite sign and nearly equal size, so
+    /// the mean's is 20 × smaller at Δt = 10⁻², but at Ca ≤ 0.036 it is not
+    /// (docs/speed-accuracy.md, "Higher order"). Written only when given, so the keys of
+    /// other scenes are unchanged.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sbdf3_weight: Option<f64>,
     /// How the implicit step's 3N × 3N system is solved ([`LinearSolver`]): `gmres` (default)
     /// or `direct`, the reference. Written only when not the default, so the keys of scenes
     /// written before it existed are unchanged.
@@ -126,6 +136,7 @@ impl Preset {
             redistribute_filter: true,
             shape_filter: true,
             anti_alias: 1,
+            sbdf3_weight: None,
             linear_solver: LinearSolver::default(),
         }
     }
@@ -159,6 +170,7 @@ struct ResolutionFile {
     redistribute_filter: Option<bool>,
     shape_filter: Option<bool>,
     anti_alias: Option<usize>,
+    sbdf3_weight: Option<f64>,
     linear_solver: Option<LinearSolver>,
 }
 
@@ -191,6 +203,7 @@ impl TryFrom<ResolutionFile> for Resolution {
                     redistribute_filter: true,
                     shape_filter: true,
                     anti_alias: 1,
+                    sbdf3_weight: None,
                     linear_solver: LinearSolver::default(),
                 }
             }
@@ -224,6 +237,9 @@ impl TryFrom<ResolutionFile> for Resolution {
         }
         if let Some(l) = f.linear_solver {
             r.linear_solver = l;
+        }
+        if f.sbdf3_weight.is_some() {
+            r.sbdf3_weight = f.sbdf3_weight;
         }
         if let Some(a) = f.anti_alias {
             if !(1..=4).contains(&a) {

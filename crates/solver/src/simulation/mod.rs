@@ -93,6 +93,8 @@ impl Simulation {
                 x,
                 y,
                 previous: None,
+                previous2: None,
+                dt_before_last: 0.0,
                 tension: Vec::new(),
                 monitor: Monitor::default(),
                 max_area_error: 0.0,

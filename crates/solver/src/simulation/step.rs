@@ -23,8 +23,8 @@ use crate::flows::Flow;
 use crate::scene::params::Numerics;
 use crate::scene::resolution::LinearSolver;
 use crate::state::State;
-use crate::stepping::adaptive;
 use crate::stepping::stepper::{Anchor, StepSolution, Stepper};
+use crate::stepping::{adaptive, sbdf};
 
 /// Consecutive steps at the controller's smallest step after which an adaptive run fails as
 /// stalled: 1000 steps of 10⁻⁴ of the largest are a tenth of one largest step.
@@ -47,7 +47,7 @@ pub enum Star {
 pub struct Prediction {
     /// The step size (time units).
     pub dt: f64,
-    /// 1 or 2.
+    /// 1, 2 or 3.
     pub order: u8,
     /// The frozen geometry.
     pub star: Star,
@@ -100,19 +100,24 @@ impl Simulation {
         Ok(geom)
     }
 
-    /// Stage 1: the scheme of an attempt of size `dt`. Variable-step SBDF2 with
+    /// Stage 1: the scheme of an attempt of size `dt`. Third order: variable-step SBDF3, or
+    /// its blend with SBDF2 ([`crate::stepping::sbdf`]), once two earlier steps are known,
+    /// SBDF2 and order 1 before. Variable-step SBDF2 with
     /// ω = Δt_n/Δt_{n−1}:
     /// ((1+2ω)/(1+ω)) X^{n+1} − (1+ω) X^n + (ω²/(1+ω)) X^{n−1} = Δt_n F(X*),
     /// X* = (1+ω) X^n − ω X^{n−1}; ω = 1 is the constant-step scheme. First order (and the
     /// first step of a second-order run): X^{n+1} − X^n = Δt F(X^n). Cost O(N log N).
     pub fn predict(&mut self, dt: f64) -> Prediction {
+        if let Some(p) = self.sbdf3_prediction(dt) {
+            return p;
+        }
         let n = self.numerics.points;
         let unit = self.flow.time_unit();
         let Some((px, py)) = self
             .state
             .previous
             .as_ref()
-            .filter(|_| self.numerics.order == 2)
+            .filter(|_| self.numerics.order >= 2)
         else {
             let hist: Vec<f64> = self.state.x.iter().chain(&self.state.y).copied().collect();
             // The geometry of the current nodes stays cached: a retry or a failure reuses it.
@@ -170,6 +175,50 @@ impl Simulation {
             hist,
             beta,
         }
+    }
+
+    /// Variable-step SBDF3 ([`crate::stepping::sbdf`]), or its blend with SBDF2
+    /// (`sbdf3_weight`): a0 X^{n+1} − a0 hist = Δt F(X*) with
+    /// hist = −(a1 X^n + a2 X^{n−1} + a3 X^{n−2})/a0 and X* = e1 X^n + e2 X^{n−1} + e3 X^{n−2};
+    /// `None` unless the run is third order and two earlier steps are known. Cost O(N log N).
+    fn sbdf3_prediction(&self, dt: f64) -> Option<Prediction> {
+        if self.numerics.order != 3 || self.state.dt_before_last <= 0.0 {
+            return None;
+        }
+        let ((px, py), (qx, qy)) = (
+            self.state.previous.as_ref()?,
+            self.state.previous2.as_ref()?,
+        );
+        let (h1, h2) = (self.state.last_dt, self.state.dt_before_last);
+        let (a, e) = sbdf::blended_weights(self.numerics.sbdf3_weight, dt, h1, h2);
+        let (x, y) = (&self.state.x, &self.state.y);
+        let n = self.numerics.points;
+        let ext = |u: &[f64], p: &[f64], q: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|j| e[0] * u[j] + e[1] * p[j] + e[2] * q[j])
+                .collect()
+        };
+        let hist_of = |u: &[f64], p: &[f64], q: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|j| -(a[1] * u[j] + a[2] * p[j] + a[3] * q[j]) / a[0])
+                .collect()
+        };
+        let star = Geometry::new(&ext(x, px, qx), &ext(y, py, qy), self.stepper.spectral());
+        let mut hist = hist_of(x, px, qx);
+        hist.extend(hist_of(y, py, qy));
+        Some(Prediction {
+            dt,
+            // A blend below θ = 1 is second order: so its error falls, and so the controller
+            // sizes its steps.
+            order: if self.numerics.sbdf3_weight == 1.0 {
+                3
+            } else {
+                2
+            },
+            star: Star::Extrapolated(star),
+            hist,
+            beta: a[0] / (dt * self.flow.time_unit()),
+        })
     }
 
     /// Stage 2: v∞ at X*, then the implicit solve. Fails if the solution is not finite.
@@ -272,11 +321,18 @@ impl Simulation {
     pub fn settle_nodes(&mut self, sol: StepSolution, dt: f64, raw: Option<Geometry>) {
         let n = self.numerics.points;
         let (nx, ny) = (sol.position[..n].to_vec(), sol.position[n..].to_vec());
-        let mut carried = [
+        // The nodal fields a redistribution resamples: X^n (the next step's X^{n−1}), the
+        // tension and, third order, X^{n−1} (the next step's X^{n−2}).
+        let mut carried = vec![
             std::mem::take(&mut self.state.x),
             std::mem::take(&mut self.state.y),
             sol.tension,
         ];
+        if self.numerics.order == 3 {
+            if let Some((px, py)) = self.state.previous.take() {
+                carried.extend([px, py]);
+            }
+        }
         let due =
             self.state.step >= self.state.last_redistribution + self.numerics.redistribute_interval;
         let sp = self.stepper.spectral();
@@ -307,14 +363,18 @@ impl Simulation {
                 (x, y)
             }
         };
-        let [old_x, old_y, tension] = carried;
+        let mut carried = carried.into_iter();
+        let (old_x, old_y) = (carried.next().unwrap(), carried.next().unwrap());
+        self.state.tension = carried.next().unwrap();
         self.state.x = x;
         self.state.y = y;
         self.geometry = None; // the nodes moved; the caller gets the new geometry
-        if self.numerics.order == 2 {
+        if let (Some(px), Some(py)) = (carried.next(), carried.next()) {
+            self.state.previous2 = Some((px, py));
+        }
+        if self.numerics.order >= 2 {
             self.state.previous = Some((old_x, old_y));
         }
-        self.state.tension = tension;
     }
 
     /// Stage 5: the step count and the clock. A fixed-step run's t is step·Δt, not a running
@@ -323,6 +383,9 @@ impl Simulation {
     pub fn advance_clock(&mut self, dt: f64) {
         let next_output = self.next_output_time();
         self.state.step += 1;
+        if self.numerics.order == 3 {
+            self.state.dt_before_last = self.state.last_dt;
+        }
         self.state.last_dt = dt;
         self.state.t = match self.numerics.adaptive {
             None => self.state.step as f64 * self.numerics.dt,
@@ -408,7 +471,7 @@ fn filter_and_correct(
 fn redistribute_settled(
     nx: &[f64],
     ny: &[f64],
-    carried: &mut [Vec<f64>; 3],
+    carried: &mut Vec<Vec<f64>>,
     dt: f64,
     sp: &Spectral,
     numerics: &Numerics,
@@ -421,15 +484,14 @@ fn redistribute_settled(
     };
     let density = numerics.redistribute_density;
     for &cut in cuts {
-        let [ox, oy, tension] = &*carried;
-        let r = redistribute::redistribute(nx, ny, &[ox, oy, tension], sp, density, cut);
+        let fields: Vec<&[f64]> = carried.iter().map(Vec::as_slice).collect();
+        let r = redistribute::redistribute(nx, ny, &fields, sp, density, cut);
         let (x, y, corrected) =
             filter_and_correct(r.x, r.y, dt, sp, numerics, state.area0, state.length0);
         if !corrected {
             continue;
         }
-        let mut f = r.fields.into_iter();
-        *carried = [f.next().unwrap(), f.next().unwrap(), f.next().unwrap()];
+        *carried = r.fields;
         return Some((x, y));
     }
     None

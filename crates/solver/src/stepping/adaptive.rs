@@ -114,7 +114,7 @@ impl Controller {
         }
     }
 
-    /// Judges a step of size `dt` and order `order` (1 or 2) that changed area and length by
+    /// Judges a step of size `dt` and order `order` (1, 2 or 3) that changed area and length by
     /// the relative amount `error`. Cost O(1).
     pub fn judge(&self, dt: f64, order: u8, error: f64) -> Decision {
         let allowed = (self.tolerance * dt / self.duration).max(ERROR_FLOOR);

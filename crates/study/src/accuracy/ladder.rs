@@ -46,6 +46,7 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
                         redistribute_filter: true,
                         shape_filter: aids,
                         anti_alias: 1,
+                        sbdf3_weight: None,
                         linear_solver: Default::default(),
                     },
                 });
@@ -56,7 +57,8 @@ pub fn ladder(points: &[usize], tolerances: &[f64], max_dt: f64) -> Vec<Rung> {
 }
 
 /// Fixed-step rungs: every N of `points` × step of `dts` × order of `orders`, named
-/// `N32-dt1e-2-o2`. Order 2 runs with all aids (area/length correction, redistribution, shape filter);
+/// `N32-dt1e-2-o2`. Orders 2 and 3 run with all aids (area/length correction, redistribution,
+/// shape filter);
 /// order 1 with the correction only — the setting of the authors' code (libinVes2D: first
 /// order, fixed step, shape correction) whose step error the physics contract documents — so
 /// the trade of order 1 against SBDF2 is read at equal cost per step.
@@ -74,11 +76,12 @@ pub fn step_rungs(points: &[usize], dts: &[f64], orders: &[u8]) -> Vec<Rung> {
                         tolerance: None,
                         order,
                         area_length_correction: true,
-                        redistribute: order == 2,
+                        redistribute: order >= 2,
                         redistribute_density: Default::default(),
                         redistribute_filter: true,
-                        shape_filter: order == 2,
+                        shape_filter: order >= 2,
                         anti_alias: 1,
+                        sbdf3_weight: None,
                         linear_solver: Default::default(),
                     },
                 });
@@ -95,7 +98,7 @@ pub struct RungResult {
     pub points: usize,
     pub tolerance: Option<f64>,
     pub max_dt: f64,
-    /// Time-stepping order (1 or 2); 2 in results written before it was recorded.
+    /// Time-stepping order (1, 2 or 3); 2 in results written before it was recorded.
     #[serde(default = "two")]
     pub order: u8,
     pub aids: bool,

@@ -14,7 +14,7 @@
 //! reference are [`ladder`](mod@ladder).
 //!
 //! `--fixed-dt` adds fixed-step rungs ([`step_rungs`]) at every N of `--step-points` and every
-//! order of `--orders` (order 1 with the correction only, order 2 with both aids), and
+//! order of `--orders` (order 1 with the correction only, orders 2 and 3 with all aids), and
 //! `--no-grid` leaves out the N × tolerance rungs; the CSV's `final_dispersion`,
 //! `final_angle_deg` and `final_angle_error_deg` columns then give d(T) and θ(T) per step size
 //! (`--duration T`).
