@@ -79,6 +79,11 @@ pub struct Thresholds {
     /// Total drift of the cycle averages (R) that settles a migration before
     /// `min_settle_duration`.
     pub settle_drift: f64,
+    /// The shortest span (time units) on which a migration settles by the sequential
+    /// boundary ([`Thresholds::settle_span`]): a drift more significant than
+    /// `settle_significance` may settle before `min_settle_duration`, down to this span.
+    /// Equal to `min_settle_duration`, the boundary is off (every migration waits for it).
+    pub min_early_settle_duration: f64,
     /// No net migration: the cycle averages must span at least this long (time units);
     /// the label settles over twice this.
     pub no_drift_duration: f64,
@@ -101,6 +106,9 @@ pub struct Thresholds {
     pub max_area_error: f64,
 }
 
+/// The default of [`Thresholds::min_early_settle_duration`] (time units).
+pub const EARLY_SETTLE_DURATION: f64 = 200.0;
+
 /// The `balanced` preset's measured drift floor (R per time unit), the default of
 /// [`Thresholds::drift_floor`]; how it was measured is in the crate documentation.
 pub const DRIFT_FLOOR: f64 = 1e-5;
@@ -119,6 +127,7 @@ impl Default for Thresholds {
             negligible_rate: 0.0,
             min_settle_duration: 200.0,
             settle_drift: 1.0,
+            min_early_settle_duration: EARLY_SETTLE_DURATION,
             no_drift_duration: 200.0,
             oscillation_floor: 0.02,
             center_radius: 0.5,
@@ -149,6 +158,25 @@ impl Thresholds {
             th.long_duration = 30.0;
         }
         th
+    }
+
+    /// The span (time units) over which the cycle averages must reach before a drift at `z`
+    /// standard errors settles: a group-sequential boundary of O'Brien–Fleming type
+    /// (O'Brien & Fleming, Biometrics 35 (1979) 549). A slope's information (1/σ²) over a
+    /// span T grows as T³, so the boundary z_req(T) = z_s (T_s/T)^{3/2} — z_s =
+    /// `settle_significance` at the horizon T_s = `min_settle_duration` — asks of a shorter
+    /// window the significance that holds the false-call rate of the one test at T_s; solved
+    /// for the span, T_req(z) = T_s (z_s/z)^{2/3}, clamped to
+    /// [`min_early_settle_duration`, T_s]. Cost O(1).
+    ///
+    /// [`min_early_settle_duration`]: Thresholds::min_early_settle_duration
+    pub fn settle_span(&self, z: f64) -> f64 {
+        let horizon = self.min_settle_duration;
+        let floor = self.min_early_settle_duration.min(horizon);
+        if z.is_nan() || z <= self.settle_significance {
+            return horizon;
+        }
+        (horizon * (self.settle_significance / z).powf(2.0 / 3.0)).clamp(floor, horizon)
     }
 
     /// The rate at or below which a drift is `none` however significant: the larger of

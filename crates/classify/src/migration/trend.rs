@@ -204,7 +204,8 @@ fn migrating(out: &mut Trend, e: &Evidence, rules: &Rules, th: &Thresholds, numb
     out.settled = fit.slope.abs() > zs * fit.slope_stderr
         && fit.slope.abs() - z * fit.slope_stderr > floor
         && avg.mid.len() >= 2 * th.min_cycles
-        && (avg.span >= th.min_settle_duration || e.total().abs() >= th.settle_drift)
+        && (avg.span >= th.settle_span(fit.slope.abs() / fit.slope_stderr)
+            || e.total().abs() >= th.settle_drift)
         && e.late.is_some_and(|l| sense * l.slope > z * l.slope_stderr);
     out.reason = format!(
         "{numbers}; significant, persistent and above {floor:.1e}{}",

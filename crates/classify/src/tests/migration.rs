@@ -520,3 +520,51 @@ fn a_monotone_accelerating_drift_is_migration_and_an_unboundable_one_is_not_none
     }
     assert!(m.drift_rate_stderr.is_none_or(f64::is_finite));
 }
+
+#[test]
+fn the_sequential_boundary_shortens_the_settling_span_only_when_asked() {
+    // Exact: T_req(z) = 200 (5/z)^{2/3}, clamped to [floor, 200]; off by default.
+    let th = Thresholds::default();
+    assert_eq!(th.settle_span(40.0), 200.0);
+    let early = Thresholds {
+        min_early_settle_duration: 100.0,
+        ..th
+    };
+    assert_eq!(early.settle_span(5.0), 200.0);
+    assert_eq!(early.settle_span(f64::NAN), 200.0);
+    // z = 5 · 2^{3/2}: the boundary reaches the floor exactly.
+    let z_floor = 5.0 * 2f64.powf(1.5);
+    assert!((early.settle_span(z_floor) - 100.0).abs() < 1e-9);
+    assert_eq!(early.settle_span(1e3), 100.0);
+    let z = 10.0;
+    assert!((early.settle_span(z) - 200.0 * 0.5f64.powf(2.0 / 3.0)).abs() < 1e-9);
+    // A steady drift (2e-3 R per time unit under ±0.7 R oscillations) settles earlier under it
+    // (measured: t = 115.9 against 213.9), with the same label.
+    let s = drifting(4.5, 2e-3, false, 3);
+    let stop = |th: Thresholds| {
+        let mut ctx = tg();
+        ctx.thresholds = th;
+        let mut c = Classifier::new(ctx);
+        for (i, x) in s.iter().enumerate() {
+            c.push(*x);
+            if i % 10 == 9 && c.verdict().settled {
+                return (x.t, c.verdict().migration);
+            }
+        }
+        (f64::INFINITY, c.verdict().migration)
+    };
+    let (t_default, m_default) = stop(tg().thresholds);
+    let (t_early, m_early) = stop(Thresholds {
+        min_early_settle_duration: 100.0,
+        ..tg().thresholds
+    });
+    eprintln!("settled at {t_default} by default, {t_early} with the boundary");
+    assert_eq!(
+        (m_default, m_early),
+        (Migration::Outward, Migration::Outward)
+    );
+    assert!(
+        t_default >= 200.0 && t_early < t_default,
+        "{t_early} vs {t_default}"
+    );
+}
