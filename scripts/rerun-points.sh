@@ -22,10 +22,12 @@
 #   --collect DIR    copy each run's summary.json to DIR/NAME-TAG.summary.json at the end
 #   --force          rerun every point; without it a run whose DIR/NAME-TAG/summary.json exists
 #                    is not run again (a rerun script resumes where it was stopped)
+#   --duration T     every scene runs for T time units instead of its own duration
+#   --no-early-stop  run the whole duration even when the labels settle earlier
 # The binary: $VESPHASE if set, else target/release/vesphase of this checkout.
 set -euo pipefail
 
-usage() { sed -n '7,25p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '7,27p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
 out=/tmp/rerun-points
 sweep=""
@@ -33,6 +35,8 @@ jobs=1
 limit=""
 collect=""
 force=false
+duration=""
+early=()
 res=()
 points=()
 while [[ $# -gt 0 ]]; do
@@ -44,6 +48,8 @@ while [[ $# -gt 0 ]]; do
     --limit) [[ $# -ge 2 && $2 =~ ^[1-9][0-9]*$ ]] || usage; limit=$2; shift ;;
     --collect) [[ $# -ge 2 ]] || usage; collect=$2; shift ;;
     --force) force=true ;;
+    --duration) [[ $# -ge 2 ]] || usage; duration=$2; shift ;;
+    --no-early-stop) early=(--no-early-stop) ;;
     -h | --help) usage ;;
     -*) echo "unknown option $1" >&2; usage ;;
     *) points+=("$1") ;;
@@ -56,12 +62,12 @@ bin=${VESPHASE:-target/release/vesphase}
 mkdir -p "$out"
 
 # Writes DIR/NAME-TAG.json for every point and resolution; prints the run names, one a line.
-names_txt=$(python3 - "$out" "$sweep" "${#res[@]}" "${res[@]}" "${points[@]}" <<'PY'
+names_txt=$(python3 - "$out" "$sweep" "$duration" "${#res[@]}" "${res[@]}" "${points[@]}" <<'PY'
 import csv, json, os, sys
-out, sweep, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
-res = [r.split("=", 1) for r in sys.argv[4:4 + n]]
+out, sweep, duration, n = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+res = [r.split("=", 1) for r in sys.argv[5:5 + n]]
 rows = None
-for point in sys.argv[4 + n:]:
+for point in sys.argv[5 + n:]:
     if point.endswith(".json"):
         stem, scene = os.path.basename(point)[:-5], json.load(open(point))
     else:
@@ -75,6 +81,8 @@ for point in sys.argv[4 + n:]:
             sys.exit(f"{point}: no such point in {sweep}/summary.csv")
         stem = f"ca{ca}-lambda{lam}"
         scene = json.load(open(f"{sweep}/points/{rows[(ca, lam)]['key']}/scene.json"))
+    if duration:
+        scene["duration"] = float(duration)
     for tag, resolution in res:
         name = f"{stem}-{tag}" if tag else stem
         scene["resolution"] = json.loads(resolution)
@@ -91,10 +99,10 @@ run_one() {
   fi
   start=$(date +%s.%N)
   if [[ -n $limit ]]; then
-    timeout --signal=INT "$limit" "$bin" run "$out/$name.json" --out "$out/$name" --force \
+    timeout --signal=INT "$limit" "$bin" run "$out/$name.json" --out "$out/$name" --force "${early[@]}" \
       > "$out/$name.log" 2>&1 || rc=$?
   else
-    "$bin" run "$out/$name.json" --out "$out/$name" --force > "$out/$name.log" 2>&1 || rc=$?
+    "$bin" run "$out/$name.json" --out "$out/$name" --force "${early[@]}" > "$out/$name.log" 2>&1 || rc=$?
   fi
   echo "$name rc=$rc wall=$(python3 -c "import sys; print(f'{float(sys.argv[2]) - float(sys.argv[1]):.1f}')" "$start" "$(date +%s.%N)")" \
     >> "$out/results.txt"
