@@ -50,6 +50,32 @@ fn scene_of_scheme(
     serde_json::from_str(&json).expect("bench scene")
 }
 
+/// Steps every simulation 200 times: past the start's stiff relaxation, into the orbit's
+/// steady stepping.
+fn warm_up(sims: &mut [Simulation]) {
+    for sim in sims {
+        for _ in 0..200 {
+            sim.step().expect("warm-up step");
+        }
+    }
+}
+
+/// Median seconds per step of each simulation over `blocks` rounds of 100 steps each, the
+/// simulations taking turns so that the machine's load falls on all alike.
+fn alternating_blocks(sims: &mut [Simulation], blocks: usize) -> Vec<f64> {
+    let mut times = vec![Vec::new(); sims.len()];
+    for _ in 0..blocks {
+        for (k, sim) in sims.iter_mut().enumerate() {
+            let t0 = Instant::now();
+            for _ in 0..100 {
+                sim.step().expect("step");
+            }
+            times[k].push(t0.elapsed().as_secs_f64() / 100.0);
+        }
+    }
+    times.into_iter().map(median).collect()
+}
+
 /// Whole steps, direct against gmres: median µs per step over alternating blocks.
 fn whole_steps(quick: bool) {
     println!();
@@ -64,32 +90,18 @@ fn whole_steps(quick: bool) {
                 .iter()
                 .map(|s| Simulation::new(&scene(n, lambda, s)).expect("scene"))
                 .collect();
-            // Past the start's stiff relaxation, into the orbit's steady stepping.
-            for sim in &mut sims {
-                for _ in 0..200 {
-                    sim.step().expect("warm-up step");
-                }
-            }
+            warm_up(&mut sims);
             let (it0, lu0) = (
                 sims[1].state().krylov_iterations,
                 sims[1].state().direct_solves,
             );
             let start = sims[1].state().step + sims[1].state().rejected_steps;
-            let mut times = [vec![], vec![]];
-            for _ in 0..blocks {
-                for (k, sim) in sims.iter_mut().enumerate() {
-                    let t0 = Instant::now();
-                    for _ in 0..100 {
-                        sim.step().expect("step");
-                    }
-                    times[k].push(t0.elapsed().as_secs_f64() / 100.0);
-                }
-            }
+            let medians = alternating_blocks(&mut sims, blocks);
             let st = sims[1].state();
             let solves = (st.step + st.rejected_steps - start) as f64;
             let lu = (st.direct_solves - lu0) as f64;
             let iterations = (st.krylov_iterations - it0) as f64 / (solves - lu);
-            let [d, g] = times.map(median);
+            let (d, g) = (medians[0], medians[1]);
             println!(
                 "| {n} | {lambda} | {:.3} | {:.3} | {:.2} | {iterations:.2} | {:.1} |",
                 d * 1e3,
@@ -116,22 +128,9 @@ fn schemes(quick: bool) {
                 .iter()
                 .map(|&s| Simulation::new(&scene_of_scheme(n, lambda, "gmres", s)).expect("scene"))
                 .collect();
-            for sim in &mut sims {
-                for _ in 0..200 {
-                    sim.step().expect("warm-up step");
-                }
-            }
-            let mut times = [vec![], vec![], vec![]];
-            for _ in 0..blocks {
-                for (k, sim) in sims.iter_mut().enumerate() {
-                    let t0 = Instant::now();
-                    for _ in 0..100 {
-                        sim.step().expect("step");
-                    }
-                    times[k].push(t0.elapsed().as_secs_f64() / 100.0);
-                }
-            }
-            let [two, three, mean] = times.map(median);
+            warm_up(&mut sims);
+            let m = alternating_blocks(&mut sims, blocks);
+            let (two, three, mean) = (m[0], m[1], m[2]);
             println!(
                 "| {n} | {lambda} | {:.3} | {:.3} | {:.3} | {:.2} | {:.2} |",
                 two * 1e3,
