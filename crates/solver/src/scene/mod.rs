@@ -14,6 +14,7 @@
 //! ```
 //! `duration` and `dt` are in the flow's time unit ([`crate::flows::Flow::time_unit`]).
 
+pub mod generate;
 pub mod params;
 pub mod resolution;
 pub mod suspension;

@@ -6,6 +6,7 @@
 //! A one-vesicle list is today's [`Scene`] ([`SuspensionScene::into_single`]): it runs the
 //! one-vesicle code, bit for bit. Several vesicles run as a [`crate::suspension::Suspension`].
 
+use super::generate::Generator;
 use super::{OutputSpec, Resolution, Scene, SceneError, VesicleSpec};
 use crate::contact::{self, ContactLaw, ContactOverrides};
 use crate::curve::geometry::Geometry;
@@ -23,8 +24,13 @@ pub struct SuspensionScene {
     /// Capillary number Ca = η0 γ̇ R³/κ (R of a vesicle of area π). Required unless quiescent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub capillary: Option<f64>,
-    /// The vesicles at t = 0 (at least one).
+    /// The vesicles at t = 0 (at least one): listed, or made by `suspension`.
+    #[serde(default)]
     pub vesicles: Vec<Member>,
+    /// The generator the list was made from ([`super::generate`]): a file giving it and no
+    /// list gets the list it makes; a file giving both (a stored scene) must give that list.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<Generator>,
     /// Simulated time, in the flow's time unit.
     pub duration: f64,
     /// Discretisation, shared by every vesicle; the `balanced` preset when left out. A
@@ -53,6 +59,20 @@ pub struct Member {
     /// Viscosity contrast λ = η_in/η0 of this vesicle.
     #[serde(default = "super::one")]
     pub viscosity_ratio: f64,
+}
+
+/// Whether two lists give the same vesicles, to 10⁻¹² (a list read back from JSON may differ
+/// from the one written in the last bit where the parser does not round-trip).
+fn same_members(a: &[Member], b: &[Member]) -> bool {
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * x.abs().max(y.abs()).max(1.0);
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(p, q)| {
+            close(p.reduced_area, q.reduced_area)
+                && close(p.center[0], q.center[0])
+                && close(p.center[1], q.center[1])
+                && close(p.angle_deg, q.angle_deg)
+                && close(p.viscosity_ratio, q.viscosity_ratio)
+        })
 }
 
 /// The repulsion's law ([`crate::contact`]): range δ = `range` × the larger node spacing L0/N
@@ -107,21 +127,26 @@ impl SceneFile {
             message: e.to_string(),
         })?;
         let has = |k: &str| value.get(k).is_some();
-        if has("vesicles") && has("vesicle") {
+        let many = has("vesicles") || has("suspension");
+        if many && has("vesicle") {
+            let field = if has("vesicles") {
+                "vesicles"
+            } else {
+                "suspension"
+            };
             return Err(SceneError {
-                field: "vesicles".into(),
-                message:
-                    "and `vesicle` both given: give one vesicle as `vesicle`, several as `vesicles`"
-                        .into(),
+                field: field.into(),
+                message: "and `vesicle` both given: give one vesicle as `vesicle`, several as `vesicles` or `suspension`".into(),
             });
         }
-        if !has("vesicles") {
+        if !many {
             return Scene::from_json(text).map(SceneFile::Single);
         }
-        let s: SuspensionScene = serde_json::from_value(value).map_err(|e| SceneError {
+        let mut s: SuspensionScene = serde_json::from_value(value).map_err(|e| SceneError {
             field: "scene".into(),
             message: e.to_string(),
         })?;
+        s.generate()?;
         s.validate()?;
         Ok(match s.vesicles.len() {
             1 => SceneFile::Single(s.into_single(0)),
@@ -149,6 +174,43 @@ impl SuspensionScene {
         }
     }
 
+    /// Makes the vesicles of `suspension`, where it is given: the list, or (a stored scene
+    /// giving both) the check that the list is the one it makes. Cost: the generator's.
+    pub fn generate(&mut self) -> Result<(), SceneError> {
+        let Some(g) = &self.suspension else {
+            return Ok(());
+        };
+        let made = g.generate(
+            self.resolution.points,
+            self.capillary_or_zero(),
+            ContactOverrides {
+                range: Some(self.contact.range),
+                strength: Some(self.contact.strength),
+            },
+        )?;
+        let made: Vec<Member> = made
+            .into_iter()
+            .map(|p| Member {
+                reduced_area: p.reduced_area,
+                center: p.center,
+                angle_deg: p.angle_deg,
+                viscosity_ratio: p.viscosity_ratio,
+            })
+            .collect();
+        if self.vesicles.is_empty() {
+            self.vesicles = made;
+        } else if !same_members(&self.vesicles, &made) {
+            return Err(SceneError {
+                field: "vesicles".into(),
+                message: format!(
+                    "is not the list `suspension` (seed {}) makes: give one of the two",
+                    g.seed
+                ),
+            });
+        }
+        Ok(())
+    }
+
     /// The capillary number, or 0 for flows that do not use it.
     pub fn capillary_or_zero(&self) -> f64 {
         self.capillary.unwrap_or(0.0)
@@ -161,7 +223,8 @@ impl SuspensionScene {
         if self.vesicles.is_empty() {
             return Err(SceneError {
                 field: "vesicles".into(),
-                message: "is empty; give at least one vesicle".into(),
+                message: "is empty; give at least one vesicle, or a `suspension` to make them"
+                    .into(),
             });
         }
         for i in 0..self.vesicles.len() {

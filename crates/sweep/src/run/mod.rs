@@ -53,8 +53,8 @@ pub fn load_scene_file(path: &Path) -> Result<SceneFile, SweepError> {
         path: path.to_path_buf(),
         source,
     })?;
-    let is_suspension =
-        serde_json::from_str::<serde_json::Value>(&text).is_ok_and(|v| v.get("vesicles").is_some());
+    let is_suspension = serde_json::from_str::<serde_json::Value>(&text)
+        .is_ok_and(|v| v.get("vesicles").is_some() || v.get("suspension").is_some());
     if !is_suspension {
         return load_scene(path).map(SceneFile::Single);
     }
