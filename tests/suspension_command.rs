@@ -90,8 +90,8 @@ fn bad_suspension_scenes_exit_2_naming_the_field_and_write_nothing() {
             "suspension.area_fraction: must be in (0, 0.5]",
         ),
         (
-            r#""vesicle": {"reduced_area": 0.8, "center": [0, 0]}, "suspension": {"count": 4, "area_fraction": 0.1, "seed": 1}"#,
-            "suspension: and `vesicle` both given",
+            r#""vesicle": {"reduced_area": 0.8, "center": [0, 0]}, "suspension": {"count": 4, "area_fraction": 0.1, "seed": 1, "center": [0, 0]}"#,
+            "suspension.center: is the scene's vesicle.center",
         ),
     ];
     for (k, (vesicles, said)) in cases.iter().enumerate() {

@@ -217,6 +217,7 @@
 
 mod classifier;
 mod dynamics;
+pub mod ensemble;
 mod migration;
 mod sample;
 mod stats;

@@ -62,13 +62,15 @@ pub struct Generator {
     pub area_fraction: f64,
     /// The seed of the draws: the same seed, the same scene.
     pub seed: u64,
-    /// Centre of the square region (R); default the origin.
-    #[serde(default)]
-    pub center: [f64; 2],
+    /// Centre of the square region (R); default the origin. In a one-vesicle scene's
+    /// `suspension` it is left out: the region is centred at the scene's `vesicle.center`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub center: Option<[f64; 2]>,
     /// The smallest gap (R) between two start membranes; default 0.5.
     #[serde(default = "default_gap")]
     pub min_gap: f64,
-    /// The mixture; default one class of ν = 0.6, λ = 1.
+    /// The mixture; default one class (of the scene's λ and ν in a one-vesicle scene,
+    /// ν = 0.6 and λ = 1 in a suspension scene).
     #[serde(default = "default_classes")]
     pub classes: Vec<Class>,
 }
@@ -79,27 +81,40 @@ pub struct Generator {
 pub struct Class {
     /// Its share of the count, in (0, 1]; the shares sum to 1.
     pub fraction: f64,
-    /// λ of its vesicles.
-    #[serde(default = "super::one")]
-    pub viscosity_ratio: f64,
-    /// ν of its vesicles.
-    #[serde(default = "default_reduced_area")]
-    pub reduced_area: f64,
+    /// λ of its vesicles; left out, the scene's `viscosity_ratio` in a one-vesicle scene
+    /// (so a sweep's λ axis sets it), 1 in a suspension scene.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub viscosity_ratio: Option<f64>,
+    /// ν of its vesicles; left out, the scene's `vesicle.reduced_area` in a one-vesicle scene,
+    /// 0.6 in a suspension scene.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reduced_area: Option<f64>,
 }
+
+impl Class {
+    /// λ, 1 where it is left out.
+    pub fn lambda(&self) -> f64 {
+        self.viscosity_ratio.unwrap_or(1.0)
+    }
+
+    /// ν, [`DEFAULT_REDUCED_AREA`] where it is left out.
+    pub fn nu(&self) -> f64 {
+        self.reduced_area.unwrap_or(DEFAULT_REDUCED_AREA)
+    }
+}
+
+/// ν of a class that does not give it, in a suspension scene.
+pub const DEFAULT_REDUCED_AREA: f64 = 0.6;
 
 fn default_gap() -> f64 {
     0.5
 }
 
-fn default_reduced_area() -> f64 {
-    0.6
-}
-
 fn default_classes() -> Vec<Class> {
     vec![Class {
         fraction: 1.0,
-        viscosity_ratio: 1.0,
-        reduced_area: default_reduced_area(),
+        viscosity_ratio: None,
+        reduced_area: None,
     }]
 }
 
@@ -141,6 +156,11 @@ fn bad<T>(field: &str, message: String) -> Result<T, SceneError> {
 }
 
 impl Generator {
+    /// The centre of the region (R), the origin where it is left out.
+    pub fn center(&self) -> [f64; 2] {
+        self.center.unwrap_or([0.0, 0.0])
+    }
+
     /// The side L of the square region (R): M π / L² = φ.
     pub fn side(&self) -> f64 {
         (self.count as f64 * std::f64::consts::PI / self.area_fraction).sqrt()
@@ -164,8 +184,8 @@ impl Generator {
         if !(self.min_gap >= 0.0 && self.min_gap.is_finite()) {
             return bad("min_gap", format!("must be ≥ 0 (R), got {}", self.min_gap));
         }
-        if !self.center.iter().all(|c| c.is_finite()) {
-            return bad("center", format!("must be finite, got {:?}", self.center));
+        if !self.center().iter().all(|c| c.is_finite()) {
+            return bad("center", format!("must be finite, got {:?}", self.center()));
         }
         if self.classes.is_empty() {
             return bad("classes", "is empty; give at least one class".into());
@@ -179,10 +199,10 @@ impl Generator {
                 );
             }
             // The placement draws the class's ellipse: its ν must make one.
-            if !in_unit(c.reduced_area) {
+            if !in_unit(c.nu()) {
                 return bad(
                     &format!("classes[{i}].reduced_area"),
-                    format!("must be in (0, 1], got {}", c.reduced_area),
+                    format!("must be in (0, 1], got {}", c.nu()),
                 );
             }
         }
@@ -271,14 +291,15 @@ impl Generator {
     ) -> Option<(Placement, Geometry, f64)> {
         let n = sp.len();
         // The semi-major axis: the ellipse of area π and reduced area ν has a = √q.
-        let a = shape::aspect_ratio_for(class.reduced_area).sqrt();
+        let a = shape::aspect_ratio_for(class.nu()).sqrt();
+        let center = self.center();
         let half = 0.5 * self.side() - a;
         if half < 0.0 {
             return None;
         }
         for _ in 0..MAX_DRAWS {
-            let cx = self.center[0] + half * (2.0 * rng.uniform() - 1.0);
-            let cy = self.center[1] + half * (2.0 * rng.uniform() - 1.0);
+            let cx = center[0] + half * (2.0 * rng.uniform() - 1.0);
+            let cy = center[1] + half * (2.0 * rng.uniform() - 1.0);
             let angle_deg = 180.0 * rng.uniform();
             let apart = |m: &Placement| (m.center[0] - cx).hypot(m.center[1] - cy);
             // Inscribed discs (radius b = 1/a: the ellipse's area is π) that overlap: the
@@ -289,7 +310,7 @@ impl Generator {
             {
                 continue;
             }
-            let (x, y) = shape::ellipse(class.reduced_area, (cx, cy), angle_deg.to_radians(), n);
+            let (x, y) = shape::ellipse(class.nu(), (cx, cy), angle_deg.to_radians(), n);
             let g = Geometry::new(&x, &y, sp);
             let clears = placed.iter().all(|(m, other, a_other)| {
                 let h = |len: f64| contact::node_spacing(len, n);
@@ -303,10 +324,10 @@ impl Generator {
             });
             if clears {
                 let member = Placement {
-                    reduced_area: class.reduced_area,
+                    reduced_area: class.nu(),
                     center: [cx, cy],
                     angle_deg,
-                    viscosity_ratio: class.viscosity_ratio,
+                    viscosity_ratio: class.lambda(),
                 };
                 return Some((member, g, a));
             }

@@ -14,6 +14,7 @@
 //! ```
 //! `duration` and `dt` are in the flow's time unit ([`crate::flows::Flow::time_unit`]).
 
+pub mod crowd;
 pub mod generate;
 pub mod params;
 pub mod resolution;
@@ -49,6 +50,10 @@ pub struct Scene {
     /// What is written, and how often.
     #[serde(default)]
     pub output: OutputSpec,
+    /// A crowd made of this vesicle ([`crowd`]): `count` vesicles of its ν and λ (or of the
+    /// generator's classes) placed from a seed around its centre; absent, the one vesicle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<generate::Generator>,
 }
 
 fn one() -> f64 {
@@ -178,7 +183,8 @@ impl Scene {
         self.validate_flow()?;
         self.validate_vesicle()?;
         self.validate_resolution()?;
-        self.validate_output()
+        self.validate_output()?;
+        self.validate_crowd()
     }
 
     /// The flow and the fluids: Ca where the flow needs one, the flow's own length scale, λ.

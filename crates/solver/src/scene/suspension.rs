@@ -171,6 +171,7 @@ impl SuspensionScene {
             duration: self.duration,
             resolution: self.resolution.clone(),
             output: self.output.clone(),
+            suspension: None,
         }
     }
 

@@ -4,6 +4,7 @@
 
 pub mod checkpoint;
 pub mod classify;
+pub mod crowd;
 pub mod digest;
 pub mod extension;
 pub mod interrupt;
@@ -46,15 +47,18 @@ pub fn load_scene(path: &Path) -> Result<Scene, SweepError> {
     Ok(scene)
 }
 
-/// Reads and validates a scene file with one vesicle (`"vesicle"`, or a one-entry
-/// `"vesicles"`) or several; every error names its field.
+/// Reads and validates a scene file with one vesicle (`"vesicle"`, with or without the crowd
+/// of a `"suspension"`, or a one-entry `"vesicles"`) or several; every error names its field.
 pub fn load_scene_file(path: &Path) -> Result<SceneFile, SweepError> {
     let text = std::fs::read_to_string(path).map_err(|source| SweepError::Read {
         path: path.to_path_buf(),
         source,
     })?;
-    let is_suspension = serde_json::from_str::<serde_json::Value>(&text)
-        .is_ok_and(|v| v.get("vesicles").is_some() || v.get("suspension").is_some());
+    // A `suspension` beside `vesicle` is a crowd of that vesicle (a one-vesicle scene, see
+    // `vesphase_solver::scene::crowd`); beside no `vesicle`, a suspension scene.
+    let is_suspension = serde_json::from_str::<serde_json::Value>(&text).is_ok_and(|v| {
+        v.get("vesicles").is_some() || (v.get("suspension").is_some() && v.get("vesicle").is_none())
+    });
     if !is_suspension {
         return load_scene(path).map(SceneFile::Single);
     }
@@ -119,12 +123,17 @@ pub struct RunOptions<'a> {
 /// its summary and returns [`SweepError::RunFailed`]; an interrupted one writes a checkpoint
 /// (with `checkpoint_every`) or its summary (without), and returns
 /// [`SweepError::Interrupted`]. The pipeline: `start` (fresh or from the checkpoint), the
-/// time loop with its observers, then `summarise` and `store`.
+/// time loop with its observers, then `summarise` and `store`. A crowd (a scene with a
+/// `suspension`) runs as [`crowd::execute_crowd`] instead: without checkpoints, extension or
+/// the extra observers.
 pub fn execute(
     scene: &Scene,
     dir: &Path,
     opts: RunOptions<'_>,
 ) -> Result<PointSummary, SweepError> {
+    if scene.suspension.is_some() {
+        return crowd::execute_crowd(scene, dir, &mut |_| {});
+    }
     let io = |source: std::io::Error| SweepError::Io {
         path: dir.to_path_buf(),
         source,
@@ -335,9 +344,7 @@ fn summarise(
         direct_solves: state.direct_solves,
         krylov_iterations: state.krylov_iterations,
         double_layer: sim.has_double_layer(),
-        tension_convention:
-            "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2"
-                .into(),
+        tension_convention: summary::TENSION_CONVENTION.into(),
         migration: verdict.migration,
         dynamics: verdict.dynamics,
         mean_inclination_deg: verdict.dynamics_report.inclination_deg,
@@ -356,6 +363,7 @@ fn summarise(
         extension: r.extension.cloned(),
         build: Some(provenance::Build::current()),
         classification: serde_json::to_value(verdict).unwrap_or(serde_json::Value::Null),
+        crowd: None,
     }
 }
 

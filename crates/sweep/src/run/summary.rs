@@ -140,6 +140,14 @@ pub struct PointSummary {
     /// provenance.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub build: Option<super::provenance::Build>,
-    /// The classifier's full verdict.
+    /// The classifier's full verdict (a crowd's: its ensemble report).
     pub classification: serde_json::Value,
+    /// A crowd's numbers ([`super::crowd`]): the ensemble, each vesicle, gaps and contacts;
+    /// absent for one vesicle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<Box<super::crowd::CrowdSummary>>,
 }
+
+/// Which tension `mean_tension` in trajectory.csv holds.
+pub const TENSION_CONVENTION: &str =
+    "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2";

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
-use vesphase_classify::{Dynamics, Migration};
+use vesphase_classify::{Dynamics, Migration, Verdict};
 use vesphase_solver::scene::suspension::{ContactSpec, SuspensionScene};
 use vesphase_solver::suspension::{Suspension, SuspensionSample};
 use vesphase_solver::{ObserverError, Sample, Status};
@@ -94,13 +94,25 @@ pub struct VesicleSummary {
     pub max_length_error: f64,
 }
 
-/// Runs the suspension `scene` into `dir` (which must exist) and writes its files and
-/// `summary.json`. A failed run (vesicles touching, a blow-up) writes its summary and
-/// returns [`SweepError::RunFailed`] naming the reason.
-pub fn execute_suspension(
+/// A suspension run to its end, its files written and flushed.
+pub(super) struct Ran {
+    /// The simulation as it ended.
+    pub sim: Suspension,
+    /// How it ended.
+    pub outcome: vesphase_solver::Outcome,
+    /// Each vesicle's samples, in the scene's order.
+    pub samples: Vec<Vec<Sample>>,
+    /// Wall-clock seconds of the time loop.
+    pub wall: f64,
+}
+
+/// Runs `scene` into `dir` with its three CSV files; `more` sees every sample after it is
+/// written and may stop the run (`false`).
+pub(super) fn run_with_files(
     scene: &SuspensionScene,
     dir: &Path,
-) -> Result<SuspensionSummary, SweepError> {
+    more: &mut dyn FnMut(&SuspensionSample) -> bool,
+) -> Result<Ran, SweepError> {
     let io = |source: std::io::Error| SweepError::Io {
         path: dir.to_path_buf(),
         source,
@@ -114,28 +126,43 @@ pub fn execute_suspension(
         for (k, m) in s.members.iter().enumerate() {
             samples[k].push(m.clone());
         }
-        Ok(true)
+        Ok(more(s))
     });
     files.flush().map_err(io)?;
-    let wall = start.elapsed().as_secs_f64();
-    let (status, reason) = match &outcome.status {
-        Status::Completed => (super::PointStatus::Completed, None),
-        Status::Stopped(r) => (super::PointStatus::Stopped, Some(r.clone())),
-        Status::Failed(f) => (super::PointStatus::Failed, Some(f.to_string())),
+    Ok(Ran {
+        sim,
+        outcome,
+        samples,
+        wall: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// Runs the suspension `scene` into `dir` (which must exist) and writes its files and
+/// `summary.json`. A failed run (vesicles touching, a blow-up) writes its summary and
+/// returns [`SweepError::RunFailed`] naming the reason.
+pub fn execute_suspension(
+    scene: &SuspensionScene,
+    dir: &Path,
+) -> Result<SuspensionSummary, SweepError> {
+    let io = |source: std::io::Error| SweepError::Io {
+        path: dir.to_path_buf(),
+        source,
     };
-    let (gap, a, b, t) = sim.min_gap();
+    let ran = run_with_files(scene, dir, &mut |_| true)?;
+    let (status, reason) = status_of(&ran.outcome.status);
+    let (gap, a, b, t) = ran.sim.min_gap();
     let summary = SuspensionSummary {
         scene: scene.clone(),
         status,
         reason: reason.clone(),
-        steps: outcome.steps,
-        final_time: outcome.t,
-        wall_seconds: wall,
+        steps: ran.outcome.steps,
+        final_time: ran.outcome.t,
+        wall_seconds: ran.wall,
         min_gap: PairGap { gap, a, b, t },
         contact: scene.contact.clone(),
-        repulsion_steps: sim.repulsion_steps(),
-        krylov_iterations: sim.krylov_iterations(),
-        vesicles: label(scene, &sim, &samples),
+        repulsion_steps: ran.sim.repulsion_steps(),
+        krylov_iterations: ran.sim.krylov_iterations(),
+        vesicles: label(scene, &ran.sim, &ran.samples).0,
         build: provenance::Build::current(),
     };
     write_json_atomic(&dir.join("summary.json"), &summary).map_err(io)?;
@@ -148,34 +175,48 @@ pub fn execute_suspension(
     Ok(summary)
 }
 
-/// Each vesicle's labels, by the single-vesicle classifier on its own samples.
-fn label(
+/// The status and reason `summary.json` records for a run that ended so.
+pub(super) fn status_of(status: &Status) -> (super::PointStatus, Option<String>) {
+    match status {
+        Status::Completed => (super::PointStatus::Completed, None),
+        Status::Stopped(r) => (super::PointStatus::Stopped, Some(r.clone())),
+        Status::Failed(f) => (super::PointStatus::Failed, Some(f.to_string())),
+    }
+}
+
+/// Each vesicle's labels, by the single-vesicle classifier on its own samples, with the
+/// verdicts and the samples as the classifier read them.
+pub(super) fn label(
     scene: &SuspensionScene,
     sim: &Suspension,
     samples: &[Vec<Sample>],
-) -> Vec<VesicleSummary> {
-    samples
-        .iter()
-        .enumerate()
-        .map(|(k, own)| {
-            let ctx = classifier_context(&scene.into_single(k));
-            let rows: Vec<_> = own.iter().map(classifier_sample).collect();
-            let v = vesphase_classify::classify(&ctx, &rows);
-            let state = sim.members()[k].state();
-            VesicleSummary {
-                vesicle: k,
-                viscosity_ratio: scene.vesicles[k].viscosity_ratio,
-                migration: v.migration,
-                dynamics: v.dynamics,
-                drift_rate: v.migration_report.drift_rate,
-                drift_rate_stderr: v.migration_report.drift_rate_stderr,
-                tumbling_period: v.dynamics_report.tumbling_period,
-                mean_inclination_deg: v.dynamics_report.inclination_deg,
-                max_area_error: state.max_area_error,
-                max_length_error: state.max_length_error,
-            }
-        })
-        .collect()
+) -> (
+    Vec<VesicleSummary>,
+    Vec<Verdict>,
+    Vec<Vec<vesphase_classify::Sample>>,
+) {
+    let mut out = (Vec::new(), Vec::new(), Vec::new());
+    for (k, own) in samples.iter().enumerate() {
+        let ctx = classifier_context(&scene.into_single(k));
+        let rows: Vec<_> = own.iter().map(classifier_sample).collect();
+        let v = vesphase_classify::classify(&ctx, &rows);
+        let state = sim.members()[k].state();
+        out.0.push(VesicleSummary {
+            vesicle: k,
+            viscosity_ratio: scene.vesicles[k].viscosity_ratio,
+            migration: v.migration,
+            dynamics: v.dynamics,
+            drift_rate: v.migration_report.drift_rate,
+            drift_rate_stderr: v.migration_report.drift_rate_stderr,
+            tumbling_period: v.dynamics_report.tumbling_period,
+            mean_inclination_deg: v.dynamics_report.inclination_deg,
+            max_area_error: state.max_area_error,
+            max_length_error: state.max_length_error,
+        });
+        out.1.push(v);
+        out.2.push(rows);
+    }
+    out
 }
 
 /// The three CSV files, written as the run goes.

@@ -7,7 +7,7 @@ use super::report::Reporter;
 use crate::folder::{point_dir, standing};
 use crate::policy::{escalate, extend};
 use crate::run::PointStatus;
-use crate::run::{RunOptions, execute, interrupted, stored};
+use crate::run::{RunOptions, crowd, execute, interrupted, stored};
 use crate::spec::{Point, SweepSpec};
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -73,17 +73,21 @@ pub(super) fn run_point(
             point,
             progress,
         };
-        let result = execute(
-            &current.scene,
-            dir,
-            RunOptions {
-                resume: true,
-                checkpoint_every: Some(spec.checkpoint_every),
-                early_stop: spec.early_stop,
-                extra: vec![&mut beat],
-                keep_final_state: Some(&|s| extend::wants_final_state(spec, s)),
-            },
-        );
+        let result = if current.scene.suspension.is_some() {
+            crowd::execute_crowd(&current.scene, dir, &mut |t| beat.advanced(t))
+        } else {
+            execute(
+                &current.scene,
+                dir,
+                RunOptions {
+                    resume: true,
+                    checkpoint_every: Some(spec.checkpoint_every),
+                    early_stop: spec.early_stop,
+                    extra: vec![&mut beat],
+                    keep_final_state: Some(&|s| extend::wants_final_state(spec, s)),
+                },
+            )
+        };
         ran = true;
         match result {
             Ok(_) => {}
@@ -194,10 +198,17 @@ struct Heartbeat<'a> {
     progress: &'a dyn Reporter,
 }
 
+impl Heartbeat<'_> {
+    /// The claim's heartbeat, and the point's progress to `t`.
+    fn advanced(&mut self, t: f64) {
+        self.held.beat();
+        self.progress.advanced(self.point, t);
+    }
+}
+
 impl Observer for Heartbeat<'_> {
     fn observe(&mut self, sample: &Sample, _: &State) -> Result<bool, ObserverError> {
-        self.held.beat();
-        self.progress.advanced(self.point, sample.t);
+        self.advanced(sample.t);
         Ok(true)
     }
 }

@@ -87,6 +87,8 @@ pub fn symbol(path: &str) -> &str {
         "vesicle.reduced_area" => "ν",
         "flow.vortex_size" => "ℓ/R",
         "vesicle.angle_deg" => "θ₀ (°)",
+        "suspension.area_fraction" => "φ",
+        "suspension.count" => "M",
         p => p,
     }
 }
@@ -98,6 +100,8 @@ pub fn title(path: &str) -> String {
         VISCOSITY_RATIO => "viscosity contrast λ".into(),
         "vesicle.reduced_area" => "reduced area ν".into(),
         "flow.vortex_size" => "vortex size ℓ/R".into(),
+        "suspension.area_fraction" => "area fraction φ".into(),
+        "suspension.count" => "vesicles M".into(),
         p => p.into(),
     }
 }
@@ -149,9 +153,19 @@ pub fn with_field(scene: &Scene, path: &str, value: f64, field: &str) -> Result<
             "the scene's field {path:?} is not a number (it holds {slot}); only numeric fields can be swept"
         )));
     }
-    *slot = serde_json::Number::from_f64(value)
-        .map(Value::Number)
-        .ok_or_else(|| err(format!("values must be finite, got {value}")))?;
+    // A count or a seed is a whole number in the scene's JSON and stays one.
+    *slot = if slot.is_u64() {
+        if !(value >= 0.0 && value.fract() == 0.0 && value < 2f64.powi(53)) {
+            return Err(err(format!(
+                "the scene's field {path:?} is a whole number ≥ 0; got {value}"
+            )));
+        }
+        Value::Number((value as u64).into())
+    } else {
+        serde_json::Number::from_f64(value)
+            .map(Value::Number)
+            .ok_or_else(|| err(format!("values must be finite, got {value}")))?
+    };
     serde_json::from_value(json).map_err(|e| err(e.to_string()))
 }
 

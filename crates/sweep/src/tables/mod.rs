@@ -7,6 +7,7 @@
 //! O(points) look-ups and O(rows) of CSV.
 
 pub mod boundary;
+pub mod crowd;
 pub mod current;
 pub mod summary;
 

@@ -59,8 +59,13 @@ pub fn summary_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
         "round",
         "build",
     ];
-    w.write_record(with_axes(&head, 3, axes))?;
-    for row in rows {
+    let crowd = super::crowd::crowd_columns(rows);
+    let mut head = with_axes(&head, 3, axes);
+    if let Some((extra, _)) = &crowd {
+        head.extend(extra.iter().cloned());
+    }
+    w.write_record(head)?;
+    for (i, row) in rows.iter().enumerate() {
         let (start, s) = (row.start, &row.summary);
         let sc = &s.scene;
         let record = [
@@ -94,7 +99,11 @@ pub fn summary_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
             row.round.to_string(),
             crate::run::provenance::label_of(s.build.as_ref()),
         ];
-        w.write_record(with_axes(&record, 3, &axis_values(sc, axes)))?;
+        let mut record = with_axes(&record, 3, &axis_values(sc, axes));
+        if let Some((_, values)) = &crowd {
+            record.extend(values[i].iter().cloned());
+        }
+        w.write_record(record)?;
     }
     String::from_utf8(w.into_inner().map_err(|e| e.into_error())?).map_err(std::io::Error::other)
 }

@@ -9,7 +9,7 @@ fn generator(count: usize, area_fraction: f64, seed: u64) -> Generator {
         count,
         area_fraction,
         seed,
-        center: [9.0, 9.0],
+        center: Some([9.0, 9.0]),
         min_gap: 0.5,
         classes: default_classes(),
     }
@@ -77,13 +77,13 @@ fn class_counts_round_by_largest_remainder() {
     g.classes = vec![
         Class {
             fraction: 0.5,
-            viscosity_ratio: 1.0,
-            reduced_area: 0.6,
+            viscosity_ratio: Some(1.0),
+            reduced_area: Some(0.6),
         },
         Class {
             fraction: 0.5,
-            viscosity_ratio: 10.0,
-            reduced_area: 0.6,
+            viscosity_ratio: Some(10.0),
+            reduced_area: Some(0.6),
         },
     ];
     // 3.5 and 3.5: the tie goes to the earlier class.
@@ -110,7 +110,7 @@ fn an_unreachable_fraction_is_refused_naming_its_field() {
     g.classes[0].fraction = 0.9;
     assert_eq!(g.validate().unwrap_err().field, "suspension.classes");
     g.classes[0].fraction = 1.0;
-    g.classes[0].reduced_area = 0.0;
+    g.classes[0].reduced_area = Some(0.0);
     assert_eq!(
         g.validate().unwrap_err().field,
         "suspension.classes[0].reduced_area"
