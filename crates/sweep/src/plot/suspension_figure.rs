@@ -33,8 +33,15 @@ struct Track {
 
 /// Reads the run in `dir` and writes `suspension.svg` beside its files; returns its path.
 pub fn render_suspension(dir: &Path) -> io::Result<std::path::PathBuf> {
-    let text = std::fs::read_to_string(dir.join("summary.json"))?;
-    let summary: SuspensionSummary = serde_json::from_str(&text).map_err(io::Error::other)?;
+    let buf = render_suspension_string(dir)?;
+    let out = dir.join("suspension.svg");
+    crate::atomic::write_bytes_atomic(&out, buf.as_bytes())?;
+    Ok(out)
+}
+
+/// The figure of the run in `dir` (a suspension run's, or a crowd point's) as SVG text.
+pub fn render_suspension_string(dir: &Path) -> io::Result<String> {
+    let summary = read_summary(dir)?;
     let tracks = read_tracks(dir, summary.vesicles.len())?;
     let mut buf = String::new();
     {
@@ -43,9 +50,41 @@ pub fn render_suspension(dir: &Path) -> io::Result<std::path::PathBuf> {
         root.present()
             .map_err(|e| io::Error::other(e.to_string()))?;
     }
-    let out = dir.join("suspension.svg");
-    crate::atomic::write_bytes_atomic(&out, buf.as_bytes())?;
-    Ok(out)
+    Ok(buf)
+}
+
+/// `summary.json` of `dir` as a suspension run's: as written by one, or made from a crowd
+/// point's ([`crate::run::crowd`]: the crowd its scene makes, its vesicles and gaps).
+fn read_summary(dir: &Path) -> io::Result<SuspensionSummary> {
+    let text = std::fs::read_to_string(dir.join("summary.json"))?;
+    if let Ok(s) = serde_json::from_str::<SuspensionSummary>(&text) {
+        return Ok(s);
+    }
+    let p: crate::run::PointSummary = serde_json::from_str(&text).map_err(io::Error::other)?;
+    let crowd = p
+        .crowd
+        .ok_or_else(|| io::Error::other("summary.json is of one vesicle"))?;
+    let scene = p
+        .scene
+        .crowd()
+        .map_err(io::Error::other)?
+        .ok_or_else(|| io::Error::other("summary.json's scene has no suspension"))?;
+    Ok(SuspensionSummary {
+        contact: scene.contact.clone(),
+        scene,
+        status: p.status,
+        reason: p.reason,
+        steps: p.steps,
+        final_time: p.final_time,
+        wall_seconds: p.wall_seconds,
+        min_gap: crowd.min_gap,
+        repulsion_steps: crowd.repulsion_steps,
+        krylov_iterations: p.krylov_iterations,
+        vesicles: crowd.vesicles,
+        build: p
+            .build
+            .unwrap_or_else(crate::run::provenance::Build::current),
+    })
 }
 
 /// Each vesicle's centroid path (trajectory.csv) and its first and last stored shapes.

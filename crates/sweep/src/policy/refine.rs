@@ -157,9 +157,15 @@ pub fn next_round(
             if line.iter().any(|q| at_mid(q)) || new[added..].iter().any(at_mid) {
                 continue;
             }
-            // Between two valid values, so valid (every range of a scene field is an interval).
-            let scene = fields::with_field(&a.scene, axis.name(), mid, axis.name())
-                .expect("a value between two valid values of a field is valid");
+            // Between two valid values, so in range (every range of a scene field is an
+            // interval); but a crowd's area fraction may be unreachable by its seed's draws
+            // where both ends were reached: such a bracket is left as it is.
+            let Some(scene) = fields::with_field(&a.scene, axis.name(), mid, axis.name())
+                .ok()
+                .filter(|s| s.validate().is_ok())
+            else {
+                continue;
+            };
             let key = scene_key(&scene);
             if !keys.insert(key.clone()) {
                 continue;

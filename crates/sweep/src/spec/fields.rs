@@ -169,6 +169,14 @@ pub fn with_field(scene: &Scene, path: &str, value: f64, field: &str) -> Result<
     serde_json::from_value(json).map_err(|e| err(e.to_string()))
 }
 
+/// Whether the field at `path` of `scene` is a whole number in its JSON (a count, a seed).
+pub fn is_whole(scene: &Scene, path: &str) -> bool {
+    serde_json::to_value(scene)
+        .ok()
+        .and_then(|v| lookup(&v, path).map(Value::is_u64))
+        .unwrap_or(false)
+}
+
 /// The scene's JSON with the field at `path` nulled: equal for two scenes exactly when they
 /// differ in nothing but that field. Cost: one serialisation.
 pub fn without_field(scene: &Scene, path: &str) -> String {

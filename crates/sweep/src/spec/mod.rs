@@ -236,6 +236,15 @@ impl SweepSpec {
                     ),
                 });
             }
+            if let Some(a) = r.axis.0.iter().find(|a| fields::is_whole(&self.base, &a.0)) {
+                return Err(SceneError {
+                    field: "refine.axis".into(),
+                    message: format!(
+                        "{:?} is a whole number (a count or a seed); refinement adds the geometric mean of a bracket, so it runs along real-valued axes",
+                        a.0
+                    ),
+                });
+            }
         }
         let n_starts = self.starts.as_ref().map_or(1, |s| s.len().max(1));
         let total = axes

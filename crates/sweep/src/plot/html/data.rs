@@ -133,6 +133,7 @@ impl PagePoint {
         ];
         rows.extend(self.migration_rows());
         rows.extend(self.dynamics_rows());
+        rows.extend(self.crowd_rows());
         rows.extend(self.run_rows());
         rows.push(("key", "key", self.key().to_string()));
         rows.push(("folder", "folder", self.folder()));
@@ -216,6 +217,77 @@ impl PagePoint {
                     .unwrap_or_else(dash),
             ));
         }
+        rows
+    }
+
+    /// A crowd's numbers (`summary.csv`'s crowd columns, [`crate::tables::crowd`]): its
+    /// vesicles and their fractions, each class's drift, the separation index, the spreading,
+    /// the smallest gap and the close contacts. None for one vesicle.
+    fn crowd_rows(&self) -> Vec<(&'static str, &'static str, String)> {
+        let Some(m) = self.num("vesicles") else {
+            return Vec::new();
+        };
+        let pct = |col: &str| {
+            self.num(col)
+                .map(|f| format!("{:.0} %", 100.0 * f))
+                .unwrap_or_else(dash)
+        };
+        let mut rows = vec![
+            ("vesicles", "vesicles", format!("{m}")),
+            (
+                "fractions",
+                "in / out / none",
+                format!(
+                    "{} / {} / {}",
+                    pct("fraction_inward"),
+                    pct("fraction_outward"),
+                    pct("fraction_none")
+                ),
+            ),
+            ("fraction_tumbling", "tumbling", pct("fraction_tumbling")),
+        ];
+        const CLASSES: [(&str, &str); 4] = [
+            ("class0", "class 0"),
+            ("class1", "class 1"),
+            ("class2", "class 2"),
+            ("class3", "class 3"),
+        ];
+        for (k, label) in CLASSES {
+            let Some(lambda) = self.num(&format!("{k}_viscosity_ratio")) else {
+                break;
+            };
+            let rate = self.sig(&format!("{k}_drift_rate")).unwrap_or_else(dash);
+            let err = self
+                .sig(&format!("{k}_drift_rate_stderr"))
+                .map(|e| format!(" ± {e}"))
+                .unwrap_or_default();
+            rows.push((
+                k,
+                label,
+                format!("λ = {}: drift {rate}{err} R per time unit", sig(lambda)),
+            ));
+        }
+        if let Some(x) = self.sig("separation_index") {
+            rows.push(("separation_index", "separation index", format!("{x} σ")));
+        }
+        let spreading = match (self.sig("diffusivity"), self.sig("final_msd")) {
+            (Some(d), _) => format!("D = {d} R² per time unit"),
+            (None, Some(msd)) => format!("not linear; final MSD {msd} R²"),
+            _ => dash(),
+        };
+        rows.push(("diffusivity", "spreading", spreading));
+        rows.push((
+            "min_gap",
+            "smallest gap",
+            self.sig("min_gap")
+                .map(|g| format!("{g} R"))
+                .unwrap_or_else(dash),
+        ));
+        rows.push((
+            "close_contacts",
+            "close contacts",
+            self.get("close_contacts").to_string(),
+        ));
         rows
     }
 

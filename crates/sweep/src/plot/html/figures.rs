@@ -12,7 +12,7 @@
 use super::data::safe_key;
 use super::{POINT_FIGURE, PagePoint, point_caption};
 use crate::atomic::write_derived_atomic;
-use crate::plot::point_figure;
+use crate::plot::{point_figure, suspension_figure};
 use rayon::prelude::*;
 use sha2::{Digest, Sha256};
 use std::io::{self, Read};
@@ -20,10 +20,11 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 /// The build and the sources that draw a point figure.
-const DRAWING_CODE: [&str; 8] = [
+const DRAWING_CODE: [&str; 9] = [
     env!("VESPHASE_COMMIT"),
     include_str!("figures.rs"),
     include_str!("../point_figure.rs"),
+    include_str!("../suspension_figure.rs"),
     include_str!("../taylor_green.rs"),
     include_str!("../svg/mod.rs"),
     include_str!("../svg/colour.rs"),
@@ -97,9 +98,6 @@ pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
     let Ok(trajectory) = std::fs::read(&trajectory_path) else {
         return Ok(false);
     };
-    let Ok(rows) = point_figure::trajectory_from(&trajectory, &trajectory_path) else {
-        return Ok(false);
-    };
     let shapes_path = dir.join("shapes.csv");
     let shapes = std::fs::read(&shapes_path).unwrap_or_default();
     let ctx = context(&dir, p);
@@ -108,8 +106,19 @@ pub fn write_point_figure(root: &Path, p: &PagePoint) -> io::Result<bool> {
     if begins_with(&out, &first_line) {
         return Ok(true);
     }
-    let shapes = point_figure::shapes_from(&shapes, &shapes_path).unwrap_or_default();
-    let svg = point_figure::render(&ctx, &rows, &shapes);
+    // A crowd's long-form table (a `vesicle` column first) draws as a suspension.
+    let svg = if trajectory.starts_with(b"vesicle,") {
+        match suspension_figure::render_suspension_string(&dir) {
+            Ok(svg) => svg,
+            Err(_) => return Ok(false),
+        }
+    } else {
+        let Ok(rows) = point_figure::trajectory_from(&trajectory, &trajectory_path) else {
+            return Ok(false);
+        };
+        let shapes = point_figure::shapes_from(&shapes, &shapes_path).unwrap_or_default();
+        point_figure::render(&ctx, &rows, &shapes)
+    };
     write_derived_atomic(&out, format!("{first_line}{svg}").as_bytes())?;
     Ok(true)
 }

@@ -309,3 +309,81 @@ fn the_axis_field_reads_a_name_or_a_list_and_writes_one_name_back_as_a_name() {
         "{e}"
     );
 }
+
+/// A crowd of four vesicles at area fraction `phi` (seed 1).
+fn crowd(phi: f64) -> Point {
+    let text = format!(
+        r#"{{"flow": {{"kind": "taylor_green", "vortex_size": 18}}, "capillary": 1.7,
+            "vesicle": {{"reduced_area": 0.6, "center": [9, 9]}},
+            "suspension": {{"count": 4, "area_fraction": {phi}, "seed": 1}},
+            "duration": 1, "resolution": {{"points": 16, "dt": 0.01, "order": 2}}}}"#
+    );
+    grid_point(vesphase_solver::Scene::from_json(&text).unwrap())
+}
+
+#[test]
+fn a_crowds_area_fraction_is_refined_like_any_axis() {
+    // Inward below φ = 0.07, outward above: the bracket (0.04, 0.08) gets its geometric
+    // mean √(0.04 · 0.08) = 0.05657 as a crowd point, then (0.05657, 0.08) gets 0.06727.
+    let refine = Refine {
+        axis: RefineAxes(vec![RefineAxis("suspension.area_fraction".into())]),
+        levels: 2,
+        labels: vec![Label::Migration],
+    };
+    let phi = |p: &Point| p.scene.suspension.as_ref().unwrap().area_fraction;
+    let by_phi = |p: &Point| {
+        Some(Outcome {
+            migration: if phi(p) < 0.07 {
+                Migration::Inward
+            } else {
+                Migration::Outward
+            },
+            dynamics: Dynamics::Undetermined,
+            failed: false,
+        })
+    };
+    let mut points: Vec<Point> = [0.01, 0.04, 0.08, 0.15].map(crowd).to_vec();
+    for (round, want) in [(1, 0.04f64 * 0.08), (2, 0.04f64.sqrt() * 0.08f64.powf(1.5))] {
+        let new = next_round(&refine, &points, &by_phi, round, TWELVE).unwrap();
+        assert_eq!(new.len(), 1, "round {round}: {new:?}");
+        let got = phi(&new[0]);
+        assert!(
+            (got / want.sqrt() - 1.0).abs() < 1e-11,
+            "{got} vs {}",
+            want.sqrt()
+        );
+        assert_eq!(new[0].scene.suspension.as_ref().unwrap().count, 4);
+        assert!(new[0].scene.crowd().unwrap().is_some());
+        points.extend(new);
+    }
+}
+
+#[test]
+fn refinement_along_a_count_or_a_seed_is_refused() {
+    let spec = |refine: &str| {
+        format!(
+            r#"{{"name": "t", "base": {{"flow": {{"kind": "taylor_green", "vortex_size": 18}},
+            "capillary": 1.7, "vesicle": {{"reduced_area": 0.6, "center": [9, 9]}},
+            "suspension": {{"count": 4, "area_fraction": 0.05, "seed": 1}}, "duration": 1,
+            "resolution": {{"points": 16, "dt": 0.01, "order": 2}}}},
+          "viscosity_ratio": [1, 10], "axes": {{"suspension.count": [2, 4]}},
+          "map": {{"x": "suspension.count", "y": "viscosity_ratio"}}{refine}}}"#
+        )
+    };
+    let refined =
+        spec(r#", "refine": {"axis": "suspension.count", "levels": 1, "labels": ["migration"]}"#);
+    let e = crate::spec::SweepSpec::from_json(&refined).unwrap_err();
+    assert_eq!(e.field, "refine.axis", "{e}");
+    assert!(e.message.contains("whole number"), "{e}");
+    // Without refinement the count axis expands into whole counts, Ca-major (count across).
+    let (_, points) = crate::spec::SweepSpec::from_json(&spec("")).unwrap();
+    let counts: Vec<usize> = points
+        .iter()
+        .map(|p| p.scene.suspension.as_ref().unwrap().count)
+        .collect();
+    assert_eq!(counts, vec![2, 2, 4, 4]);
+    // A count of 2.5 is refused naming the axis.
+    let half = spec("").replace("[2, 4]", "[2, 2.5]");
+    let e = crate::spec::SweepSpec::from_json(&half).unwrap_err();
+    assert_eq!(e.field, "axes.suspension.count", "{e}");
+}
