@@ -20,6 +20,10 @@
 //!   that drives tank-treading vanishes and α stops winding; that is a fact about where the
 //!   vesicle went, not a regime, so it never makes the dynamics `undetermined`.
 //!
+//! For a crowd (several vesicles in one flow), [`ensemble::ensemble`] labels the ensemble from
+//! every vesicle's verdict and samples: fractions per class, the mean drift with its σ over
+//! vesicles and time, the majority dynamics, the separation of two classes, the spreading.
+//!
 //! `undetermined` means "could not decide within the samples given" (the scene's duration, or
 //! for dynamics the orbit), never a guess. Nothing here depends on the solver: a
 //! [`Sample`] is one row of `trajectory.csv` ([`read_trajectory`] loads one).

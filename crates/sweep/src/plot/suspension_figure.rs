@@ -54,7 +54,7 @@ pub fn render_suspension_string(dir: &Path) -> io::Result<String> {
 }
 
 /// `summary.json` of `dir` as a suspension run's: as written by one, or made from a crowd
-/// point's ([`crate::run::crowd`]: the crowd its scene makes, its vesicles and gaps).
+/// point's ([`crate::run::suspension::crowd`]: the crowd its scene makes, its vesicles and gaps).
 fn read_summary(dir: &Path) -> io::Result<SuspensionSummary> {
     let text = std::fs::read_to_string(dir.join("summary.json"))?;
     if let Ok(s) = serde_json::from_str::<SuspensionSummary>(&text) {

@@ -4,7 +4,6 @@
 
 pub mod checkpoint;
 pub mod classify;
-pub mod crowd;
 pub mod digest;
 pub mod extension;
 pub mod interrupt;
@@ -124,7 +123,7 @@ pub struct RunOptions<'a> {
 /// (with `checkpoint_every`) or its summary (without), and returns
 /// [`SweepError::Interrupted`]. The pipeline: `start` (fresh or from the checkpoint), the
 /// time loop with its observers, then `summarise` and `store`. A crowd (a scene with a
-/// `suspension`) runs as [`crowd::execute_crowd`] instead: without checkpoints, extension or
+/// `suspension`) runs as [`suspension::crowd::execute_crowd`] instead: without checkpoints, extension or
 /// the extra observers.
 pub fn execute(
     scene: &Scene,
@@ -132,7 +131,7 @@ pub fn execute(
     opts: RunOptions<'_>,
 ) -> Result<PointSummary, SweepError> {
     if scene.suspension.is_some() {
-        return crowd::execute_crowd(scene, dir, &mut |_| {});
+        return suspension::crowd::execute_crowd(scene, dir, &mut |_| {});
     }
     let io = |source: std::io::Error| SweepError::Io {
         path: dir.to_path_buf(),

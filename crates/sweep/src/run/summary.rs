@@ -3,6 +3,7 @@
 use super::digest::Digest;
 use super::output::Outputs;
 use serde::{Deserialize, Serialize};
+use vesphase_classify::ensemble::EnsembleReport;
 use vesphase_classify::{Dynamics, Migration};
 use vesphase_solver::Scene;
 
@@ -142,12 +143,66 @@ pub struct PointSummary {
     pub build: Option<super::provenance::Build>,
     /// The classifier's full verdict (a crowd's: its ensemble report).
     pub classification: serde_json::Value,
-    /// A crowd's numbers ([`super::crowd`]): the ensemble, each vesicle, gaps and contacts;
+    /// A crowd's numbers (`run::suspension::crowd`): the ensemble, each vesicle, gaps and contacts;
     /// absent for one vesicle.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub crowd: Option<Box<super::crowd::CrowdSummary>>,
+    pub crowd: Option<Box<CrowdSummary>>,
 }
 
 /// Which tension `mean_tension` in trajectory.csv holds.
 pub const TENSION_CONVENTION: &str =
     "sigma of f = -kappa X_ssss + (sigma X_s)_s; Helfrich tension = sigma + 1.5 kappa c^2";
+
+/// What a crowd point's `summary.json` holds beyond a one-vesicle point's.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CrowdSummary {
+    /// The ensemble's labels and numbers.
+    pub ensemble: EnsembleReport,
+    /// Each vesicle's labels.
+    pub vesicles: Vec<VesicleSummary>,
+    /// The smallest gap over the run.
+    pub min_gap: PairGap,
+    /// Times a pair came closer than `run::suspension::crowd::CLOSE_GAP` (0.5 R) (counted once per approach, at the output
+    /// steps).
+    pub close_contacts: u64,
+    /// Steps at which the repulsion acted.
+    pub repulsion_steps: u64,
+}
+
+/// A gap between two vesicles.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct PairGap {
+    /// Gap (R).
+    pub gap: f64,
+    /// The pair, as indices into the scene's `vesicles`.
+    pub a: usize,
+    /// The other of the pair.
+    pub b: usize,
+    /// When (flow time units).
+    pub t: f64,
+}
+
+/// One vesicle of a suspension run, labelled.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct VesicleSummary {
+    /// Index into the scene's `vesicles`.
+    pub vesicle: usize,
+    /// Its viscosity contrast.
+    pub viscosity_ratio: f64,
+    /// Migration label (from its own reference point).
+    pub migration: Migration,
+    /// Dynamics label.
+    pub dynamics: Dynamics,
+    /// Trend of its cycle-averaged dispersion (R per time unit), and its standard error.
+    pub drift_rate: Option<f64>,
+    /// Standard error of `drift_rate`.
+    pub drift_rate_stderr: Option<f64>,
+    /// Time per half-turn of θ, tumbling only.
+    pub tumbling_period: Option<f64>,
+    /// Mean inclination (degrees), tank-treading only.
+    pub mean_inclination_deg: Option<f64>,
+    /// Largest relative area and length errors over the run.
+    pub max_area_error: f64,
+    /// Largest relative length error.
+    pub max_length_error: f64,
+}

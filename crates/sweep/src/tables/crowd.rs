@@ -1,10 +1,10 @@
 //! The columns `summary.csv` adds for a sweep of crowds (points whose scene has a
-//! `suspension`, [`crate::run::crowd`]): the ensemble's fractions, spreading, gaps and
+//! `suspension`, [`crate::run::suspension::crowd`]): the ensemble's fractions, spreading, gaps and
 //! contacts, then every class's fractions and drift. A table without crowds has none of them
 //! (and is byte-identical to one made before crowds existed).
 
-use super::summary::Row;
 use crate::number::{show, show_opt as opt};
+use crate::run::PointSummary;
 
 /// The ensemble's columns, before the per-class ones.
 const ENSEMBLE: [&str; 13] = [
@@ -35,10 +35,10 @@ const CLASS: [&str; 7] = [
 ];
 
 /// The header and each row's values of the crowd columns; `None` when no row is a crowd.
-pub fn crowd_columns(rows: &[Row]) -> Option<(Vec<String>, Vec<Vec<String>>)> {
+pub fn crowd_columns(rows: &[&PointSummary]) -> Option<(Vec<String>, Vec<Vec<String>>)> {
     let classes = rows
         .iter()
-        .filter_map(|r| r.summary.crowd.as_ref())
+        .filter_map(|s| s.crowd.as_ref())
         .map(|c| c.ensemble.classes.len())
         .max()?;
     let mut head: Vec<String> = ENSEMBLE.iter().map(|s| s.to_string()).collect();
@@ -53,8 +53,8 @@ pub fn crowd_columns(rows: &[Row]) -> Option<(Vec<String>, Vec<Vec<String>>)> {
 }
 
 /// One row's crowd values (empty for a one-vesicle point).
-fn values(row: &Row, classes: usize, width: usize) -> Vec<String> {
-    let Some(c) = row.summary.crowd.as_ref() else {
+fn values(row: &PointSummary, classes: usize, width: usize) -> Vec<String> {
+    let Some(c) = row.crowd.as_ref() else {
         return vec![String::new(); width];
     };
     let e = &c.ensemble;
@@ -98,8 +98,8 @@ fn values(row: &Row, classes: usize, width: usize) -> Vec<String> {
 }
 
 /// Each class's λ: its own, or the scene's where it leaves it out.
-fn class_lambdas(row: &Row) -> Vec<f64> {
-    let sc = &row.summary.scene;
+fn class_lambdas(row: &PointSummary) -> Vec<f64> {
+    let sc = &row.scene;
     sc.suspension
         .as_ref()
         .map(|g| {

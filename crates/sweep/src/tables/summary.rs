@@ -59,7 +59,8 @@ pub fn summary_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
         "round",
         "build",
     ];
-    let crowd = super::crowd::crowd_columns(rows);
+    let summaries: Vec<&PointSummary> = rows.iter().map(|r| &r.summary).collect();
+    let crowd = super::crowd::crowd_columns(&summaries);
     let mut head = with_axes(&head, 3, axes);
     if let Some((extra, _)) = &crowd {
         head.extend(extra.iter().cloned());

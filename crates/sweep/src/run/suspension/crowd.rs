@@ -1,5 +1,5 @@
 //! A sweep point whose scene has a `suspension` ([`vesphase_solver::scene::crowd`]): the crowd
-//! run as a suspension (its files as [`super::suspension`] writes them), each vesicle labelled
+//! run as a suspension (its files as [`super`] writes them), each vesicle labelled
 //! as a single vesicle is, and the point labelled by its ensemble
 //! ([`vesphase_classify::ensemble`]). Its `summary.json` is a [`PointSummary`] like every
 //! point's — the ensemble's labels and drift in the fields a one-vesicle run fills, so that
@@ -10,41 +10,25 @@
 //! its start (its CSVs are overwritten). It is not extended (an extension continues a
 //! checkpoint); a failed one climbs the escalation ladder like any point.
 
-use super::suspension::{PairGap, VesicleSummary, label, run_with_files, status_of};
-use super::{PointStatus, PointSummary, interrupted, provenance};
+use super::{label, run_with_files, status_of};
 use crate::atomic::write_json_atomic;
 use crate::error::SweepError;
 use crate::run::digest::{Digest, Hasher};
 use crate::run::output::Outputs;
-use serde::{Deserialize, Serialize};
+use crate::run::summary::{CrowdSummary, PairGap};
+use crate::run::{PointStatus, PointSummary, interrupted, provenance};
 use std::collections::HashSet;
 use std::path::Path;
-use vesphase_classify::ensemble::{EnsembleReport, Member, ensemble};
+use vesphase_classify::ensemble::{Member, ensemble};
 use vesphase_solver::Scene;
 use vesphase_solver::scene::suspension::SuspensionScene;
 
 /// Two membranes closer than this (R) are in close contact: the generator's default start gap.
 pub const CLOSE_GAP: f64 = 0.5;
 
-/// What a crowd point's `summary.json` holds beyond a one-vesicle point's.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct CrowdSummary {
-    /// The ensemble's labels and numbers.
-    pub ensemble: EnsembleReport,
-    /// Each vesicle's labels.
-    pub vesicles: Vec<VesicleSummary>,
-    /// The smallest gap over the run.
-    pub min_gap: PairGap,
-    /// Times a pair came closer than [`CLOSE_GAP`] (counted once per approach, at the output
-    /// steps).
-    pub close_contacts: u64,
-    /// Steps at which the repulsion acted.
-    pub repulsion_steps: u64,
-}
-
 /// Runs the crowd of `scene` into `dir` and writes its `summary.json`; `beat` is called with
 /// the time at every output step (a sweep's heartbeat and progress). Errors: as
-/// [`super::execute`]'s; an interrupted crowd writes no summary.
+/// [`crate::run::execute`]'s; an interrupted crowd writes no summary.
 pub fn execute_crowd(
     scene: &Scene,
     dir: &Path,
@@ -87,7 +71,7 @@ pub fn execute_crowd(
             samples: &rows[k],
         })
         .collect();
-    let thresholds = super::classifier_context(scene).thresholds;
+    let thresholds = crate::run::classifier_context(scene).thresholds;
     let report = ensemble(&members, &thresholds);
     let (gap, a, b, t) = ran.sim.min_gap();
     let crowd_summary = CrowdSummary {
@@ -141,7 +125,7 @@ fn class_of(crowd: &SuspensionScene) -> Vec<usize> {
 /// the ensemble's labels and drift in the one-vesicle fields, and the crowd's numbers.
 fn summarise(
     scene: &Scene,
-    ran: &super::suspension::Ran,
+    ran: &super::Ran,
     (status, reason): (PointStatus, Option<String>),
     crowd: CrowdSummary,
     dir: &Path,
@@ -173,7 +157,7 @@ fn summarise(
         direct_solves: sum(|s| s.direct_solves),
         krylov_iterations: ran.sim.krylov_iterations(),
         double_layer: ran.sim.members().iter().any(|m| m.has_double_layer()),
-        tension_convention: super::summary::TENSION_CONVENTION.into(),
+        tension_convention: crate::run::summary::TENSION_CONVENTION.into(),
         migration: e.migration,
         dynamics: e.dynamics,
         centred_time: None,

@@ -8,15 +8,18 @@
 //! node, x, y`), `gaps.csv` (`step, t, a, b, gap`: every pair at every output step) and
 //! `summary.json`. A suspension keeps no checkpoint: an interrupted one is rerun from its start.
 
+pub mod crowd;
+
 use super::classify::{classifier_context, classifier_sample};
 use super::provenance;
+pub use super::summary::{PairGap, VesicleSummary};
 use crate::atomic::write_json_atomic;
 use crate::error::SweepError;
 use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
-use vesphase_classify::{Dynamics, Migration, Verdict};
+use vesphase_classify::Verdict;
 use vesphase_solver::scene::suspension::{ContactSpec, SuspensionScene};
 use vesphase_solver::suspension::{Suspension, SuspensionSample};
 use vesphase_solver::{ObserverError, Sample, Status};
@@ -54,44 +57,6 @@ pub struct SuspensionSummary {
     pub vesicles: Vec<VesicleSummary>,
     /// The build that made it.
     pub build: provenance::Build,
-}
-
-/// A gap between two vesicles.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-pub struct PairGap {
-    /// Gap (R).
-    pub gap: f64,
-    /// The pair, as indices into the scene's `vesicles`.
-    pub a: usize,
-    /// The other of the pair.
-    pub b: usize,
-    /// When (flow time units).
-    pub t: f64,
-}
-
-/// One vesicle of a suspension run, labelled.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct VesicleSummary {
-    /// Index into the scene's `vesicles`.
-    pub vesicle: usize,
-    /// Its viscosity contrast.
-    pub viscosity_ratio: f64,
-    /// Migration label (from its own reference point).
-    pub migration: Migration,
-    /// Dynamics label.
-    pub dynamics: Dynamics,
-    /// Trend of its cycle-averaged dispersion (R per time unit), and its standard error.
-    pub drift_rate: Option<f64>,
-    /// Standard error of `drift_rate`.
-    pub drift_rate_stderr: Option<f64>,
-    /// Time per half-turn of θ, tumbling only.
-    pub tumbling_period: Option<f64>,
-    /// Mean inclination (degrees), tank-treading only.
-    pub mean_inclination_deg: Option<f64>,
-    /// Largest relative area and length errors over the run.
-    pub max_area_error: f64,
-    /// Largest relative length error.
-    pub max_length_error: f64,
 }
 
 /// A suspension run to its end, its files written and flushed.
