@@ -2,7 +2,7 @@
 # Copies what is committed of the crowd sweeps from a results root (default results/, where
 # `vesphase sweep sweeps/tg-crowd*.json` writes) into results/suspension/: each sweep's tables,
 # spec, maps, page and point figures (the CSVs of the runs stay behind: 10 MB a point), and the
-# convergence runs' summaries. Run from the repository's root, after the sweeps and the runs of
+# convergence runs' summaries. Run from the repository's root, after the sweeps and runs of
 # results/suspension/run.sh.
 set -euo pipefail
 root=${1:-results}
@@ -36,6 +36,11 @@ for p in glob.glob(f"{sys.argv[1]}/tg-crowd/points/*/summary.json"):
     g = s["suspension"]
     if s["viscosity_ratio"] == 10 and g["area_fraction"] == 0.08 and g["seed"] == 1:
         shutil.copy(p, "results/suspension/convergence/n32.summary.json")
+# ... and the mixture's: φ = 0.12, seed 1.
+for p in glob.glob(f"{sys.argv[1]}/tg-crowd-mixture/points/*/summary.json"):
+    g = json.load(open(p))["scene"]["suspension"]
+    if g["area_fraction"] == 0.12 and g["seed"] == 1:
+        shutil.copy(p, "results/suspension/convergence/mixture-n32.summary.json")
 PY
-for c in n48 dt005; do cp "$root/convergence/$c/summary.json" "results/suspension/convergence/$c.summary.json"; done
+for c in n48 dt005 mixture-n48; do cp "$root/convergence/$c/summary.json" "results/suspension/convergence/$c.summary.json"; done
 echo "copied into results/suspension/"

@@ -99,13 +99,23 @@ def region():
 
 
 def convergence():
-    """The map's point φ = 0.08, λ = 10, seed 1 (N = 32, Δt = 0.01) against N = 48 and Δt = 0.005."""
+    """The crowd map's point φ = 0.08, λ = 10, seed 1 (N = 32, Δt = 0.01) against N = 48 and
+    Δt = 0.005; the mixture map's φ = 0.12, seed 1 against N = 48."""
     print("| run | label | drift (R per time unit) | per-vesicle migration | per-vesicle dynamics | min gap (R) | wall (s) |")
     print("|---|---|---|---|---|---|---|")
-    for name, label in [("n32", "N = 32, Δt = 0.01 (the map's point)"), ("n48", "N = 48, Δt = 0.01"), ("dt005", "N = 32, Δt = 0.005")]:
+    for name, label in [
+        ("n32", "crowd, N = 32, Δt = 0.01 (the map's point)"),
+        ("n48", "crowd, N = 48, Δt = 0.01"),
+        ("dt005", "crowd, N = 32, Δt = 0.005"),
+        ("mixture-n32", "mixture φ = 0.12, N = 32 (the map's point)"),
+        ("mixture-n48", "mixture φ = 0.12, N = 48"),
+    ]:
         s = json.load(open(os.path.join(HERE, "convergence", f"{name}.summary.json")))
         c = s["crowd"]
         e = c["ensemble"]
+        sep = e.get("separation_index")
+        if sep is not None:
+            label += f" (separation {sep:+.2f})"
         print(
             f"| {label} | {s['migration']}, {s['dynamics'].replace('_', '-')} | {e['drift_rate']:+.2e} ± {e['drift_rate_stderr']:.1e} "
             f"| {', '.join(v['migration'] for v in c['vesicles'])} | {', '.join(v['dynamics'].replace('_', '-') for v in c['vesicles'])} "

@@ -152,9 +152,10 @@ impl Reporter for SweepBars {
 
     fn started(&self, p: &Point) {
         let label = format!(
-            "Ca = {:.4}, λ = {:.4} [{}]",
+            "Ca = {:.4}, λ = {:.4}{} [{}]",
             p.scene.capillary_or_zero(),
             p.scene.viscosity_ratio,
+            p.crowd_note(),
             p.key
         );
         let bar = self.multi.as_ref().map(|m| {

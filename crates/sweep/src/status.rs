@@ -174,9 +174,10 @@ fn label(p: &Point) -> String {
         String::new()
     };
     format!(
-        "Ca = {}, λ = {}{start} [{}]",
+        "Ca = {}, λ = {}{}{start} [{}]",
         short(p.scene.capillary_or_zero()),
         short(p.scene.viscosity_ratio),
+        p.crowd_note(),
         p.key
     )
 }

@@ -185,10 +185,11 @@ fn settle(
 /// How messages name a point at N nodes.
 fn point_label(point: &Point, n: usize) -> String {
     format!(
-        "point {} (Ca = {}, λ = {}, N = {n})",
+        "point {} (Ca = {}, λ = {}{}, N = {n})",
         point.key,
         crate::number::show(point.scene.capillary_or_zero()),
-        crate::number::show(point.scene.viscosity_ratio)
+        crate::number::show(point.scene.viscosity_ratio),
+        point.crowd_note()
     )
 }
 

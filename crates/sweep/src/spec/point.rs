@@ -17,6 +17,21 @@ pub struct Point {
     pub round: usize,
 }
 
+impl Point {
+    /// `, M = 4, φ = 0.08, seed 1` for a crowd (a scene with a `suspension`), empty for one
+    /// vesicle: what tells a crowd's points apart where Ca and λ are printed.
+    pub fn crowd_note(&self) -> String {
+        self.scene.suspension.as_ref().map_or(String::new(), |g| {
+            format!(
+                ", M = {}, φ = {}, seed {}",
+                g.count,
+                crate::number::show(g.area_fraction),
+                g.seed
+            )
+        })
+    }
+}
+
 /// FNV-1a (64 bit) of the scene's canonical JSON (fields in declaration order, shortest
 /// round-trip floats), as 16 hex digits.
 pub fn scene_key(scene: &Scene) -> String {
