@@ -101,14 +101,10 @@ fn draw_map(
             .cloned()
             .collect(),
     );
+    let name = format!("{}{}", spec.name, crowd_caption(spec));
     let title = Some(match others.0.is_empty() {
-        true => format!("{} ({} points)", spec.name, points.len()),
-        false => format!(
-            "{}, {} ({} points)",
-            spec.name,
-            others.caption(),
-            points.len()
-        ),
+        true => format!("{name} ({} points)", points.len()),
+        false => format!("{name}, {} ({} points)", others.caption(), points.len()),
     });
     if page {
         plot::html::write_page_from(
@@ -132,6 +128,30 @@ fn draw_map(
         rates: plot::phase_diagram::render_rates_svg_string(&diagram),
     };
     Ok((figures, points.len()))
+}
+
+/// `: crowds of M = 4, Ca = 1.7` for a sweep of crowds (what no axis states of its points),
+/// empty otherwise.
+fn crowd_caption(spec: &SweepSpec) -> String {
+    let Some(g) = &spec.base.suspension else {
+        return String::new();
+    };
+    let is_axis = |p: &str| {
+        spec.axes.contains_key(p)
+            || (p == crate::spec::fields::CAPILLARY && spec.capillary.is_some())
+    };
+    let mut parts = Vec::new();
+    if !is_axis("suspension.count") {
+        parts.push(format!("M = {}", g.count));
+    }
+    match spec.base.capillary {
+        Some(ca) if !is_axis(crate::spec::fields::CAPILLARY) => parts.push(format!("Ca = {ca}")),
+        _ => {}
+    }
+    match parts.is_empty() {
+        true => ": crowds".into(),
+        false => format!(": crowds of {}", parts.join(", ")),
+    }
 }
 
 /// The spec's map as the plot draws it.
