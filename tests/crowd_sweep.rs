@@ -88,6 +88,11 @@ fn a_crowd_sweep_reports_its_ensembles_and_reruns_to_the_same_bytes() {
         let svg = String::from_utf8(read(&d.join("trajectory.svg"))).unwrap();
         assert!(svg.contains("3 vesicles, Ca = 1.7"), "{}", d.display());
     }
+    // The spreading figure: one panel (λ = 10), one ink per area fraction.
+    let spreading = String::from_utf8(read(&root.join("spreading.svg"))).unwrap();
+    for want in ["λ = 10", "φ = 0.02", "φ = 0.08", "MSD of the centroids"] {
+        assert!(spreading.contains(want), "spreading.svg lacks {want}");
+    }
     // A rerun finds both points done and verified, and writes the same table.
     let o = sweep(&spec, &dir, 2);
     let err = String::from_utf8_lossy(&o.stderr);

@@ -10,7 +10,7 @@ for s in tg-crowd tg-crowd-mixture tg-crowd-region; do
   from=$root/$s; to=results/suspension/$s
   [ -d "$from" ] || { echo "no $from: run the sweep first" >&2; exit 1; }
   rm -rf "$to"; mkdir -p "$to"
-  for f in summary.csv timing.csv boundary.csv spec.json phase-diagram.svg drift-rate.svg phase-diagram.html; do
+  for f in summary.csv timing.csv boundary.csv spec.json phase-diagram.svg drift-rate.svg spreading.svg phase-diagram.html; do
     [ -f "$from/$f" ] && cp "$from/$f" "$to/"
   done
   if [ -d "$from/facets" ]; then

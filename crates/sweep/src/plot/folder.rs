@@ -3,7 +3,8 @@
 //! two axes (`"map"` of the spec; Ca and λ by default). A sweep with facet axes has one map per
 //! facet (`facets/<label>/phase-diagram.svg` and its page), an overview of them all at the root
 //! (`phase-diagram.svg`, three to a row) and a page that selects among them
-//! (`phase-diagram.html`, [`plot::facet_page`]).
+//! (`phase-diagram.html`, [`plot::facet_page`]). A sweep of crowds also has the spreading of
+//! its points ([`plot::spreading`]).
 
 use crate::atomic::write_bytes_atomic;
 use crate::plot::{self, PlotAxes};
@@ -38,6 +39,10 @@ pub fn render_figure(root: &Path, formats: &[plot::export::Format]) -> std::io::
             caption: facet.caption(),
             points,
         });
+    }
+    if let Some(svg) = plot::spreading::render_spreading(root, &spec)? {
+        let path = root.join(plot::spreading::SPREADING_FIGURE);
+        plot::export::write_formats(&path, &svg, formats)?;
     }
     if !unfaceted(&facets) {
         plot::export::write_formats(&out, &plot::tiled(&panels, OVERVIEW_COLUMNS), formats)?;

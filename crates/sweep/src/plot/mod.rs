@@ -11,6 +11,7 @@ pub mod folder;
 pub mod html;
 pub mod phase_diagram;
 pub mod point_figure;
+pub mod spreading;
 pub mod suspension_figure;
 pub mod svg;
 pub mod taylor_green;

@@ -4,6 +4,7 @@
 //! caption the smallest gap. Drawn from the run's `trajectory.csv`, `shapes.csv` and
 //! `summary.json` alone.
 
+use super::svg::colour::OKABE_ITO;
 use super::svg::{Area, DResult, FONT, line, padded_range};
 use super::taylor_green::draw_cells;
 use crate::run::suspension::SuspensionSummary;
@@ -15,14 +16,8 @@ use vesphase_solver::FlowSpec;
 /// Figure size (pixels).
 pub const SIZE: (u32, u32) = (900, 980);
 
-/// Inks of the distinct viscosity contrasts, in increasing λ (Okabe–Ito: colour-blind safe).
-const INKS: [RGBColor; 5] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(230, 159, 0),
-];
+/// Inks of the distinct viscosity contrasts, in increasing λ.
+const INKS: [RGBColor; 5] = OKABE_ITO;
 
 /// One vesicle's path and its first and last shapes.
 struct Track {

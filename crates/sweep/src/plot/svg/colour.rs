@@ -26,6 +26,15 @@ impl ColourMap {
     }
 }
 
+/// Five distinct inks for categories (Okabe & Ito's palette: colour-blind safe).
+pub const OKABE_ITO: [RGBColor; 5] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+];
+
 /// Viridis (matplotlib's), for the flow speed.
 pub const VIRIDIS: ColourMap = ColourMap(&[
     (0x44, 0x01, 0x54),
