@@ -324,7 +324,15 @@ impl PagePoint {
             ("time", "time reached", time),
             ("resolution", "resolution", resolution),
         ];
-        if let (Some(x), Some(y)) = (self.num("center_x"), self.num("center_y")) {
+        let crowd = self.num("vesicles").is_some();
+        if let (Some(x), Some(y), true) = (self.num("center_x"), self.num("center_y"), crowd) {
+            // A crowd's vesicles are placed around the scene's centre, each at its own angle.
+            rows.push((
+                "start",
+                "region centre",
+                format!("({}, {})", num(x), num(y)),
+            ));
+        } else if let (Some(x), Some(y)) = (self.num("center_x"), self.num("center_y")) {
             let angle = self
                 .num("angle_deg")
                 .map(|a| format!(", {}°", num(a)))
