@@ -135,7 +135,7 @@ fn draw_map(
     Ok((figures, points.len()))
 }
 
-/// `: crowds of M = 4, Ca = 1.7` for a sweep of crowds (what no axis states of its points),
+/// `, M = 4, Ca = 1.7` for a sweep of crowds (what no axis states of its points),
 /// empty otherwise.
 fn crowd_caption(spec: &SweepSpec) -> String {
     let Some(g) = &spec.base.suspension else {
@@ -153,10 +153,7 @@ fn crowd_caption(spec: &SweepSpec) -> String {
         Some(ca) if !is_axis(crate::spec::fields::CAPILLARY) => parts.push(format!("Ca = {ca}")),
         _ => {}
     }
-    match parts.is_empty() {
-        true => ": crowds".into(),
-        false => format!(": crowds of {}", parts.join(", ")),
-    }
+    parts.iter().map(|p| format!(", {p}")).collect()
 }
 
 /// The spec's map as the plot draws it.

@@ -89,6 +89,7 @@ pub fn symbol(path: &str) -> &str {
         "vesicle.angle_deg" => "θ₀ (°)",
         "suspension.area_fraction" => "φ",
         "suspension.count" => "M",
+        "suspension.seed" => "seed",
         p => p,
     }
 }
@@ -102,6 +103,7 @@ pub fn title(path: &str) -> String {
         "flow.vortex_size" => "vortex size ℓ/R".into(),
         "suspension.area_fraction" => "area fraction φ".into(),
         "suspension.count" => "vesicles M".into(),
+        "suspension.seed" => "seed".into(),
         p => p.into(),
     }
 }
