@@ -13,8 +13,14 @@ use std::io;
 use std::path::Path;
 use vesphase_solver::FlowSpec;
 
-/// Figure size (pixels).
+/// Figure size (pixels) with up to four vesicles; the legend grows a row per two more.
 pub const SIZE: (u32, u32) = (900, 980);
+
+/// The figure's size for `m` vesicles: the square plot, the caption, a legend row per two.
+fn size_for(m: usize) -> (u32, u32) {
+    let rows = m.div_ceil(2).max(2) as u32;
+    (SIZE.0, SIZE.1 + 22 * (rows - 2))
+}
 
 /// Inks of the distinct viscosity contrasts, in increasing λ.
 const INKS: [RGBColor; 5] = OKABE_ITO;
@@ -40,7 +46,8 @@ pub fn render_suspension_string(dir: &Path) -> io::Result<String> {
     let tracks = read_tracks(dir, summary.vesicles.len())?;
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
+        let size = size_for(summary.vesicles.len());
+        let root = SVGBackend::with_string(&mut buf, size).into_drawing_area();
         draw(&root, &summary, &tracks).map_err(|e| io::Error::other(e.to_string()))?;
         root.present()
             .map_err(|e| io::Error::other(e.to_string()))?;
