@@ -44,6 +44,18 @@ fn the_committed_sweep_tables_are_of_todays_scenes() {
             "sweeps/tg-phase-nu.json",
             "results/reduced-area/tg-phase-nu/summary.csv",
         ),
+        (
+            "sweeps/tg-crowd.json",
+            "results/suspension/tg-crowd/summary.csv",
+        ),
+        (
+            "sweeps/tg-crowd-mixture.json",
+            "results/suspension/tg-crowd-mixture/summary.csv",
+        ),
+        (
+            "sweeps/tg-crowd-region.json",
+            "results/suspension/tg-crowd-region/summary.csv",
+        ),
     ] {
         let stale = stale_rows(&text(spec), &text(table)).unwrap();
         assert!(
