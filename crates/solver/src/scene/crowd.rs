@@ -116,6 +116,16 @@ mod tests {
     }
 
     #[test]
+    fn a_scene_file_with_vesicle_and_suspension_is_a_crowd() {
+        match super::super::suspension::SceneFile::from_json(SCENE).unwrap() {
+            super::super::suspension::SceneFile::Single(s) => {
+                assert_eq!(s.suspension.as_ref().map(|g| g.count), Some(4));
+            }
+            _ => panic!("a crowd is a one-vesicle scene"),
+        }
+    }
+
+    #[test]
     fn bad_crowds_name_their_field() {
         let cases = [
             (SCENE.replace("0.05", "0.6"), "suspension.area_fraction"),

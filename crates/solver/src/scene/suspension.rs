@@ -118,27 +118,23 @@ pub enum SceneFile {
 }
 
 impl SceneFile {
-    /// Parses and validates a scene file by its keys: `"vesicles"` makes a suspension (one
-    /// entry: a single scene), `"vesicle"` a single scene; both, or neither, is refused naming
-    /// the fields.
+    /// Parses and validates a scene file by its keys: `"vesicles"` or `"suspension"` makes a
+    /// suspension (one vesicle: a single scene), `"vesicle"` a single scene — with a
+    /// `"suspension"` beside it, the crowd of that vesicle ([`super::crowd`]); `"vesicles"`
+    /// beside `"vesicle"` is refused naming the fields.
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
         let value: serde_json::Value = serde_json::from_str(text).map_err(|e| SceneError {
             field: "scene".into(),
             message: e.to_string(),
         })?;
         let has = |k: &str| value.get(k).is_some();
-        let many = has("vesicles") || has("suspension");
-        if many && has("vesicle") {
-            let field = if has("vesicles") {
-                "vesicles"
-            } else {
-                "suspension"
-            };
+        if has("vesicles") && has("vesicle") {
             return Err(SceneError {
-                field: field.into(),
+                field: "vesicles".into(),
                 message: "and `vesicle` both given: give one vesicle as `vesicle`, several as `vesicles` or `suspension`".into(),
             });
         }
+        let many = has("vesicles") || (has("suspension") && !has("vesicle"));
         if !many {
             return Scene::from_json(text).map(SceneFile::Single);
         }

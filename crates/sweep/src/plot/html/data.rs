@@ -193,6 +193,10 @@ impl PagePoint {
     /// The dynamics' numbers: the mean inclination (always for a tank-treader), the
     /// tank-treading frequency, the tumbling period (always for a tumbler).
     fn dynamics_rows(&self) -> Vec<(&'static str, &'static str, String)> {
+        // A crowd's dynamics is a majority label: its numbers are per vesicle (summary.json).
+        if self.num("vesicles").is_some() {
+            return Vec::new();
+        }
         let dynamics = self.get("dynamics");
         let incl = self.sig("mean_inclination_deg").map(|v| format!("{v}°"));
         let period = self.sig("tumbling_period");
