@@ -130,9 +130,18 @@ pub fn execute(
     dir: &Path,
     opts: RunOptions<'_>,
 ) -> Result<PointSummary, SweepError> {
-    if scene.suspension.is_some() {
-        return suspension::crowd::execute_crowd(scene, dir, &mut |_| {});
+    match scene.suspension {
+        Some(_) => suspension::crowd::execute_crowd(scene, dir, &mut |_| {}),
+        None => execute_one(scene, dir, opts),
     }
+}
+
+/// [`execute`] of a one-vesicle scene: the pipeline its documentation describes.
+fn execute_one(
+    scene: &Scene,
+    dir: &Path,
+    opts: RunOptions<'_>,
+) -> Result<PointSummary, SweepError> {
     let io = |source: std::io::Error| SweepError::Io {
         path: dir.to_path_buf(),
         source,

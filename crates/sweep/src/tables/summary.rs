@@ -20,6 +20,39 @@ pub struct Row {
 /// A number as the tables print every number: 12 significant digits, no float noise.
 use crate::number::{show, show_opt as opt};
 
+/// `summary.csv`'s columns before the axes' and the crowd's are inserted (docs/outputs.md).
+const SUMMARY_COLUMNS: [&str; 29] = [
+    "key",
+    "capillary",
+    "viscosity_ratio",
+    "start",
+    "center_x",
+    "center_y",
+    "angle_deg",
+    "migration",
+    "dynamics",
+    "mean_inclination_deg",
+    "tumbling_period",
+    "tank_treading_frequency",
+    "drift_rate",
+    "drift_rate_stderr",
+    "drift_sigmas",
+    "late_drift_rate",
+    "drift_bound",
+    "rate_threshold",
+    "centred_time",
+    "status",
+    "stopped_early",
+    "steps",
+    "final_time",
+    "extended_from",
+    "max_area_error",
+    "max_length_error",
+    "points",
+    "round",
+    "build",
+];
+
 /// The rows, in order (the grid's, then each refinement round's), as CSV text. `points` is the
 /// N the point finished at (above the scene's after escalation); `round` its refinement round;
 /// `extended_from` the scene's duration where the run was continued past it (`final_time`
@@ -28,40 +61,9 @@ use crate::number::{show, show_opt as opt};
 /// after `viscosity_ratio` (none for a sweep over Ca and λ alone, whose table is as it was).
 pub fn summary_csv(rows: &[Row], axes: &[String]) -> std::io::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    let head = [
-        "key",
-        "capillary",
-        "viscosity_ratio",
-        "start",
-        "center_x",
-        "center_y",
-        "angle_deg",
-        "migration",
-        "dynamics",
-        "mean_inclination_deg",
-        "tumbling_period",
-        "tank_treading_frequency",
-        "drift_rate",
-        "drift_rate_stderr",
-        "drift_sigmas",
-        "late_drift_rate",
-        "drift_bound",
-        "rate_threshold",
-        "centred_time",
-        "status",
-        "stopped_early",
-        "steps",
-        "final_time",
-        "extended_from",
-        "max_area_error",
-        "max_length_error",
-        "points",
-        "round",
-        "build",
-    ];
     let summaries: Vec<&PointSummary> = rows.iter().map(|r| &r.summary).collect();
     let crowd = super::crowd::crowd_columns(&summaries);
-    let mut head = with_axes(&head, 3, axes);
+    let mut head = with_axes(&SUMMARY_COLUMNS, 3, axes);
     if let Some((extra, _)) = &crowd {
         head.extend(extra.iter().cloned());
     }
